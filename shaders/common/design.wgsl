@@ -1,0 +1,148 @@
+// One design, decoded from its parameter values. Twin of `Design::new` and its methods
+// in `src/model/design.rs`, with the ISA atmosphere of `src/model/atmosphere.rs`.
+
+// ISA troposphere constants (twins of `model::atmosphere`).
+const T0_K: f32 = 288.15;
+const P0_PA: f32 = 101325.0;
+const LAPSE_KPM: f32 = 0.0065;
+const R_AIR: f32 = 287.05287;
+const G0: f32 = 9.80665;
+const GAMMA_AIR: f32 = 1.4;
+const DEG_TO_RAD: f32 = 0.0174532925199;
+
+// The non-numeric settings of the sweep (the host's `Options`, from the chunk header).
+struct Options {
+    flags: u32,
+    control: u32,
+    radial_stations: u32,
+}
+
+// A design in non-dimensional form (twin of `model::design::Design`; the two `Option`s
+// become `trimmed` with `ct_target` or `collective`).
+struct Design {
+    radius_m: f32,
+    blades: f32,
+    root_cutout: f32,
+    twist: f32,
+    ideal_twist: bool,
+    taper: f32,
+    solidity: f32,
+    tip_speed_mps: f32,
+    density_kgm3: f32,
+    sound_speed_mps: f32,
+    lambda_c: f32,
+    trimmed: bool,
+    ct_target: f32,
+    collective: f32,
+    polar: PolarCoeffs,
+    tip_loss: bool,
+    hub_loss: bool,
+    swirl: bool,
+    small_angle: bool,
+    radial_stations: u32,
+}
+
+// Density [kg/m^3] and speed of sound [m/s] (twin of the tuple of `isa`).
+struct Atmosphere {
+    density_kgm3: f32,
+    sound_speed_mps: f32,
+}
+
+// ISA troposphere at `altitude_m` (validated to -500..11000 m, so t > 0).
+fn isa(altitude_m: f32) -> Atmosphere {
+    let t = T0_K - LAPSE_KPM * altitude_m;
+    let p = P0_PA * pow(max(t / T0_K, 1e-6), G0 / (LAPSE_KPM * R_AIR));
+    return Atmosphere(p / (R_AIR * t), sqrt(GAMMA_AIR * R_AIR * t));
+}
+
+fn has_flag(o: Options, bit: u32) -> bool {
+    return (o.flags & bit) != 0u;
+}
+
+// Builds the design from its parameter values and the sweep's options (`Design::new`).
+fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
+    var atm: Atmosphere;
+    if has_flag(o, OPT_EXPLICIT_ATMOSPHERE) {
+        atm = Atmosphere(p[P_DENSITY_KGM3], p[P_SOUND_SPEED_MPS]);
+    } else {
+        atm = isa(p[P_ALTITUDE_M]);
+    }
+    let radius_m = p[P_RADIUS_M];
+    let tip_speed_mps = p[P_TIP_SPEED_MPS];
+    let disk_area = PI * radius_m * radius_m;
+    // Positive: radius, tip speed and density are validated > 0.
+    let dynamic = max(atm.density_kgm3 * disk_area * tip_speed_mps * tip_speed_mps, 1e-30);
+    var trimmed = true;
+    var ct_target = 0.0;
+    var collective = 0.0;
+    if o.control == CONTROL_TRIM_THRUST_COEFFICIENT {
+        ct_target = p[P_THRUST_COEFFICIENT];
+    } else if o.control == CONTROL_TRIM_WEIGHT_N {
+        ct_target = p[P_WEIGHT_N] / dynamic;
+    } else if o.control == CONTROL_TRIM_DISK_LOADING_NM2 {
+        ct_target = p[P_DISK_LOADING_NM2] * disk_area / dynamic;
+    } else {
+        trimmed = false;
+        collective = p[P_COLLECTIVE_DEG] * DEG_TO_RAD;
+    }
+    let small_angle = has_flag(o, OPT_SMALL_ANGLE);
+    let polar = PolarCoeffs(
+        p[P_LIFT_SLOPE],
+        p[P_ALPHA0_DEG] * DEG_TO_RAD,
+        p[P_CD0],
+        p[P_CD1],
+        p[P_CD2],
+        p[P_CL_MAX],
+        p[P_CL_MIN],
+        p[P_MACH_CRIT],
+        has_flag(o, OPT_COMPRESSIBILITY),
+        small_angle,
+    );
+    return Design(
+        radius_m,
+        p[P_BLADES],
+        p[P_ROOT_CUTOUT],
+        p[P_TWIST_DEG] * DEG_TO_RAD,
+        has_flag(o, OPT_IDEAL_TWIST),
+        p[P_TAPER],
+        p[P_SOLIDITY],
+        tip_speed_mps,
+        atm.density_kgm3,
+        atm.sound_speed_mps,
+        p[P_CLIMB_SPEED_MPS] / max(tip_speed_mps, 1e-30),
+        trimmed,
+        ct_target,
+        collective,
+        polar,
+        has_flag(o, OPT_TIP_LOSS),
+        has_flag(o, OPT_HUB_LOSS),
+        has_flag(o, OPT_SWIRL),
+        small_angle,
+        o.radial_stations,
+    );
+}
+
+// Tip Mach number (speed of sound validated > 0).
+fn tip_mach(d: Design) -> f32 {
+    return d.tip_speed_mps / max(d.sound_speed_mps, 1e-30);
+}
+
+// Local solidity sigma(r) of the linearly tapered blade (taper > 0, so the
+// denominator 1 - 0.75 (1 - taper) > 0.25).
+fn sigma_at(d: Design, r: f32) -> f32 {
+    let k = 1.0 - d.taper;
+    return d.solidity * (1.0 - k * r) / max(1.0 - 0.75 * k, 1e-6);
+}
+
+// Blade pitch theta(r) [rad] at collective `theta_75` (r > 0 at every station).
+fn theta_at(d: Design, theta_75: f32, r: f32) -> f32 {
+    if d.ideal_twist {
+        return 0.75 * theta_75 / max(r, 1e-12);
+    }
+    return theta_75 + d.twist * (r - 0.75);
+}
+
+// rho A (Omega R)^2 [N]: thrust per unit CT.
+fn thrust_scale_n(d: Design) -> f32 {
+    return d.density_kgm3 * PI * d.radius_m * d.radius_m * d.tip_speed_mps * d.tip_speed_mps;
+}

@@ -1,0 +1,103 @@
+// The parametric section polar. Twin of `src/cpu/polar.rs` (same names, same branches).
+
+const PI: f32 = 3.14159265358979;
+// Width of the blend from attached flow to the flat plate past each stall angle [rad] (5 deg).
+const STALL_BLEND: f32 = 0.0872664626;
+// Mach number at which Prandtl-Glauert is capped.
+const PG_MACH_CAP: f32 = 0.95;
+// Machine epsilon of f32 (Brent's tolerance term).
+const F32_EPSILON: f32 = 1.1920929e-7;
+
+// Parametric airfoil polar coefficients, angles in radians (twin of `model::design::PolarCoeffs`).
+struct PolarCoeffs {
+    lift_slope: f32,
+    alpha0: f32,
+    cd0: f32,
+    cd1: f32,
+    cd2: f32,
+    cl_max: f32,
+    cl_min: f32,
+    mach_crit: f32,
+    compressibility: bool,
+    small_angle: bool,
+}
+
+// Lift and drag of a section at one angle of attack.
+struct SectionLoads {
+    cl: f32,
+    cd: f32,
+    stalled: bool,
+}
+
+// Stall angles (twin of the tuple `(alpha_lo, alpha_hi)`).
+struct StallAngles {
+    alpha_lo: f32,
+    alpha_hi: f32,
+}
+
+// Wraps an angle to (-pi, pi]. WGSL `%` on floats truncates like Rust's.
+fn wrap_angle(alpha: f32) -> f32 {
+    var a = alpha % (2.0 * PI);
+    if a > PI {
+        a -= 2.0 * PI;
+    } else if a <= -PI {
+        a += 2.0 * PI;
+    }
+    return a;
+}
+
+// Compressible lift slope a_M (Prandtl-Glauert when compressibility is on).
+fn lift_slope_at(p: PolarCoeffs, mach: f32) -> f32 {
+    if p.compressibility {
+        // mach >= 0 everywhere, and m <= 0.95 keeps the root >= 0.31.
+        let m = min(mach, PG_MACH_CAP);
+        return p.lift_slope / sqrt(max(1.0 - m * m, 1e-6));
+    }
+    return p.lift_slope;
+}
+
+// Drag-divergence increment 20 (M - M_crit)^4 above M_crit (compressibility on).
+fn drag_rise(p: PolarCoeffs, mach: f32) -> f32 {
+    if p.compressibility && mach > p.mach_crit {
+        let dm = mach - p.mach_crit;
+        return 20.0 * dm * dm * dm * dm;
+    }
+    return 0.0;
+}
+
+// Stall angles at lift slope `a_m` (> 0: `lift_slope` is validated positive).
+fn stall_angles(p: PolarCoeffs, a_m: f32) -> StallAngles {
+    let a = max(a_m, 1e-6);
+    return StallAngles(p.alpha0 + p.cl_min / a, p.alpha0 + p.cl_max / a);
+}
+
+// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`.
+fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
+    let a_m = lift_slope_at(p, mach);
+    let rise = drag_rise(p, mach);
+    if p.small_angle {
+        // Textbook mode: linear lift, no stall, attached drag polar.
+        let cl = a_m * (alpha_in - p.alpha0);
+        let cd = p.cd0 + p.cd1 * alpha_in + p.cd2 * alpha_in * alpha_in + rise;
+        return SectionLoads(cl, cd, false);
+    }
+    // Reduced to (-pi, pi] before sin/cos (WGSL bounds their error only there).
+    let alpha = wrap_angle(alpha_in);
+    let cl_a = a_m * (alpha - p.alpha0);
+    let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
+    let stall = stall_angles(p, a_m);
+    var past = 0.0;
+    if alpha > stall.alpha_hi {
+        past = alpha - stall.alpha_hi;
+    } else if alpha < stall.alpha_lo {
+        past = stall.alpha_lo - alpha;
+    }
+    let t = clamp(past / STALL_BLEND, 0.0, 1.0);
+    let w = t * t * (3.0 - 2.0 * t);
+    let sin_a = sin(alpha);
+    let cl_f = 2.0 * sin_a * cos(alpha);
+    let cd_f = p.cd0 + 2.0 * sin_a * sin_a;
+    let cl = (1.0 - w) * clamp(cl_a, p.cl_min, p.cl_max) + w * cl_f;
+    let cd = (1.0 - w) * cd_a + w * cd_f + rise;
+    return SectionLoads(cl, cd, past > 0.0);
+}

@@ -1,0 +1,133 @@
+//! `rotorsweep bench`: the same grid through both paths in one run — designs/s of each,
+//! their ratio, and the worst CPU-vs-GPU differences.
+
+use crate::backend::{self, BackendKind};
+use crate::cpu::evaluator::CpuEvaluator;
+use crate::eval::Evaluator;
+use crate::model::result::HoverResult;
+use crate::sweep::{parse, Sweep};
+use std::path::Path;
+use std::time::Instant;
+
+/// The UH-60-like rotor of the shipped sweeps, at 40 radial stations.
+const ROTOR: &str = r#"
+[rotor]
+radius_m = 8.18
+blades = 4
+root_cutout = 0.15
+tip_speed_mps = 221.0
+twist_deg = { from = -24.0, to = 0.0, steps = 25 }
+solidity = { from = 0.05, to = 0.12, steps = 15 }
+taper = [1.0, 0.8, 0.6]
+[numerics]
+radial_stations = 40
+[output]
+points = false
+"#;
+
+/// Built-in grids: fixed-collective hover and trimmed hover.
+fn builtin() -> Vec<(String, Sweep)> {
+    let fixed = format!(
+        "name = \"UH-60-like, fixed collective 0..16 deg\"\n{ROTOR}[operating]\ncollective_deg = {{ from = 0.0, to = 16.0, steps = 65 }}\n"
+    );
+    let trimmed = format!(
+        "name = \"UH-60-like, trimmed to CT 0.004..0.009\"\n{ROTOR}[operating]\nthrust_coefficient = {{ from = 0.004, to = 0.009, steps = 6 }}\n"
+    );
+    [("fixed collective", fixed), ("trimmed", trimmed)]
+        .into_iter()
+        .map(|(label, text)| {
+            let s = parse::parse_str(Path::new("<built-in>"), &text).expect("built-in grid parses");
+            (label.to_string(), s)
+        })
+        .collect()
+}
+
+/// Evaluates `n` designs, keeping the results; returns them with designs/s.
+fn timed(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<(Vec<HoverResult>, f64)> {
+    let mut all = Vec::with_capacity(n as usize);
+    let started = Instant::now();
+    e.evaluate(s, 0..n, &mut |_, chunk| {
+        all.extend_from_slice(chunk);
+        Ok(())
+    })?;
+    let rate = n as f64 / started.elapsed().as_secs_f64().max(1e-12);
+    Ok((all, rate))
+}
+
+/// Worst differences between two result sets of the same designs.
+struct Diff {
+    status_mismatch: usize,
+    ct: f64,
+    cp: f64,
+    fm: f64,
+    collective_deg: f64,
+}
+
+fn compare(a: &[HoverResult], b: &[HoverResult]) -> Diff {
+    let rel = |x: f64, y: f64| (x - y).abs() / x.abs().max(1e-12);
+    let mut d = Diff { status_mismatch: 0, ct: 0.0, cp: 0.0, fm: 0.0, collective_deg: 0.0 };
+    for (x, y) in a.iter().zip(b) {
+        if x.status != y.status {
+            d.status_mismatch += 1;
+            continue;
+        }
+        if x.status != 0 {
+            continue;
+        }
+        d.ct = d.ct.max(rel(x.ct, y.ct));
+        d.cp = d.cp.max(rel(x.cp, y.cp));
+        if let (Some(f), Some(g)) = (x.figure_of_merit, y.figure_of_merit) {
+            d.fm = d.fm.max((f - g).abs());
+        }
+        d.collective_deg = d.collective_deg.max((x.collective_deg - y.collective_deg).abs());
+    }
+    d
+}
+
+/// Runs the benchmark and prints its table.
+pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) -> anyhow::Result<()> {
+    let grids = match sweep {
+        Some(p) => vec![(p.display().to_string(), parse::load(p)?)],
+        None => builtin(),
+    };
+    let mut gpu =
+        if kind == BackendKind::Cpu { None } else { backend::gpu_evaluator(kind == BackendKind::Gpu)? };
+    let mut cpu = CpuEvaluator::default();
+    println!("rotorsweep bench ({} build)", if cfg!(debug_assertions) { "debug" } else { "release" });
+    println!("CPU: {}", cpu.info().adapter);
+    if let Some(g) = &gpu {
+        println!("GPU: {}", g.info().adapter);
+    }
+    for (label, s) in &grids {
+        let n = s.len();
+        let n_cpu = cpu_designs.unwrap_or(n).min(n);
+        println!("\n{label}: {n} designs, {} radial stations", s.options.radial_stations);
+        let cpu_run = if kind == BackendKind::Gpu { None } else { Some(timed(&mut cpu, s, n_cpu)?) };
+        if let Some((_, rate)) = &cpu_run {
+            println!(
+                "  cpu: {rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
+                rayon::current_num_threads()
+            );
+        }
+        if let Some(g) = gpu.as_mut() {
+            // Warm-up (pipeline caches, first allocation), then the timed run.
+            timed(g.as_mut(), s, n.min(1024))?;
+            let (res, rate) = timed(g.as_mut(), s, n)?;
+            println!("  gpu: {rate:>14.0} designs/s ({n} designs)");
+            if let Some((cres, crate_)) = &cpu_run {
+                let d = compare(cres, &res[..cres.len()]);
+                println!("  gpu/cpu ratio: {:.2}", rate / crate_);
+                println!(
+                    "  worst differences over {} designs (status ok on both): CT {:.2e} rel, CP {:.2e} rel, FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
+                    cres.len(),
+                    d.ct,
+                    d.cp,
+                    d.fm,
+                    d.collective_deg,
+                    d.status_mismatch
+                );
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,73 @@
+//! `rotorsweep check`: what a sweep file asks for, without running it.
+
+use crate::cpu::evaluator::evaluate_index;
+use crate::cpu::hover::Scratch;
+use crate::model::options::Control;
+use crate::sweep::Sweep;
+use std::fmt::Write;
+use std::time::Instant;
+
+/// Designs timed to estimate the CPU path's cost.
+const SAMPLE: u64 = 64;
+
+/// A human-readable account of the sweep: grid size, axes, control, estimated work.
+pub fn report(s: &Sweep) -> String {
+    let mut t = String::new();
+    let n = s.len();
+    let _ = writeln!(t, "{}: \"{}\" (mode hover), valid", s.path.display(), s.name);
+    let _ = writeln!(t, "designs: {n}");
+    let _ = writeln!(t, "axes (canonical order, last fastest):");
+    if s.axes.is_empty() {
+        let _ = writeln!(t, "  none (a single design)");
+    }
+    for a in &s.axes {
+        let _ = writeln!(
+            t,
+            "  {}.{}: {} values, {} .. {}",
+            a.param.section().name(),
+            a.param.key(),
+            a.values.len(),
+            a.values[0],
+            a.values[a.values.len() - 1]
+        );
+    }
+    let control = match s.options.control {
+        Control::Trim(p) => format!("trim collective to {}", p.key()),
+        Control::FixedCollective => "fixed collective_deg (no trim)".into(),
+    };
+    let _ = writeln!(t, "control: {control}; {} radial stations", s.options.radial_stations);
+    let _ = writeln!(
+        t,
+        "outputs: points.csv {}, top {} by {}:{}, {} heatmap(s)",
+        if s.output.points { "on" } else { "off" },
+        s.output.top,
+        if s.output.maximize { "max" } else { "min" },
+        s.output.objective,
+        s.output.heatmaps.len()
+    );
+    if s.output.points && n > s.output.max_points {
+        let _ = writeln!(
+            t,
+            "warning: {n} designs exceed output.max_points = {}: `run` will refuse",
+            s.output.max_points
+        );
+    }
+    // Time a strided sample on this machine's CPU path, one thread.
+    let sample = SAMPLE.min(n);
+    let stride = (n / sample.max(1)).max(1);
+    let mut scratch = Scratch::default();
+    let started = Instant::now();
+    for k in 0..sample {
+        evaluate_index(s, k * stride, &mut scratch);
+    }
+    let per_design = started.elapsed().as_secs_f64() / sample.max(1) as f64;
+    let threads = rayon::current_num_threads();
+    let _ = writeln!(
+        t,
+        "estimated work: {} annulus solves per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
+        s.options.radial_stations,
+        per_design * 1e6,
+        per_design * n as f64 / threads as f64
+    );
+    t
+}

@@ -1,0 +1,122 @@
+//! The command line: `run`, `check`, `devices`, `bench`.
+
+use crate::backend::{self, BackendKind};
+use crate::bench;
+use crate::sweep::parse;
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// Rotor design sweeps by blade element momentum theory, on the GPU or the CPU.
+#[derive(Parser, Debug)]
+#[command(name = "rotorsweep", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Evaluate every design of a sweep file and write the output folder.
+    Run {
+        /// The sweep file (TOML).
+        sweep: PathBuf,
+        /// Output folder [default: out/<sweep file stem>/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Evaluation path.
+        #[arg(long, value_enum, default_value_t = BackendKind::Auto)]
+        backend: BackendKind,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// CPU threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Validate a sweep file; print grid size, axes and estimated work.
+    Check {
+        /// The sweep file (TOML).
+        sweep: PathBuf,
+    },
+    /// List GPU adapters and say which `auto` picks.
+    Devices,
+    /// The same grid through the CPU and GPU paths: designs/s, ratio, worst differences.
+    Bench {
+        /// A sweep file; without one, two built-in UH-60-like grids (fixed collective, trimmed).
+        sweep: Option<PathBuf>,
+        /// Paths to measure: `auto` both where a GPU exists, `cpu` or `gpu` one.
+        #[arg(long, value_enum, default_value_t = BackendKind::Auto)]
+        backend: BackendKind,
+        /// Designs measured on the CPU path (the GPU path runs the whole grid).
+        #[arg(long)]
+        cpu_designs: Option<u64>,
+        /// CPU threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+}
+
+fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
+    if let Some(n) = threads {
+        rayon::ThreadPoolBuilder::new().num_threads(n).build_global().context("setting the thread count")?;
+    }
+    Ok(())
+}
+
+/// Runs the command line; errors are reported by `main` on one line.
+pub fn main_with(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Run { sweep, out, backend, quiet, threads } => {
+            set_threads(threads)?;
+            let s = parse::load(&sweep)?;
+            crate::run::check_points_limit(&s)?;
+            let out = out.unwrap_or_else(|| {
+                PathBuf::from("out")
+                    .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))
+            });
+            let mut evaluator = backend::select(backend)?;
+            let interrupt = Arc::new(AtomicBool::new(false));
+            let flag = interrupt.clone();
+            // A second Ctrl-C is not caught: the default handler kills the process.
+            let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
+            let info = evaluator.info();
+            if !quiet {
+                eprintln!(
+                    "rotorsweep: {} designs of {} on {} ({})",
+                    s.len(),
+                    sweep.display(),
+                    info.backend,
+                    info.adapter
+                );
+            }
+            let outcome = crate::run::run(&s, &out, evaluator.as_mut(), !quiet, interrupt)?;
+            if !quiet {
+                eprintln!(
+                    "rotorsweep: {} designs in {:.2} s ({:.0} designs/s); {} feasible in optimum.csv; output in {}",
+                    outcome.designs,
+                    outcome.wall_time_s,
+                    outcome.designs as f64 / outcome.wall_time_s.max(1e-9),
+                    outcome.optimum_rows,
+                    out.display()
+                );
+            }
+            Ok(())
+        }
+        Command::Check { sweep } => {
+            let s = parse::load(&sweep)?;
+            print!("{}", crate::check::report(&s));
+            Ok(())
+        }
+        Command::Devices => {
+            print!("{}", backend::devices_report());
+            Ok(())
+        }
+        Command::Bench { sweep, backend, cpu_designs, threads } => {
+            set_threads(threads)?;
+            bench::bench(sweep.as_deref(), backend, cpu_designs)
+        }
+    }
+}

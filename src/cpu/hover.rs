@@ -1,0 +1,77 @@
+//! One axial-flight design, start to finish: stations, trim or fixed collective, outputs.
+//! Twin of `hover_design` in `shaders/hover.wgsl`.
+
+use crate::cpu::annulus::Station;
+use crate::cpu::inflow::ideal_induced_inflow;
+use crate::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
+use crate::cpu::trim::trim;
+use crate::model::design::Design;
+use crate::model::result::HoverResult;
+use crate::model::status;
+
+/// Per-thread working memory, reused across designs (no allocation per design).
+pub struct Scratch {
+    stations: Vec<Station>,
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+        Scratch { stations: vec![zero; MAX_STATIONS] }
+    }
+}
+
+/// Evaluates one axial-flight design on the CPU reference path.
+pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
+    let n = stations(d, &mut scratch.stations);
+    let st = &scratch.stations[..n];
+    let mut bits = 0;
+    let (theta_75, loads) = match (d.ct_target, d.collective) {
+        (Some(ct), _) => {
+            let t = trim(d, st, ct);
+            if t.unreachable {
+                bits |= status::THRUST_UNREACHABLE;
+            }
+            if !t.converged {
+                bits |= status::NOT_CONVERGED;
+            }
+            (t.theta_75, t.loads)
+        }
+        (None, Some(theta)) => (theta, rotor_loads(d, st, theta)),
+        (None, None) => unreachable!("a design has a thrust target or a collective"),
+    };
+    if !loads.converged {
+        bits |= status::NOT_CONVERGED;
+    }
+    if loads.stall_fraction > 0.0 {
+        bits |= status::STALLED;
+    }
+    if loads.vortex_ring {
+        bits |= status::VORTEX_RING;
+    }
+    let ct = loads.ct;
+    let cp = loads.cq;
+    let scale = d.thrust_scale_n();
+    let figure_of_merit =
+        (d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0).then(|| ct.powf(1.5) / 2f64.sqrt() / cp);
+    let kappa = (ct > 0.0)
+        .then(|| (loads.cp_induced - d.lambda_c * ct) / (ct * ideal_induced_inflow(ct, d.lambda_c)));
+    HoverResult {
+        collective_deg: theta_75.to_degrees(),
+        ct,
+        cp,
+        cp_induced: loads.cp_induced,
+        cp_profile: cp - loads.cp_induced,
+        ct_over_sigma: ct / d.solidity,
+        figure_of_merit,
+        kappa,
+        thrust_n: ct * scale,
+        power_kw: cp * scale * d.tip_speed_mps / 1000.0,
+        torque_nm: cp * scale * d.radius_m,
+        induced_velocity_mps: loads.lambda_i_mean * d.tip_speed_mps,
+        tip_mach: d.tip_mach(),
+        max_alpha_deg: loads.max_alpha.to_degrees(),
+        stall_fraction: loads.stall_fraction,
+        status: bits,
+    }
+}

@@ -1,0 +1,10 @@
+//! The CPU reference path (f64): each module the twin of a WGSL kernel or snippet.
+
+pub mod annulus;
+pub mod brent;
+pub mod evaluator;
+pub mod hover;
+pub mod inflow;
+pub mod polar;
+pub mod rotor;
+pub mod trim;

@@ -1,0 +1,157 @@
+//! The parametric section polar. Twin of `shaders/common/polar.wgsl`.
+
+use crate::model::design::PolarCoeffs;
+use std::f64::consts::PI;
+
+/// Width of the blend from attached flow to the flat plate past each stall angle [rad].
+pub const STALL_BLEND: f64 = 5.0 * PI / 180.0;
+/// Mach number at which Prandtl-Glauert is capped.
+pub const PG_MACH_CAP: f64 = 0.95;
+
+/// Lift and drag of a section at one angle of attack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SectionLoads {
+    /// Lift coefficient.
+    pub cl: f64,
+    /// Drag coefficient.
+    pub cd: f64,
+    /// Whether the angle is beyond a stall angle.
+    pub stalled: bool,
+}
+
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(alpha: f64) -> f64 {
+    if alpha > -PI && alpha <= PI {
+        return alpha;
+    }
+    let mut a = alpha % (2.0 * PI);
+    if a > PI {
+        a -= 2.0 * PI;
+    } else if a <= -PI {
+        a += 2.0 * PI;
+    }
+    a
+}
+
+/// Compressible lift slope a_M (Prandtl-Glauert when compressibility is on).
+pub fn lift_slope_at(p: &PolarCoeffs, mach: f64) -> f64 {
+    if p.compressibility {
+        let m = mach.min(PG_MACH_CAP);
+        p.lift_slope / (1.0 - m * m).sqrt()
+    } else {
+        p.lift_slope
+    }
+}
+
+/// Drag-divergence increment `20 (M - M_crit)^4` above `M_crit` (compressibility on).
+pub fn drag_rise(p: &PolarCoeffs, mach: f64) -> f64 {
+    if p.compressibility && mach > p.mach_crit {
+        20.0 * (mach - p.mach_crit).powi(4)
+    } else {
+        0.0
+    }
+}
+
+/// Stall angles (alpha_lo, alpha_hi) [rad] at lift slope `a_m`.
+pub fn stall_angles(p: &PolarCoeffs, a_m: f64) -> (f64, f64) {
+    (p.alpha0 + p.cl_min / a_m, p.alpha0 + p.cl_max / a_m)
+}
+
+/// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`.
+pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
+    let a_m = lift_slope_at(p, mach);
+    let rise = drag_rise(p, mach);
+    if p.small_angle {
+        // Textbook mode: linear lift, no stall, attached drag polar.
+        let cl = a_m * (alpha - p.alpha0);
+        let cd = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha + rise;
+        return SectionLoads { cl, cd, stalled: false };
+    }
+    let alpha = wrap_angle(alpha);
+    let cl_a = a_m * (alpha - p.alpha0);
+    let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
+    let (alpha_lo, alpha_hi) = stall_angles(p, a_m);
+    let past = if alpha > alpha_hi {
+        alpha - alpha_hi
+    } else if alpha < alpha_lo {
+        alpha_lo - alpha
+    } else {
+        0.0
+    };
+    if past == 0.0 {
+        // Attached flow: the blend weight is zero (and the flat plate is not needed).
+        return SectionLoads { cl: cl_a.clamp(p.cl_min, p.cl_max), cd: cd_a + rise, stalled: false };
+    }
+    let t = (past / STALL_BLEND).clamp(0.0, 1.0);
+    let w = t * t * (3.0 - 2.0 * t);
+    let (sin_a, cos_a) = alpha.sin_cos();
+    let cl_f = 2.0 * sin_a * cos_a;
+    let cd_f = p.cd0 + 2.0 * sin_a * sin_a;
+    let cl = (1.0 - w) * cl_a.clamp(p.cl_min, p.cl_max) + w * cl_f;
+    let cd = (1.0 - w) * cd_a + w * cd_f + rise;
+    SectionLoads { cl, cd, stalled: true }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn coeffs() -> PolarCoeffs {
+        PolarCoeffs {
+            lift_slope: 5.73,
+            alpha0: 0.0,
+            cd0: 0.011,
+            cd1: -0.025,
+            cd2: 0.65,
+            cl_max: 1.4,
+            cl_min: -1.2,
+            mach_crit: 0.72,
+            compressibility: false,
+            small_angle: false,
+        }
+    }
+
+    #[test]
+    fn attached_flow_is_linear() {
+        let p = coeffs();
+        let s = polar(&p, 0.1, 0.3);
+        assert!((s.cl - 0.573).abs() < 1e-12);
+        assert!((s.cd - (0.011 - 0.0025 + 0.0065)).abs() < 1e-12);
+        assert!(!s.stalled);
+    }
+
+    #[test]
+    fn continuous_over_the_full_circle() {
+        let p = coeffs();
+        let n = 200_000;
+        let mut prev = polar(&p, -PI + 1e-9, 0.0);
+        for i in 1..=n {
+            let a = -PI + 2.0 * PI * i as f64 / n as f64;
+            let s = polar(&p, a, 0.0);
+            assert!(s.cl.is_finite() && s.cd.is_finite());
+            assert!((s.cl - prev.cl).abs() < 2e-3, "cl jumps at {a}");
+            assert!((s.cd - prev.cd).abs() < 2e-3, "cd jumps at {a}");
+            prev = s;
+        }
+    }
+
+    #[test]
+    fn flat_plate_far_past_stall_and_reverse_flow_lift_sign() {
+        let p = coeffs();
+        let s = polar(&p, 60f64.to_radians(), 0.0);
+        assert!((s.cl - (120f64.to_radians()).sin()).abs() < 1e-12);
+        assert!(s.stalled);
+        // Reverse flow at small positive pitch: alpha near 180 deg - small: cl = sin(2 alpha) < 0.
+        let s = polar(&p, PI - 0.1, 0.0);
+        assert!(s.cl < 0.0);
+    }
+
+    #[test]
+    fn compressibility_raises_slope_and_drag() {
+        let mut p = coeffs();
+        p.compressibility = true;
+        assert!((lift_slope_at(&p, 0.6) - 5.73 / 0.8).abs() < 1e-12);
+        assert_eq!(drag_rise(&p, 0.7), 0.0);
+        assert!((drag_rise(&p, 0.82) - 20.0 * 0.1f64.powi(4)).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,40 @@
+//! The evaluator interface both paths implement: designs of a sweep in, results out,
+//! in design-index order, in chunks of bounded size.
+
+use crate::model::result::HoverResult;
+use crate::sweep::Sweep;
+use std::ops::Range;
+
+/// Floating-point precision of a path's results (decides how many digits are written).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// f32 (the WGSL kernels).
+    F32,
+    /// f64 (the CPU reference).
+    F64,
+}
+
+/// What ran the designs, for `summary.json` and the console.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BackendInfo {
+    /// `cpu` or `gpu`.
+    pub backend: String,
+    /// Adapter name and driver (GPU), or thread count (CPU).
+    pub adapter: String,
+    /// Precision of the results.
+    pub precision: Precision,
+}
+
+/// Receives consecutive results: `first` is the design index of `results[0]`.
+pub type Sink<'a> = dyn FnMut(u64, &[HoverResult]) -> anyhow::Result<()> + 'a;
+
+/// An evaluation path.
+pub trait Evaluator {
+    /// Describes the path.
+    fn info(&self) -> BackendInfo;
+
+    /// Evaluates designs `range` of `sweep`, handing results to `sink` in index order,
+    /// chunk by chunk (no chunk is larger than the path's chunk size; memory stays
+    /// bounded whatever the range). Stops early when `sink` fails.
+    fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()>;
+}

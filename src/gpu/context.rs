@@ -1,0 +1,264 @@
+//! The device side built once per run: adapter choice, device, pipeline, bind group
+//! layout and the reusable chunk buffers.
+
+use crate::gpu::layout::{ChunkHeader, HoverRecord, WORKGROUP_SIZE};
+use crate::gpu::shader::{compose, HOVER_ENTRY, KERNELS};
+use anyhow::Context as _;
+use std::borrow::Cow;
+
+/// Which adapters a context may use (the `--backend` choices that touch wgpu).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AdapterPolicy {
+    /// Hardware adapters only (discrete, integrated or virtual GPU).
+    Auto,
+    /// The best adapter, a software one (`DeviceType::Cpu`, e.g. llvmpipe/lavapipe) included.
+    Gpu,
+}
+
+/// Staging buffers that rotate so that chunk k+1 computes while chunk k is read back.
+pub const STAGING_BUFFERS: usize = 3;
+
+/// Largest chunk a context sizes its buffers for, whatever the limits allow
+/// (bounds host memory: 2^18 records of 68 bytes = 17 MiB per buffer).
+pub const MAX_CHUNK: u32 = 1 << 18;
+
+/// Whether an adapter is a software rasteriser running on the CPU.
+pub fn is_software(info: &wgpu::AdapterInfo) -> bool {
+    info.device_type == wgpu::DeviceType::Cpu
+}
+
+/// Preference order of an adapter under `policy` (lower is better); `None`: not allowed.
+fn rank(info: &wgpu::AdapterInfo, policy: AdapterPolicy) -> Option<(u8, u8)> {
+    let kind = match info.device_type {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Cpu if policy == AdapterPolicy::Gpu => 3,
+        wgpu::DeviceType::Other if policy == AdapterPolicy::Gpu => 4,
+        _ => return None,
+    };
+    // The native compute APIs before GL.
+    let backend = match info.backend {
+        wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12 => 0,
+        _ => 1,
+    };
+    Some((kind, backend))
+}
+
+/// Invocations per workgroup on an adapter: [`WORKGROUP_SIZE`], except 1 on software
+/// adapters. llvmpipe (Mesa 22.3, lavapipe) runs the invocations of a workgroup as SIMD
+/// lanes and was seen to mix up their results in this kernel's divergent loops (a design's
+/// result depended on its neighbours); one invocation per workgroup gives the
+/// per-design results and costs nothing measurable there.
+pub fn workgroup_size(info: &wgpu::AdapterInfo) -> u32 {
+    if is_software(info) {
+        1
+    } else {
+        WORKGROUP_SIZE
+    }
+}
+
+/// A new instance, with backends and flags from the environment (`WGPU_BACKEND`, ...).
+fn instance() -> wgpu::Instance {
+    wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env())
+}
+
+/// Every adapter wgpu finds, in enumeration order.
+pub fn enumerate_adapters() -> Vec<wgpu::Adapter> {
+    pollster::block_on(instance().enumerate_adapters(wgpu::Backends::all()))
+}
+
+/// Index of the adapter `policy` chooses among `adapters`. `WGPU_ADAPTER_NAME`, when set,
+/// restricts the choice to adapters whose name contains it (case-insensitive).
+pub fn pick(adapters: &[wgpu::Adapter], policy: AdapterPolicy) -> Option<usize> {
+    let wanted = std::env::var("WGPU_ADAPTER_NAME").ok().map(|s| s.to_lowercase());
+    adapters
+        .iter()
+        .enumerate()
+        .filter_map(|(i, a)| {
+            let info = a.get_info();
+            let name_ok = wanted.as_ref().is_none_or(|w| info.name.to_lowercase().contains(w));
+            rank(&info, policy).filter(|_| name_ok).map(|r| (r, i))
+        })
+        .min()
+        .map(|(_, i)| i)
+}
+
+/// The `devices` listing: one line per adapter (name, type, backend, driver, key limits),
+/// the one `auto` picks marked; a single line when there is none.
+pub fn devices_report() -> String {
+    let adapters = enumerate_adapters();
+    if adapters.is_empty() {
+        return "no wgpu adapters found\n".into();
+    }
+    let auto = pick(&adapters, AdapterPolicy::Auto);
+    let mut out = String::new();
+    for (i, a) in adapters.iter().enumerate() {
+        let info = a.get_info();
+        let l = a.limits();
+        out.push_str(&format!(
+            "{} [{i}] {} | {:?} | {:?} | driver: {} {} | max storage binding {} MiB, max workgroups/dim {}, max invocations/workgroup {}\n",
+            if auto == Some(i) { "*" } else { " " },
+            info.name,
+            info.device_type,
+            info.backend,
+            info.driver,
+            info.driver_info,
+            l.max_storage_buffer_binding_size >> 20,
+            l.max_compute_workgroups_per_dimension,
+            l.max_compute_invocations_per_workgroup,
+        ));
+    }
+    out.push_str(if auto.is_some() {
+        "* = the adapter `--backend auto` picks\n"
+    } else {
+        "no hardware adapter: `--backend auto` uses the CPU path\n"
+    });
+    out
+}
+
+/// Device, queue, pipeline and chunk buffers, built once and reused for every chunk.
+pub struct GpuContext {
+    pub(crate) info: wgpu::AdapterInfo,
+    pub(crate) device: wgpu::Device,
+    pub(crate) queue: wgpu::Queue,
+    pub(crate) pipeline: wgpu::ComputePipeline,
+    pub(crate) layout: wgpu::BindGroupLayout,
+    pub(crate) header: wgpu::Buffer,
+    pub(crate) results: wgpu::Buffer,
+    pub(crate) staging: Vec<wgpu::Buffer>,
+    /// Designs the chunk buffers hold.
+    pub(crate) chunk_capacity: u32,
+    /// Invocations per workgroup of the pipeline.
+    pub(crate) workgroup_size: u32,
+}
+
+impl GpuContext {
+    /// Builds a context on the adapter `policy` picks; `Ok(None)` when there is none.
+    pub fn new(policy: AdapterPolicy) -> anyhow::Result<Option<GpuContext>> {
+        let mut adapters = enumerate_adapters();
+        let Some(i) = pick(&adapters, policy) else { return Ok(None) };
+        GpuContext::with_adapter(adapters.swap_remove(i)).map(Some)
+    }
+
+    /// Builds a context on `adapter`.
+    pub fn with_adapter(adapter: wgpu::Adapter) -> anyhow::Result<GpuContext> {
+        let info = adapter.get_info();
+        let have = adapter.limits();
+        // Defaults, raised to the adapter's own buffer limits (never beyond them).
+        let mut limits = wgpu::Limits::default();
+        limits.max_storage_buffer_binding_size = have.max_storage_buffer_binding_size;
+        limits.max_buffer_size = have.max_buffer_size;
+        if !limits.check_limits(&have) {
+            anyhow::bail!("GPU adapter {} lacks the default WebGPU limits", info.name);
+        }
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("rotorsweep"),
+            required_limits: limits,
+            ..Default::default()
+        }))
+        .with_context(|| format!("cannot open GPU device {}", info.name))?;
+
+        let workgroup_size = workgroup_size(&info);
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("hover.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(KERNELS[0].1))),
+        });
+        let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("hover"),
+            entries: &[entry(0, true), entry(1, true), entry(2, true), entry(3, true), entry(4, false)],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("hover"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("hover"),
+            layout: Some(&pipeline_layout),
+            module: &module,
+            entry_point: Some(HOVER_ENTRY),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
+                ..Default::default()
+            },
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            anyhow::bail!("GPU pipeline creation failed on {}: {e}", info.name);
+        }
+
+        // Chunk capacity from the device's limits: the result buffer must fit one storage
+        // binding and one buffer; the dispatch folds onto y past the per-dimension limit.
+        let l = device.limits();
+        let record = std::mem::size_of::<HoverRecord>() as u64;
+        let by_binding = l.max_storage_buffer_binding_size.min(l.max_buffer_size) / record;
+        let per_dim = u64::from(l.max_compute_workgroups_per_dimension);
+        let by_dispatch = per_dim * per_dim * u64::from(workgroup_size);
+        let chunk_capacity = by_binding.min(by_dispatch).min(u64::from(MAX_CHUNK)) as u32;
+        if chunk_capacity == 0 {
+            anyhow::bail!("GPU adapter {}: a storage binding cannot hold one result", info.name);
+        }
+        let size = u64::from(chunk_capacity) * record;
+        let results = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("results"),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let staging = (0..STAGING_BUFFERS)
+            .map(|_| {
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("staging"),
+                    size,
+                    usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                })
+            })
+            .collect();
+        let header = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("header"),
+            size: std::mem::size_of::<ChunkHeader>() as u64,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(GpuContext {
+            info,
+            device,
+            queue,
+            pipeline,
+            layout,
+            header,
+            results,
+            staging,
+            chunk_capacity,
+            workgroup_size,
+        })
+    }
+
+    /// The adapter's name, type, backend and driver.
+    pub fn adapter_info(&self) -> &wgpu::AdapterInfo {
+        &self.info
+    }
+
+    /// Whether the adapter is a software one (`DeviceType::Cpu`).
+    pub fn is_software(&self) -> bool {
+        is_software(&self.info)
+    }
+
+    /// Largest number of designs per chunk.
+    pub fn chunk_capacity(&self) -> u32 {
+        self.chunk_capacity
+    }
+}

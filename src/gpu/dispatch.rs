@@ -1,0 +1,231 @@
+//! The GPU path as an [`Evaluator`]: chunks of designs decoded on the device, read back
+//! through rotating staging buffers and handed to the sink in index order.
+
+use crate::cpu::rotor::MAX_STATIONS;
+use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
+use crate::gpu::context::GpuContext;
+use crate::gpu::layout::{control_code, option_flags, AxisDesc, ChunkHeader, HoverRecord, MAX_AXES};
+use crate::model::options::Mode;
+use crate::model::params::N_PARAMS;
+use crate::model::result::HoverResult;
+use crate::sweep::Sweep;
+use std::collections::VecDeque;
+use std::ops::Range;
+use std::sync::mpsc;
+use wgpu::util::DeviceExt;
+
+/// The GPU evaluator (f32 kernels).
+pub struct GpuEvaluator {
+    ctx: GpuContext,
+    chunk: u32,
+    /// Reused result buffer of one chunk.
+    buffer: Vec<HoverResult>,
+}
+
+/// A submitted chunk not yet handed to the sink.
+struct InFlight {
+    first: u64,
+    count: u32,
+    staging: usize,
+    submission: wgpu::SubmissionIndex,
+    mapped: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+}
+
+impl GpuEvaluator {
+    /// An evaluator with the largest chunk the context's buffers hold.
+    pub fn new(ctx: GpuContext) -> GpuEvaluator {
+        let chunk = ctx.chunk_capacity;
+        GpuEvaluator { ctx, chunk, buffer: Vec::new() }
+    }
+
+    /// An evaluator with chunks of at most `chunk` designs (at least 1, at most the
+    /// context's capacity): for tests of the chunking.
+    pub fn with_chunk_size(ctx: GpuContext, chunk: u32) -> GpuEvaluator {
+        let chunk = chunk.clamp(1, ctx.chunk_capacity);
+        GpuEvaluator { ctx, chunk, buffer: Vec::new() }
+    }
+
+    /// Designs per chunk.
+    pub fn chunk_size(&self) -> u32 {
+        self.chunk
+    }
+
+    /// The context it runs on.
+    pub fn context(&self) -> &GpuContext {
+        &self.ctx
+    }
+
+    /// Waits for chunk `p`, converts it and hands it to `sink`; the staging buffer is
+    /// unmapped whatever happens.
+    fn finish(&mut self, p: InFlight, sink: &mut Sink) -> anyhow::Result<()> {
+        let ctx = &self.ctx;
+        ctx.device
+            .poll(wgpu::PollType::Wait { submission_index: Some(p.submission), timeout: None })
+            .map_err(|e| anyhow::anyhow!("GPU poll failed: {e}"))?;
+        let staging = &ctx.staging[p.staging];
+        p.mapped
+            .recv()
+            .map_err(|_| anyhow::anyhow!("GPU readback was dropped"))?
+            .map_err(|e| anyhow::anyhow!("GPU readback failed: {e}"))?;
+        let bytes = u64::from(p.count) * std::mem::size_of::<HoverRecord>() as u64;
+        {
+            let view = staging
+                .get_mapped_range(..bytes)
+                .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
+            // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
+            let records: &[HoverRecord] = bytemuck::cast_slice(&view);
+            self.buffer.clear();
+            self.buffer.extend(records.iter().map(HoverRecord::to_result));
+        }
+        staging.unmap();
+        sink(p.first, &self.buffer)
+    }
+
+    /// Waits for every chunk in flight and unmaps its staging buffer without using it
+    /// (after an error), so that the buffers can be reused.
+    fn drain(&self, pending: &mut VecDeque<InFlight>) {
+        let _ = self.ctx.device.poll(wgpu::PollType::wait_indefinitely());
+        for p in pending.drain(..) {
+            if matches!(p.mapped.recv(), Ok(Ok(()))) {
+                self.ctx.staging[p.staging].unmap();
+            }
+        }
+    }
+}
+
+impl Evaluator for GpuEvaluator {
+    fn info(&self) -> BackendInfo {
+        let info = &self.ctx.info;
+        BackendInfo {
+            backend: "gpu".into(),
+            adapter: format!("{} ({:?}, {} {})", info.name, info.backend, info.driver, info.driver_info),
+            precision: Precision::F32,
+        }
+    }
+
+    fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
+        anyhow::ensure!(sweep.options.mode == Mode::Hover, "the GPU path evaluates hover/axial sweeps only");
+        anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
+        anyhow::ensure!(
+            sweep.options.radial_stations as usize <= MAX_STATIONS,
+            "more than {MAX_STATIONS} radial stations"
+        );
+        anyhow::ensure!(
+            range.end <= sweep.len(),
+            "design range {range:?} beyond the grid of {}",
+            sweep.len()
+        );
+        if range.is_empty() {
+            return Ok(());
+        }
+        let ctx = &self.ctx;
+        // Per-sweep inputs: base values, axis descriptors and values (f32).
+        let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
+        debug_assert_eq!(base.len(), N_PARAMS);
+        let mut descs = Vec::with_capacity(sweep.axes.len().max(1));
+        let mut values: Vec<f32> = Vec::new();
+        for a in &sweep.axes {
+            descs.push(AxisDesc {
+                param: a.param.index() as u32,
+                len: a.values.len() as u32,
+                offset: values.len() as u32,
+            });
+            values.extend(a.values.iter().map(|&v| v as f32));
+        }
+        // Bindings may not be empty: a grid without axes gets one unused element each.
+        if descs.is_empty() {
+            descs.push(AxisDesc { param: 0, len: 1, offset: 0 });
+        }
+        if values.is_empty() {
+            values.push(0.0);
+        }
+        let storage = |label, contents: &[u8]| {
+            ctx.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage: wgpu::BufferUsages::STORAGE,
+            })
+        };
+        let base_buf = storage("base values", bytemuck::cast_slice(&base));
+        let axes_buf = storage("axes", bytemuck::cast_slice(&descs));
+        let values_buf = storage("axis values", bytemuck::cast_slice(&values));
+        let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("hover"),
+            layout: &ctx.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: ctx.header.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: base_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: axes_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: values_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: ctx.results.as_entire_binding() },
+            ],
+        });
+        let mut header = ChunkHeader {
+            count: 0,
+            row_len: 0,
+            n_axes: sweep.axes.len() as u32,
+            flags: option_flags(&sweep.options),
+            control: control_code(sweep.options.control),
+            radial_stations: sweep.options.radial_stations,
+            base_digits: [0; MAX_AXES],
+        };
+        let max_x = ctx.device.limits().max_compute_workgroups_per_dimension;
+        let mut digits = vec![0usize; sweep.axes.len()];
+        let mut pending: VecDeque<InFlight> = VecDeque::new();
+        let mut first = range.start;
+        let mut k = 0usize;
+        while first < range.end {
+            // The staging buffer about to be reused must have been read back.
+            if pending.len() == self.ctx.staging.len() {
+                let p = pending.pop_front().expect("pending is not empty");
+                if let Err(e) = self.finish(p, sink) {
+                    self.drain(&mut pending);
+                    return Err(e);
+                }
+            }
+            let ctx = &self.ctx;
+            let count = (range.end - first).min(u64::from(self.chunk)) as u32;
+            sweep.digits(first, &mut digits);
+            for (slot, &d) in header.base_digits.iter_mut().zip(&digits) {
+                *slot = d as u32;
+            }
+            let wg = ctx.workgroup_size;
+            let groups = count.div_ceil(wg);
+            let gx = groups.min(max_x);
+            let gy = groups.div_ceil(gx);
+            header.count = count;
+            header.row_len = gx * wg;
+            ctx.queue.write_buffer(&ctx.header, 0, bytemuck::bytes_of(&header));
+            let mut encoder =
+                ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("chunk") });
+            {
+                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some("hover"),
+                    timestamp_writes: None,
+                });
+                pass.set_pipeline(&ctx.pipeline);
+                pass.set_bind_group(0, &bind, &[]);
+                pass.dispatch_workgroups(gx, gy, 1);
+            }
+            let staging = k % ctx.staging.len();
+            let bytes = u64::from(count) * std::mem::size_of::<HoverRecord>() as u64;
+            encoder.copy_buffer_to_buffer(&ctx.results, 0, &ctx.staging[staging], 0, bytes);
+            let submission = ctx.queue.submit([encoder.finish()]);
+            // Map right after submit: the callback fires once the copy is done.
+            let (tx, rx) = mpsc::channel();
+            ctx.staging[staging].map_async(wgpu::MapMode::Read, ..bytes, move |r| {
+                let _ = tx.send(r);
+            });
+            pending.push_back(InFlight { first, count, staging, submission, mapped: rx });
+            first += u64::from(count);
+            k += 1;
+        }
+        while let Some(p) = pending.pop_front() {
+            if let Err(e) = self.finish(p, sink) {
+                self.drain(&mut pending);
+                return Err(e);
+            }
+        }
+        Ok(())
+    }
+}

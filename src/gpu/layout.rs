@@ -1,0 +1,268 @@
+//! Buffer elements shared with the WGSL kernels, and the option constants of the
+//! generated prelude: the one source of truth for both sides.
+//!
+//! Every `#[repr(C)]` struct here has a WGSL twin of the same name and members; the unit
+//! tests parse the composed shader with naga and assert that sizes and member offsets
+//! agree, so the two cannot drift apart silently.
+
+use crate::cpu::rotor::MAX_STATIONS;
+use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
+use crate::model::params::{Param, N_PARAMS};
+use bytemuck::{Pod, Zeroable};
+
+/// Largest number of axes of a sweep the kernels decode (each parameter is at most one axis).
+pub const MAX_AXES: usize = 32;
+const _: () = assert!(N_PARAMS <= MAX_AXES);
+
+/// Default invocations per workgroup of every kernel (`@workgroup_size(WORKGROUP_SIZE)`,
+/// a pipeline-overridable constant; see [`crate::gpu::context::workgroup_size`]).
+pub const WORKGROUP_SIZE: u32 = 64;
+
+/// Option bit: ideal twist (`theta = theta_tip / r`) instead of linear.
+pub const OPT_IDEAL_TWIST: u32 = 1;
+/// Option bit: Prandtl tip loss.
+pub const OPT_TIP_LOSS: u32 = 2;
+/// Option bit: Prandtl hub loss.
+pub const OPT_HUB_LOSS: u32 = 4;
+/// Option bit: swirl (tangential induction).
+pub const OPT_SWIRL: u32 = 8;
+/// Option bit: Prandtl-Glauert lift slope and drag rise.
+pub const OPT_COMPRESSIBILITY: u32 = 16;
+/// Option bit: textbook small-angle BEMT.
+pub const OPT_SMALL_ANGLE: u32 = 32;
+/// Option bit: explicit `density_kgm3` / `sound_speed_mps` instead of the ISA atmosphere.
+pub const OPT_EXPLICIT_ATMOSPHERE: u32 = 64;
+
+/// Control: fixed `collective_deg`, no trim.
+pub const CONTROL_FIXED_COLLECTIVE: u32 = 0;
+/// Control: trim to `thrust_coefficient`.
+pub const CONTROL_TRIM_THRUST_COEFFICIENT: u32 = 1;
+/// Control: trim to `weight_n`.
+pub const CONTROL_TRIM_WEIGHT_N: u32 = 2;
+/// Control: trim to `disk_loading_nm2`.
+pub const CONTROL_TRIM_DISK_LOADING_NM2: u32 = 3;
+
+/// `HoverRecord::present` bit: `figure_of_merit` holds a value.
+pub const PRESENT_FIGURE_OF_MERIT: u32 = 1;
+/// `HoverRecord::present` bit: `kappa` holds a value.
+pub const PRESENT_KAPPA: u32 = 2;
+
+/// Every generated `u32` constant with its WGSL name, in prelude order.
+const U32_CONSTANTS: &[(&str, u32)] = &[
+    ("MAX_AXES", MAX_AXES as u32),
+    ("MAX_STATIONS", MAX_STATIONS as u32),
+    ("OPT_IDEAL_TWIST", OPT_IDEAL_TWIST),
+    ("OPT_TIP_LOSS", OPT_TIP_LOSS),
+    ("OPT_HUB_LOSS", OPT_HUB_LOSS),
+    ("OPT_SWIRL", OPT_SWIRL),
+    ("OPT_COMPRESSIBILITY", OPT_COMPRESSIBILITY),
+    ("OPT_SMALL_ANGLE", OPT_SMALL_ANGLE),
+    ("OPT_EXPLICIT_ATMOSPHERE", OPT_EXPLICIT_ATMOSPHERE),
+    ("CONTROL_FIXED_COLLECTIVE", CONTROL_FIXED_COLLECTIVE),
+    ("CONTROL_TRIM_THRUST_COEFFICIENT", CONTROL_TRIM_THRUST_COEFFICIENT),
+    ("CONTROL_TRIM_WEIGHT_N", CONTROL_TRIM_WEIGHT_N),
+    ("CONTROL_TRIM_DISK_LOADING_NM2", CONTROL_TRIM_DISK_LOADING_NM2),
+    ("PRESENT_FIGURE_OF_MERIT", PRESENT_FIGURE_OF_MERIT),
+    ("PRESENT_KAPPA", PRESENT_KAPPA),
+];
+
+/// WGSL declarations of the constants above and of the overridable `WORKGROUP_SIZE`
+/// (part of the generated prelude).
+pub fn wgsl_constants() -> String {
+    let mut s: String =
+        U32_CONSTANTS.iter().map(|(name, v)| format!("const {name}: u32 = {v}u;\n")).collect();
+    s.push_str(&format!("override WORKGROUP_SIZE: u32 = {WORKGROUP_SIZE}u;\n"));
+    s
+}
+
+/// The option bits of a sweep's options.
+pub fn option_flags(o: &Options) -> u32 {
+    let mut flags = 0;
+    for (on, bit) in [
+        (o.twist_kind == TwistKind::Ideal, OPT_IDEAL_TWIST),
+        (o.tip_loss, OPT_TIP_LOSS),
+        (o.hub_loss, OPT_HUB_LOSS),
+        (o.swirl, OPT_SWIRL),
+        (o.compressibility, OPT_COMPRESSIBILITY),
+        (o.small_angle, OPT_SMALL_ANGLE),
+        (o.atmosphere == AtmosphereSource::Explicit, OPT_EXPLICIT_ATMOSPHERE),
+    ] {
+        if on {
+            flags |= bit;
+        }
+    }
+    flags
+}
+
+/// The `CONTROL_*` code of a sweep's control.
+pub fn control_code(c: Control) -> u32 {
+    match c {
+        Control::FixedCollective => CONTROL_FIXED_COLLECTIVE,
+        Control::Trim(Param::ThrustCoefficient) => CONTROL_TRIM_THRUST_COEFFICIENT,
+        Control::Trim(Param::WeightN) => CONTROL_TRIM_WEIGHT_N,
+        // As in `Design::new`: every other trim parameter is the disk loading.
+        Control::Trim(_) => CONTROL_TRIM_DISK_LOADING_NM2,
+    }
+}
+
+/// Per-dispatch header. WGSL twin: `struct ChunkHeader` in `shaders/hover.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ChunkHeader {
+    /// Designs in this chunk.
+    pub count: u32,
+    /// Invocations per row of the dispatch grid (`workgroups_x * WORKGROUP_SIZE`).
+    pub row_len: u32,
+    /// Number of axes.
+    pub n_axes: u32,
+    /// `OPT_*` bits.
+    pub flags: u32,
+    /// `CONTROL_*` code.
+    pub control: u32,
+    /// Radial stations per blade.
+    pub radial_stations: u32,
+    /// Mixed-radix digits of the chunk's first design (`Sweep::digits`), per axis.
+    pub base_digits: [u32; MAX_AXES],
+}
+
+/// One axis. WGSL twin: `struct AxisDesc` in `shaders/hover.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct AxisDesc {
+    /// `Param` index the axis sets.
+    pub param: u32,
+    /// Number of values.
+    pub len: u32,
+    /// Offset of the first value in the axis-values buffer.
+    pub offset: u32,
+}
+
+/// One evaluated design as the kernel writes it (f32 twin of
+/// [`crate::model::result::HoverResult`]). WGSL twin: `struct HoverRecord` in
+/// `shaders/hover.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct HoverRecord {
+    /// Collective theta_75 [deg].
+    pub collective_deg: f32,
+    /// CT.
+    pub ct: f32,
+    /// CP.
+    pub cp: f32,
+    /// Induced plus climb power coefficient.
+    pub cp_induced: f32,
+    /// Profile power coefficient.
+    pub cp_profile: f32,
+    /// CT / sigma_e.
+    pub ct_over_sigma: f32,
+    /// Figure of merit (valid where `present & PRESENT_FIGURE_OF_MERIT`).
+    pub figure_of_merit: f32,
+    /// Induced power factor (valid where `present & PRESENT_KAPPA`).
+    pub kappa: f32,
+    /// Thrust [N].
+    pub thrust_n: f32,
+    /// Power [kW].
+    pub power_kw: f32,
+    /// Torque [N m].
+    pub torque_nm: f32,
+    /// Mean induced velocity [m/s].
+    pub induced_velocity_mps: f32,
+    /// Tip Mach number.
+    pub tip_mach: f32,
+    /// Largest section angle of attack [deg].
+    pub max_alpha_deg: f32,
+    /// Stalled span fraction.
+    pub stall_fraction: f32,
+    /// `STATUS_*` bits.
+    pub status: u32,
+    /// `PRESENT_*` bits of the optional outputs.
+    pub present: u32,
+}
+
+impl HoverRecord {
+    /// The f64 result (the only per-design host work: widening and the two options).
+    pub fn to_result(&self) -> crate::model::result::HoverResult {
+        let opt = |bit: u32, v: f32| (self.present & bit != 0).then_some(f64::from(v));
+        crate::model::result::HoverResult {
+            collective_deg: self.collective_deg.into(),
+            ct: self.ct.into(),
+            cp: self.cp.into(),
+            cp_induced: self.cp_induced.into(),
+            cp_profile: self.cp_profile.into(),
+            ct_over_sigma: self.ct_over_sigma.into(),
+            figure_of_merit: opt(PRESENT_FIGURE_OF_MERIT, self.figure_of_merit),
+            kappa: opt(PRESENT_KAPPA, self.kappa),
+            thrust_n: self.thrust_n.into(),
+            power_kw: self.power_kw.into(),
+            torque_nm: self.torque_nm.into(),
+            induced_velocity_mps: self.induced_velocity_mps.into(),
+            tip_mach: self.tip_mach.into(),
+            max_alpha_deg: self.max_alpha_deg.into(),
+            stall_fraction: self.stall_fraction.into(),
+            status: self.status,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gpu::shader::{compose, KERNELS};
+    use std::mem::{offset_of, size_of};
+
+    /// Size and `(member, offset)` list of the WGSL struct `name` in `module`.
+    fn wgsl_struct(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
+        for (_, ty) in module.types.iter() {
+            if ty.name.as_deref() == Some(name) {
+                if let naga::TypeInner::Struct { members, span } = &ty.inner {
+                    let m = members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect();
+                    return (*span, m);
+                }
+            }
+        }
+        panic!("struct {name} not found in the composed WGSL");
+    }
+
+    macro_rules! assert_layout {
+        ($module:expr, $ty:ident { $($field:ident),* $(,)? }) => {{
+            let (span, members) = wgsl_struct($module, stringify!($ty));
+            assert_eq!(span as usize, size_of::<$ty>(), "size of {}", stringify!($ty));
+            let rust: Vec<(String, u32)> =
+                vec![$((stringify!($field).to_string(), offset_of!($ty, $field) as u32)),*];
+            assert_eq!(members, rust, "members and offsets of {}", stringify!($ty));
+        }};
+    }
+
+    #[test]
+    fn wgsl_structs_match_rust_layout() {
+        let src = compose(KERNELS[0].1);
+        let module = naga::front::wgsl::parse_str(&src).expect("composed WGSL parses");
+        assert_layout!(
+            &module,
+            ChunkHeader { count, row_len, n_axes, flags, control, radial_stations, base_digits }
+        );
+        assert_layout!(&module, AxisDesc { param, len, offset });
+        assert_layout!(
+            &module,
+            HoverRecord {
+                collective_deg,
+                ct,
+                cp,
+                cp_induced,
+                cp_profile,
+                ct_over_sigma,
+                figure_of_merit,
+                kappa,
+                thrust_n,
+                power_kw,
+                torque_nm,
+                induced_velocity_mps,
+                tip_mach,
+                max_alpha_deg,
+                stall_fraction,
+                status,
+                present,
+            }
+        );
+    }
+}

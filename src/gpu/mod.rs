@@ -1,0 +1,25 @@
+//! The GPU path: WGSL f32 kernels (`shaders/`) run through wgpu.
+//!
+//! - [`context`]: adapter choice ([`AdapterPolicy`]: `Auto` hardware only, `Gpu` any
+//!   adapter including software ones), the `devices` listing, and [`GpuContext`], built
+//!   once (device, pipeline, bind group layout, chunk buffers).
+//! - [`dispatch`]: [`GpuEvaluator`], the [`crate::eval::Evaluator`] of this path.
+//! - [`layout`]: the buffer structs shared with WGSL and the generated option constants.
+//! - [`shader`]: composition of a kernel's source (generated prelude + `shaders/common` +
+//!   kernel).
+//!
+//! ```no_run
+//! use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+//! if let Some(ctx) = GpuContext::new(AdapterPolicy::Auto)? {
+//!     let evaluator = GpuEvaluator::new(ctx);
+//! }
+//! # anyhow::Ok(())
+//! ```
+
+pub mod context;
+pub mod dispatch;
+pub mod layout;
+pub mod shader;
+
+pub use context::{devices_report, AdapterPolicy, GpuContext};
+pub use dispatch::GpuEvaluator;

@@ -1,0 +1,67 @@
+//! Composition of the WGSL kernels: generated prelude, shared snippets, kernel.
+//!
+//! The final source of a kernel is the fixed concatenation
+//! `prelude + common/polar + common/inflow + common/design + common/annulus + kernel`
+//! (WGSL resolves module-scope names in any order, so the order only keeps the text
+//! readable). The prelude is generated from Rust, the one source of truth for indices
+//! and bits: `Param::wgsl_constants` (`P_*`, `N_PARAMS`), `status::wgsl_constants`
+//! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `PRESENT_*`,
+//! `MAX_AXES`, `MAX_STATIONS`, `WORKGROUP_SIZE`). See `shaders/README.md`.
+
+use crate::gpu::layout;
+use crate::model::{params::Param, status};
+
+/// The shared snippets, in concatenation order, with their file names.
+pub const COMMON: &[(&str, &str)] = &[
+    ("common/polar.wgsl", include_str!("../../shaders/common/polar.wgsl")),
+    ("common/inflow.wgsl", include_str!("../../shaders/common/inflow.wgsl")),
+    ("common/design.wgsl", include_str!("../../shaders/common/design.wgsl")),
+    ("common/annulus.wgsl", include_str!("../../shaders/common/annulus.wgsl")),
+];
+
+/// Every kernel: file name and text.
+pub const KERNELS: &[(&str, &str)] = &[("hover.wgsl", include_str!("../../shaders/hover.wgsl"))];
+
+/// Entry point of the hover kernel.
+pub const HOVER_ENTRY: &str = "hover_main";
+
+/// The generated prelude.
+pub fn prelude() -> String {
+    let mut s = String::from("// Generated from Rust by rotorsweep::gpu::shader::prelude; do not edit.\n");
+    s.push_str(&Param::wgsl_constants());
+    s.push_str(&status::wgsl_constants());
+    s.push_str(&layout::wgsl_constants());
+    s
+}
+
+/// The full WGSL source of `kernel` (the text of one of [`KERNELS`]).
+pub fn compose(kernel: &str) -> String {
+    let mut s = prelude();
+    for (name, text) in COMMON {
+        s.push_str(&format!("\n// ---- {name} ----\n"));
+        s.push_str(text);
+    }
+    s.push_str("\n// ---- kernel ----\n");
+    s.push_str(kernel);
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_kernel_parses_and_validates() {
+        for (name, text) in KERNELS {
+            let src = compose(text);
+            let module = naga::front::wgsl::parse_str(&src)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&src)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::default(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&src)));
+        }
+    }
+}

@@ -1,0 +1,153 @@
+//! One design, decoded from its parameter values: the plain data both evaluators read.
+//!
+//! Twin of `design_from_params` in `shaders/common/design.wgsl`.
+
+use crate::model::atmosphere;
+use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
+use crate::model::params::{Param, ParamValues};
+
+/// Parametric airfoil polar coefficients (physics.md, "Airfoil section"), angles in radians.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolarCoeffs {
+    /// Lift-curve slope a [1/rad].
+    pub lift_slope: f64,
+    /// Zero-lift angle [rad].
+    pub alpha0: f64,
+    /// Drag polar `cd0 + cd1 alpha + cd2 alpha^2`.
+    pub cd0: f64,
+    /// Linear drag term [1/rad].
+    pub cd1: f64,
+    /// Quadratic drag term [1/rad^2].
+    pub cd2: f64,
+    /// Positive stall lift coefficient.
+    pub cl_max: f64,
+    /// Negative stall lift coefficient.
+    pub cl_min: f64,
+    /// Drag-divergence Mach number.
+    pub mach_crit: f64,
+    /// Prandtl-Glauert and drag rise on.
+    pub compressibility: bool,
+    /// Textbook mode: linear lift without stall.
+    pub small_angle: bool,
+}
+
+/// A design in non-dimensional form plus what turns it back into SI units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Design {
+    /// Radius R [m].
+    pub radius_m: f64,
+    /// Blade count N.
+    pub blades: f64,
+    /// Root cut-out r0.
+    pub root_cutout: f64,
+    /// Linear twist theta_tw [rad per radius].
+    pub twist: f64,
+    /// Ideal twist (`theta = theta_tip / r`) instead of linear.
+    pub ideal_twist: bool,
+    /// Taper ratio c(1)/c(0).
+    pub taper: f64,
+    /// Thrust-weighted solidity sigma_e.
+    pub solidity: f64,
+    /// Tip speed Omega R [m/s].
+    pub tip_speed_mps: f64,
+    /// Density [kg/m^3].
+    pub density_kgm3: f64,
+    /// Speed of sound [m/s].
+    pub sound_speed_mps: f64,
+    /// Climb inflow ratio lambda_c = Vc / (Omega R).
+    pub lambda_c: f64,
+    /// Thrust coefficient target when trimmed.
+    pub ct_target: Option<f64>,
+    /// Collective theta_75 [rad] when not trimmed.
+    pub collective: Option<f64>,
+    /// Section polar.
+    pub polar: PolarCoeffs,
+    /// Prandtl tip loss on.
+    pub tip_loss: bool,
+    /// Prandtl hub loss on.
+    pub hub_loss: bool,
+    /// Swirl (tangential induction) on.
+    pub swirl: bool,
+    /// Small-angle textbook BEMT.
+    pub small_angle: bool,
+    /// Number of radial stations.
+    pub radial_stations: u32,
+}
+
+impl Design {
+    /// Builds the design from its parameter values and the sweep's options.
+    pub fn new(p: &ParamValues, o: &Options) -> Design {
+        let get = |k: Param| p[k.index()];
+        let (density_kgm3, sound_speed_mps) = match o.atmosphere {
+            AtmosphereSource::Isa => atmosphere::isa(get(Param::AltitudeM)),
+            AtmosphereSource::Explicit => (get(Param::DensityKgm3), get(Param::SoundSpeedMps)),
+        };
+        let radius_m = get(Param::RadiusM);
+        let tip_speed_mps = get(Param::TipSpeedMps);
+        let disk_area = std::f64::consts::PI * radius_m * radius_m;
+        let dynamic = density_kgm3 * disk_area * tip_speed_mps * tip_speed_mps;
+        let (ct_target, collective) = match o.control {
+            Control::Trim(Param::ThrustCoefficient) => (Some(get(Param::ThrustCoefficient)), None),
+            Control::Trim(Param::WeightN) => (Some(get(Param::WeightN) / dynamic), None),
+            Control::Trim(_) => (Some(get(Param::DiskLoadingNm2) * disk_area / dynamic), None),
+            Control::FixedCollective => (None, Some(get(Param::CollectiveDeg).to_radians())),
+        };
+        Design {
+            radius_m,
+            blades: get(Param::Blades),
+            root_cutout: get(Param::RootCutout),
+            twist: get(Param::TwistDeg).to_radians(),
+            ideal_twist: o.twist_kind == TwistKind::Ideal,
+            taper: get(Param::Taper),
+            solidity: get(Param::Solidity),
+            tip_speed_mps,
+            density_kgm3,
+            sound_speed_mps,
+            lambda_c: get(Param::ClimbSpeedMps) / tip_speed_mps,
+            ct_target,
+            collective,
+            polar: PolarCoeffs {
+                lift_slope: get(Param::LiftSlope),
+                alpha0: get(Param::Alpha0Deg).to_radians(),
+                cd0: get(Param::Cd0),
+                cd1: get(Param::Cd1),
+                cd2: get(Param::Cd2),
+                cl_max: get(Param::ClMax),
+                cl_min: get(Param::ClMin),
+                mach_crit: get(Param::MachCrit),
+                compressibility: o.compressibility,
+                small_angle: o.small_angle,
+            },
+            tip_loss: o.tip_loss,
+            hub_loss: o.hub_loss,
+            swirl: o.swirl,
+            small_angle: o.small_angle,
+            radial_stations: o.radial_stations,
+        }
+    }
+
+    /// Tip Mach number Omega R / a.
+    pub fn tip_mach(&self) -> f64 {
+        self.tip_speed_mps / self.sound_speed_mps
+    }
+
+    /// Local solidity sigma(r) = N c(r) / (pi R) of the linearly tapered blade.
+    pub fn sigma_at(&self, r: f64) -> f64 {
+        let k = 1.0 - self.taper;
+        self.solidity * (1.0 - k * r) / (1.0 - 0.75 * k)
+    }
+
+    /// Blade pitch theta(r) [rad] at collective `theta_75`.
+    pub fn theta_at(&self, theta_75: f64, r: f64) -> f64 {
+        if self.ideal_twist {
+            0.75 * theta_75 / r
+        } else {
+            theta_75 + self.twist * (r - 0.75)
+        }
+    }
+
+    /// rho A (Omega R)^2 [N]: thrust per unit CT.
+    pub fn thrust_scale_n(&self) -> f64 {
+        self.density_kgm3 * std::f64::consts::PI * self.radius_m.powi(2) * self.tip_speed_mps.powi(2)
+    }
+}

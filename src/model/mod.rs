@@ -1,0 +1,9 @@
+//! Plain data shared by both evaluation paths: parameters, options, designs, atmosphere,
+//! status flags and results.
+
+pub mod atmosphere;
+pub mod design;
+pub mod options;
+pub mod params;
+pub mod result;
+pub mod status;

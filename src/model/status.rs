@@ -1,0 +1,49 @@
+//! Status flags of an evaluated design, as bits: shared with the WGSL kernels
+//! through the generated prelude (`wgsl_constants`).
+
+/// Trim could not reach the thrust target: the reported state is the rotor at its
+/// maximum thrust, never a silently clipped target.
+pub const THRUST_UNREACHABLE: u32 = 1;
+/// An annulus inflow solve or the trim did not converge within its iteration bound.
+pub const NOT_CONVERGED: u32 = 2;
+/// At least one radial station is beyond a stall angle.
+pub const STALLED: u32 = 4;
+/// Descent in the vortex ring / turbulent wake state (-2 <= Vc/vh < 0): the empirical
+/// induced-velocity curve was used.
+pub const VORTEX_RING: u32 = 8;
+
+/// Every flag with its name, in the order names are joined in `status`.
+pub const FLAGS: &[(u32, &str)] = &[
+    (THRUST_UNREACHABLE, "thrust_unreachable"),
+    (NOT_CONVERGED, "not_converged"),
+    (STALLED, "stalled"),
+    (VORTEX_RING, "vortex_ring"),
+];
+
+/// Flags that make a design's numbers unusable as a solution: such designs never
+/// enter `optimum.csv` or heatmaps.
+pub const FAILED: u32 = THRUST_UNREACHABLE | NOT_CONVERGED;
+
+/// The `status` column: `ok`, or the names of the set flags joined with `|`.
+pub fn status_text(bits: u32) -> String {
+    if bits == 0 {
+        return "ok".to_string();
+    }
+    FLAGS.iter().filter(|(bit, _)| bits & bit != 0).map(|(_, name)| *name).collect::<Vec<_>>().join("|")
+}
+
+/// WGSL declarations of the flags, prepended to each kernel.
+pub fn wgsl_constants() -> String {
+    FLAGS.iter().map(|(bit, name)| format!("const STATUS_{}: u32 = {bit}u;\n", name.to_uppercase())).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_joins_flags() {
+        assert_eq!(status_text(0), "ok");
+        assert_eq!(status_text(STALLED | VORTEX_RING), "stalled|vortex_ring");
+    }
+}

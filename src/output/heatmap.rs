@@ -1,0 +1,94 @@
+//! `heatmap_<value>_<x>_<y>.csv` (the matrix with its axis values) and `.png`.
+//!
+//! CSV layout: the first row is `<y> \ <x>` then the x values; every further row is one
+//! y value then the reduced values of its cells (empty where no valid design fell).
+
+use crate::eval::Precision;
+use crate::model::params::Param;
+use crate::output::columns;
+use crate::output::png::{write_heatmap_png, HeatmapPicture};
+use crate::output::rows::format_number;
+use crate::reduce::heatmap::HeatmapAccumulator;
+use crate::sweep::Sweep;
+use std::path::Path;
+
+/// File stem of a heatmap: `heatmap_<value>_<x>_<y>`.
+pub fn stem(acc: &HeatmapAccumulator) -> String {
+    format!("heatmap_{}_{}_{}", acc.spec.value, acc.spec.x.key(), acc.spec.y.key())
+}
+
+/// Axis title with unit, from the key's suffix.
+fn axis_title(p: Param) -> String {
+    let key = p.key();
+    let unit = [
+        ("_deg", "deg"),
+        ("_mps", "m/s"),
+        ("_m2", "m^2"),
+        ("_m", "m"),
+        ("_n", "N"),
+        ("_nm2", "N/m^2"),
+        ("_kgm3", "kg/m^3"),
+    ]
+    .iter()
+    .find(|(s, _)| key.ends_with(s))
+    .map_or("-", |(_, u)| u);
+    format!("{key} [{unit}]")
+}
+
+/// Writes the CSV and PNG of one heatmap into `dir`; `marker` is the optimum design.
+pub fn write_heatmap(
+    dir: &Path,
+    sweep: &Sweep,
+    acc: &HeatmapAccumulator,
+    marker: Option<u64>,
+    precision: Precision,
+) -> anyhow::Result<()> {
+    let (x_pos, x_axis) = sweep.axis(acc.spec.x).expect("validated axis");
+    let (y_pos, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
+    let stem = stem(acc);
+    let mut w = csv::Writer::from_path(dir.join(format!("{stem}.csv")))?;
+    let mut row = vec![format!("{} \\ {}", acc.spec.y.key(), acc.spec.x.key())];
+    row.extend(x_axis.values.iter().map(|v| format!("{v}")));
+    w.write_record(&row)?;
+    let mut cells = Vec::with_capacity(acc.nx * acc.ny);
+    for (iy, y) in y_axis.values.iter().enumerate() {
+        row.clear();
+        row.push(format!("{y}"));
+        for ix in 0..acc.nx {
+            let v = acc.value(ix, iy);
+            cells.push(v);
+            row.push(v.map_or_else(String::new, |v| format_number(v, precision)));
+        }
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+
+    let others: Vec<&str> = sweep
+        .axes
+        .iter()
+        .map(|a| a.param)
+        .filter(|&p| p != acc.spec.x && p != acc.spec.y)
+        .map(|p| p.key())
+        .collect();
+    let title = if others.is_empty() {
+        format!("{} — {}", acc.spec.value, sweep.name)
+    } else {
+        format!("{}, {} over {} — {}", acc.spec.value, acc.spec.reduce.name(), others.join(", "), sweep.name)
+    };
+    let unit = columns::find(&acc.spec.value).map_or("-", |c| c.unit);
+    let value_label = format!("{} [{unit}]", acc.spec.value);
+    let marker = marker.map(|i| (sweep.axis_digit(i, x_pos), sweep.axis_digit(i, y_pos)));
+    write_heatmap_png(
+        &dir.join(format!("{stem}.png")),
+        &HeatmapPicture {
+            title: &title,
+            x_label: &axis_title(acc.spec.x),
+            y_label: &axis_title(acc.spec.y),
+            value_label: &value_label,
+            x_values: &x_axis.values,
+            y_values: &y_axis.values,
+            cells: &cells,
+            marker,
+        },
+    )
+}

@@ -1,0 +1,8 @@
+//! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into.
+
+pub mod columns;
+pub mod folder;
+pub mod heatmap;
+pub mod png;
+pub mod rows;
+pub mod summary;

@@ -1,0 +1,81 @@
+//! `summary.json`: what ran, on what, how fast, what came out.
+
+use crate::eval::BackendInfo;
+use crate::model::status::{status_text, FLAGS};
+use crate::output::columns::HOVER_COLUMNS;
+use crate::reduce::counts::Counts;
+use crate::reduce::topk::Ranked;
+use crate::sweep::Sweep;
+use serde_json::{json, Map, Value};
+
+/// Everything `summary.json` reports about one run.
+pub struct RunReport<'a> {
+    /// The sweep.
+    pub sweep: &'a Sweep,
+    /// The path that ran it.
+    pub backend: &'a BackendInfo,
+    /// Status counts and ranges.
+    pub counts: &'a Counts,
+    /// The best design, if any was feasible.
+    pub best: Option<&'a Ranked>,
+    /// Wall time of the evaluation and writing [s].
+    pub wall_time_s: f64,
+    /// Files written, by name.
+    pub files: &'a [String],
+}
+
+/// A design as a JSON object: inputs (every axis), outputs, status.
+pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverResult) -> Value {
+    let mut m = Map::new();
+    m.insert("design_index".into(), json!(index));
+    for (pos, axis) in sweep.axes.iter().enumerate() {
+        m.insert(axis.param.key().into(), json!(axis.values[sweep.axis_digit(index, pos)]));
+    }
+    for c in HOVER_COLUMNS {
+        m.insert(c.name.into(), (c.get)(r).map_or(Value::Null, |v| json!(v)));
+    }
+    m.insert("status".into(), json!(status_text(r.status)));
+    Value::Object(m)
+}
+
+/// The JSON text of `summary.json`.
+pub fn summary_json(rep: &RunReport) -> String {
+    let s = rep.sweep;
+    let mut counts = Map::new();
+    counts.insert("ok".into(), json!(rep.counts.ok));
+    for ((_, name), n) in FLAGS.iter().zip(&rep.counts.per_flag) {
+        counts.insert((*name).into(), json!(n));
+    }
+    counts.insert("failed".into(), json!(rep.counts.failed));
+    let mut ranges = Map::new();
+    for (c, r) in HOVER_COLUMNS.iter().zip(&rep.counts.ranges) {
+        if let Some((lo, hi)) = r {
+            ranges.insert(c.name.into(), json!({ "min": lo, "max": hi }));
+        }
+    }
+    let axes: Vec<Value> = s
+        .axes
+        .iter()
+        .map(|a| json!({ "key": a.param.key(), "values": a.values.len(), "from": a.values[0], "to": a.values[a.values.len() - 1] }))
+        .collect();
+    let rate = if rep.wall_time_s > 0.0 { rep.counts.total as f64 / rep.wall_time_s } else { 0.0 };
+    let v = json!({
+        "rotorsweep_version": env!("CARGO_PKG_VERSION"),
+        "sweep": { "name": s.name, "file": s.path.display().to_string(), "sha256": s.sha256 },
+        "mode": "hover",
+        "backend": rep.backend.backend,
+        "adapter": rep.backend.adapter,
+        "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
+        "designs": rep.counts.total,
+        "axes": axes,
+        "status_counts": counts,
+        "wall_time_s": rep.wall_time_s,
+        "designs_per_s": rate,
+        "objective": format!("{}:{}", if s.output.maximize { "max" } else { "min" }, s.output.objective),
+        "constraints": s.output.constraints.iter().map(|c| json!({ "column": c.column, "bound": if c.is_max { "max" } else { "min" }, "value": c.bound })).collect::<Vec<_>>(),
+        "best": rep.best.map_or(Value::Null, |b| design_json(s, b.index, &b.result)),
+        "ranges": ranges,
+        "files": rep.files,
+    });
+    serde_json::to_string_pretty(&v).expect("JSON of plain values") + "\n"
+}

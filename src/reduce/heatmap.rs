@@ -1,0 +1,91 @@
+//! Heatmap envelopes: a value reduced (max, min or mean) over every axis but two, with
+//! the design that achieves each max/min cell.
+
+use crate::model::result::HoverResult;
+use crate::model::status::FAILED;
+use crate::reduce::value::ValueSource;
+use crate::sweep::{HeatmapSpec, Reduce, Sweep};
+
+/// One cell of the envelope.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Cell {
+    /// Max or min so far, or the running sum for `mean`.
+    pub value: f64,
+    /// Design achieving `value` (max/min), or the first design counted (mean).
+    pub index: u64,
+    /// Valid designs counted.
+    pub count: u64,
+}
+
+/// Accumulates one heatmap.
+pub struct HeatmapAccumulator {
+    /// What is mapped.
+    pub spec: HeatmapSpec,
+    x_pos: usize,
+    y_pos: usize,
+    /// Number of x values.
+    pub nx: usize,
+    /// Number of y values.
+    pub ny: usize,
+    source: ValueSource,
+    cells: Vec<Cell>,
+}
+
+impl HeatmapAccumulator {
+    /// An empty envelope over the sweep's x and y axes.
+    pub fn new(sweep: &Sweep, spec: &HeatmapSpec) -> HeatmapAccumulator {
+        let (x_pos, x) = sweep.axis(spec.x).expect("heatmap x validated as an axis");
+        let (y_pos, y) = sweep.axis(spec.y).expect("heatmap y validated as an axis");
+        let (nx, ny) = (x.values.len(), y.values.len());
+        HeatmapAccumulator {
+            spec: spec.clone(),
+            x_pos,
+            y_pos,
+            nx,
+            ny,
+            source: ValueSource::resolve(&spec.value),
+            cells: vec![Cell::default(); nx * ny],
+        }
+    }
+
+    /// Offers one design (failed designs and empty values are skipped).
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+        if r.status & FAILED != 0 {
+            return;
+        }
+        let Some(v) = self.source.value(sweep, index, r) else { return };
+        let ix = sweep.axis_digit(index, self.x_pos);
+        let iy = sweep.axis_digit(index, self.y_pos);
+        let cell = &mut self.cells[iy * self.nx + ix];
+        let better = match self.spec.reduce {
+            Reduce::Max => cell.count == 0 || v > cell.value,
+            Reduce::Min => cell.count == 0 || v < cell.value,
+            Reduce::Mean => false,
+        };
+        if self.spec.reduce == Reduce::Mean {
+            if cell.count == 0 {
+                cell.index = index;
+            }
+            cell.value += v;
+        } else if better {
+            cell.value = v;
+            cell.index = index;
+        }
+        cell.count += 1;
+    }
+
+    /// The reduced value of cell (ix, iy), `None` where no valid design fell.
+    pub fn value(&self, ix: usize, iy: usize) -> Option<f64> {
+        let c = &self.cells[iy * self.nx + ix];
+        match (c.count, self.spec.reduce) {
+            (0, _) => None,
+            (n, Reduce::Mean) => Some(c.value / n as f64),
+            _ => Some(c.value),
+        }
+    }
+
+    /// The raw cell (ix, iy).
+    pub fn cell(&self, ix: usize, iy: usize) -> &Cell {
+        &self.cells[iy * self.nx + ix]
+    }
+}

@@ -1,0 +1,142 @@
+//! A sweep: the parsed sweep file, its axes and the design index.
+//!
+//! The grid is the Cartesian product of the axes in canonical order — the order of
+//! [`Param::ALL`] (rotor keys, then airfoil, then operating, as the interface lists
+//! them), the last axis varying fastest. A design index is the mixed-radix number of
+//! the axis indices; designs are decoded from it and never stored.
+
+pub mod axis;
+pub mod parse;
+
+use crate::model::options::Options;
+use crate::model::params::{Param, ParamValues};
+use std::path::PathBuf;
+
+pub use axis::Axis;
+
+/// How a heatmap cell reduces the designs that fall in it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reduce {
+    /// Largest value (and the design holding it).
+    Max,
+    /// Smallest value (and the design holding it).
+    Min,
+    /// Mean over the valid designs of the cell.
+    Mean,
+}
+
+impl Reduce {
+    /// The sweep-file spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reduce::Max => "max",
+            Reduce::Min => "min",
+            Reduce::Mean => "mean",
+        }
+    }
+}
+
+/// One `[[output.heatmap]]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeatmapSpec {
+    /// Horizontal axis.
+    pub x: Param,
+    /// Vertical axis.
+    pub y: Param,
+    /// Output column shown.
+    pub value: String,
+    /// Reduction over every other axis.
+    pub reduce: Reduce,
+}
+
+/// A bound on a column: `<column>_max` or `<column>_min` in `constraints`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constraint {
+    /// Column bounded.
+    pub column: String,
+    /// Upper (`true`) or lower bound.
+    pub is_max: bool,
+    /// The bound.
+    pub bound: f64,
+}
+
+/// The `[output]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutputSpec {
+    /// Write `points.csv`.
+    pub points: bool,
+    /// Largest grid for which `points.csv` is written.
+    pub max_points: u64,
+    /// Number of designs in `optimum.csv`.
+    pub top: usize,
+    /// Column ranked.
+    pub objective: String,
+    /// Rank largest first (`max:`) or smallest first (`min:`).
+    pub maximize: bool,
+    /// Bounds a design must meet to be ranked.
+    pub constraints: Vec<Constraint>,
+    /// Heatmaps to write.
+    pub heatmaps: Vec<HeatmapSpec>,
+}
+
+/// A parsed, validated sweep file.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    /// The file it came from.
+    pub path: PathBuf,
+    /// SHA-256 of the file's bytes, hex.
+    pub sha256: String,
+    /// The `name` key (or the file stem).
+    pub name: String,
+    /// Non-numeric settings.
+    pub options: Options,
+    /// Every parameter's value for scalars and defaults; axes overwrite their entry.
+    pub base: ParamValues,
+    /// The axes, in canonical order.
+    pub axes: Vec<Axis>,
+    /// What to write.
+    pub output: OutputSpec,
+}
+
+impl Sweep {
+    /// Number of designs in the grid.
+    pub fn len(&self) -> u64 {
+        self.axes.iter().map(|a| a.values.len() as u64).product()
+    }
+
+    /// Whether the grid is empty (never, for a validated sweep).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The axis of `param`, if it is one.
+    pub fn axis(&self, param: Param) -> Option<(usize, &Axis)> {
+        self.axes.iter().enumerate().find(|(_, a)| a.param == param)
+    }
+
+    /// Axis indices of design `index` (mixed radix, last axis fastest).
+    pub fn digits(&self, mut index: u64, out: &mut [usize]) {
+        for (axis, digit) in self.axes.iter().zip(out.iter_mut()).rev() {
+            let n = axis.values.len() as u64;
+            *digit = (index % n) as usize;
+            index /= n;
+        }
+    }
+
+    /// Index into axis `pos`'s values of design `index`.
+    pub fn axis_digit(&self, index: u64, pos: usize) -> usize {
+        let stride: u64 = self.axes[pos + 1..].iter().map(|a| a.values.len() as u64).product();
+        ((index / stride) % self.axes[pos].values.len() as u64) as usize
+    }
+
+    /// Parameter values of design `index`.
+    pub fn design_params(&self, mut index: u64) -> ParamValues {
+        let mut p = self.base;
+        for axis in self.axes.iter().rev() {
+            let n = axis.values.len() as u64;
+            p[axis.param.index()] = axis.values[(index % n) as usize];
+            index /= n;
+        }
+        p
+    }
+}

@@ -1,0 +1,639 @@
+//! Reading a sweep file: TOML with spans, so every error names file, line, column, key.
+
+use crate::cpu::rotor::MAX_STATIONS;
+use crate::error::InputError;
+use crate::model::options::{AtmosphereSource, Control, Mode, Options, TwistKind};
+use crate::model::params::{Param, ParamValues, Section, N_PARAMS};
+use crate::output::columns;
+use crate::sweep::axis::{range_values, Axis, Spacing};
+use crate::sweep::{Constraint, HeatmapSpec, OutputSpec, Reduce, Sweep};
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+use std::path::Path;
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// Largest number of designs a sweep may hold.
+pub const MAX_DESIGNS: u64 = 1 << 53;
+/// Largest number of values one axis may hold.
+pub const MAX_AXIS_VALUES: usize = 1 << 24;
+
+type Table<'i> = DeTable<'i>;
+type Item<'i> = Spanned<DeValue<'i>>;
+
+/// Reads, parses and validates the sweep file at `path`.
+pub fn load(path: &Path) -> Result<Sweep, InputError> {
+    let bytes = std::fs::read(path)
+        .map_err(|e| InputError::file(path, format!("cannot read the sweep file: {e}")))?;
+    let text = String::from_utf8(bytes.clone())
+        .map_err(|_| InputError::file(path, "the sweep file is not UTF-8 text"))?;
+    let mut sweep = parse_str(path, &text)?;
+    sweep.sha256 = hex(&Sha256::digest(&bytes));
+    Ok(sweep)
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Parses sweep-file text (`path` names it in errors).
+pub fn parse_str(path: &Path, text: &str) -> Result<Sweep, InputError> {
+    let root = DeTable::parse(text).map_err(|e| {
+        let offset = e.span().map_or(0, |s| s.start);
+        InputError::at(path, text, offset, None, format!("TOML syntax error: {}", e.message().trim()))
+    })?;
+    Parser { path, text }.sweep(root.get_ref())
+}
+
+struct Parser<'a> {
+    path: &'a Path,
+    text: &'a str,
+}
+
+/// The numeric and option values gathered from one numeric section.
+#[derive(Default)]
+struct Gathered {
+    values: BTreeMap<Param, (Vec<f64>, usize)>,
+}
+
+impl<'a> Parser<'a> {
+    fn err(&self, offset: usize, key: &str, msg: impl Into<String>) -> InputError {
+        InputError::at(self.path, self.text, offset, Some(key), msg)
+    }
+
+    fn sweep(&self, root: &Table) -> Result<Sweep, InputError> {
+        let mut name = None;
+        let mut mode = Mode::Hover;
+        let mut gathered = Gathered::default();
+        let mut twist_kind = TwistKind::Linear;
+        let mut compressibility = true;
+        let mut tip_loss = true;
+        let mut hub_loss = false;
+        let mut swirl = false;
+        let mut radial_stations = 40u32;
+        let mut small_angle = false;
+        let mut output_item = None;
+        for (key, item) in root.iter() {
+            let k = key.get_ref().as_ref();
+            match k {
+                "name" => name = Some(self.string(item, "name")?.to_string()),
+                "mode" => {
+                    let v = self.string(item, "mode")?;
+                    mode = match v {
+                        "hover" => Mode::Hover,
+                        "forward" | "mission" => {
+                            return Err(self.err(item.span().start, "mode", format!(
+                                "mode \"{v}\" is not available in this build; use \"hover\" (axial flight: hover, climb, descent)"
+                            )))
+                        }
+                        _ => {
+                            return Err(self.err(item.span().start, "mode", format!(
+                                "unknown mode \"{v}\"; expected \"hover\" or \"forward\""
+                            )))
+                        }
+                    };
+                }
+                "rotor" | "airfoil" | "operating" => {
+                    let section = match k {
+                        "rotor" => Section::Rotor,
+                        "airfoil" => Section::Airfoil,
+                        _ => Section::Operating,
+                    };
+                    let table = self.table(item, k)?;
+                    for (sub, value) in table.iter() {
+                        let sk = sub.get_ref().as_ref();
+                        let full = format!("{k}.{sk}");
+                        if let Some(param) = Param::from_key(section, sk) {
+                            let values = self.values(value, &full, param)?;
+                            gathered.values.insert(param, (values, value.span().start));
+                            continue;
+                        }
+                        match (section, sk) {
+                            (Section::Rotor, "twist_kind") => {
+                                twist_kind = match self.string(value, &full)? {
+                                    "linear" => TwistKind::Linear,
+                                    "ideal" => TwistKind::Ideal,
+                                    other => return Err(self.err(value.span().start, &full, format!("unknown twist_kind \"{other}\"; expected \"linear\" or \"ideal\""))),
+                                }
+                            }
+                            (Section::Airfoil, "compressibility") => compressibility = self.boolean(value, &full)?,
+                            (Section::Airfoil, "table") => {
+                                self.string(value, &full)?;
+                                return Err(self.err(value.span().start, &full, "tabulated polars are not available in this build; use the parametric polar keys"));
+                            }
+                            (Section::Operating, "tip_loss") => {
+                                tip_loss = match self.string(value, &full)? {
+                                    "prandtl" => true,
+                                    "none" => false,
+                                    other => return Err(self.err(value.span().start, &full, format!("unknown tip_loss \"{other}\"; expected \"prandtl\" or \"none\""))),
+                                }
+                            }
+                            (Section::Operating, "hub_loss") => hub_loss = self.boolean(value, &full)?,
+                            (Section::Operating, "swirl") => swirl = self.boolean(value, &full)?,
+                            (Section::Operating, "inflow") => {
+                                match self.string(value, &full)? {
+                                    "bemt" | "glauert" | "uniform" => {}
+                                    other => return Err(self.err(value.span().start, &full, format!("unknown inflow \"{other}\"; expected \"bemt\", \"glauert\" or \"uniform\""))),
+                                }
+                            }
+                            _ => return Err(self.unknown(sub, &full, &known_keys(section))),
+                        }
+                    }
+                }
+                "numerics" => {
+                    let table = self.table(item, k)?;
+                    for (sub, value) in table.iter() {
+                        let sk = sub.get_ref().as_ref();
+                        let full = format!("numerics.{sk}");
+                        match sk {
+                            "radial_stations" => {
+                                radial_stations = self.integer(value, &full, 2, MAX_STATIONS as i64)? as u32
+                            }
+                            "azimuth_stations" => {
+                                self.integer(value, &full, 4, 1024)?;
+                            }
+                            "small_angle" => small_angle = self.boolean(value, &full)?,
+                            _ => {
+                                return Err(self.unknown(
+                                    sub,
+                                    &full,
+                                    "radial_stations, azimuth_stations, small_angle",
+                                ))
+                            }
+                        }
+                    }
+                }
+                "output" => output_item = Some(item),
+                _ => {
+                    return Err(self.unknown(
+                        key,
+                        k,
+                        "name, mode, [rotor], [airfoil], [operating], [numerics], [output]",
+                    ))
+                }
+            }
+        }
+
+        // Base values: defaults, then scalars; axes hold more than one value.
+        let mut base: ParamValues = [0.0; N_PARAMS];
+        for p in Param::ALL {
+            base[p.index()] = p.default_value().unwrap_or(0.0);
+        }
+        let mut axes = Vec::new();
+        for (&param, (values, _)) in &gathered.values {
+            base[param.index()] = values[0];
+            if values.len() > 1 {
+                axes.push(Axis { param, values: values.clone() });
+            }
+        }
+        let has = |p: Param| gathered.values.contains_key(&p);
+        let at = |p: Param| gathered.values.get(&p).map_or(0, |v| v.1);
+        let full_key = |p: Param| format!("{}.{}", p.section().name(), p.key());
+
+        for p in [Param::RadiusM, Param::Blades, Param::Solidity, Param::TipSpeedMps] {
+            if !has(p) {
+                return Err(InputError {
+                    file: self.path.to_path_buf(),
+                    position: None,
+                    key: Some(full_key(p)),
+                    message: format!(
+                        "missing required key `{}` in [{}] ({})",
+                        p.key(),
+                        p.section().name(),
+                        p.doc()
+                    ),
+                });
+            }
+        }
+        let targets: Vec<Param> =
+            [Param::ThrustCoefficient, Param::WeightN, Param::DiskLoadingNm2, Param::CollectiveDeg]
+                .into_iter()
+                .filter(|&p| has(p))
+                .collect();
+        let control = match targets.as_slice() {
+            [] => {
+                return Err(InputError {
+                    file: self.path.to_path_buf(),
+                    position: None,
+                    key: Some("operating.thrust_coefficient".into()),
+                    message: "missing thrust target: give one of thrust_coefficient, weight_n, disk_loading_nm2 (trim) or collective_deg (no trim) in [operating]".into(),
+                })
+            }
+            [Param::CollectiveDeg] => Control::FixedCollective,
+            [p] => Control::Trim(*p),
+            [first, second, ..] => {
+                return Err(self.err(at(*second), &full_key(*second), format!(
+                    "give only one of thrust_coefficient, weight_n, disk_loading_nm2, collective_deg: `{}` is also given",
+                    first.key()
+                )))
+            }
+        };
+        let atmosphere = match (has(Param::DensityKgm3), has(Param::SoundSpeedMps)) {
+            (false, false) => AtmosphereSource::Isa,
+            (true, true) => {
+                if has(Param::AltitudeM) {
+                    return Err(self.err(
+                        at(Param::AltitudeM),
+                        "operating.altitude_m",
+                        "give either altitude_m (ISA) or density_kgm3 with sound_speed_mps, not both",
+                    ));
+                }
+                AtmosphereSource::Explicit
+            }
+            (true, false) => {
+                return Err(self.err(
+                    at(Param::DensityKgm3),
+                    "operating.density_kgm3",
+                    "density_kgm3 needs sound_speed_mps too",
+                ))
+            }
+            (false, true) => {
+                return Err(self.err(
+                    at(Param::SoundSpeedMps),
+                    "operating.sound_speed_mps",
+                    "sound_speed_mps needs density_kgm3 too",
+                ))
+            }
+        };
+        for p in [Param::AdvanceRatio, Param::FlatPlateAreaM2, Param::DiskAngleDeg] {
+            if let Some((values, offset)) = gathered.values.get(&p) {
+                if p != Param::AdvanceRatio || values.iter().any(|&v| v != 0.0) {
+                    return Err(self.err(
+                        *offset,
+                        &full_key(p),
+                        "applies to forward flight only; mode \"hover\" is axial flight",
+                    ));
+                }
+            }
+        }
+
+        let options = Options {
+            mode,
+            twist_kind,
+            control,
+            atmosphere,
+            tip_loss,
+            hub_loss,
+            swirl,
+            compressibility,
+            small_angle,
+            radial_stations,
+        };
+        let len = axes
+            .iter()
+            .try_fold(1u64, |acc, a| acc.checked_mul(a.values.len() as u64).filter(|&n| n <= MAX_DESIGNS));
+        if len.is_none() {
+            return Err(InputError::file(
+                self.path,
+                format!("the grid holds more than {MAX_DESIGNS} designs"),
+            ));
+        }
+        let output = self.output(output_item, &axes)?;
+        let name = name.unwrap_or_else(|| {
+            self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
+        });
+        Ok(Sweep { path: self.path.to_path_buf(), sha256: String::new(), name, options, base, axes, output })
+    }
+
+    fn output(&self, item: Option<&Item>, axes: &[Axis]) -> Result<OutputSpec, InputError> {
+        let mut spec = OutputSpec {
+            points: true,
+            max_points: 1_000_000,
+            top: 20,
+            objective: "figure_of_merit".into(),
+            maximize: true,
+            constraints: Vec::new(),
+            heatmaps: Vec::new(),
+        };
+        let Some(item) = item else { return Ok(spec) };
+        let table = self.table(item, "output")?;
+        for (key, value) in table.iter() {
+            let k = key.get_ref().as_ref();
+            let full = format!("output.{k}");
+            match k {
+                "points" => spec.points = self.boolean(value, &full)?,
+                "max_points" => spec.max_points = self.integer(value, &full, 0, i64::MAX)? as u64,
+                "top" => spec.top = self.integer(value, &full, 0, 1_000_000)? as usize,
+                "objective" => {
+                    let text = self.string(value, &full)?;
+                    let (dir, column) = text.split_once(':').ok_or_else(|| {
+                        self.err(
+                            value.span().start,
+                            &full,
+                            format!("objective \"{text}\" must read \"max:COLUMN\" or \"min:COLUMN\""),
+                        )
+                    })?;
+                    spec.maximize = match dir {
+                        "max" => true,
+                        "min" => false,
+                        _ => {
+                            return Err(self.err(
+                                value.span().start,
+                                &full,
+                                format!("objective direction \"{dir}\" must be \"max\" or \"min\""),
+                            ))
+                        }
+                    };
+                    self.check_column(column, value, &full)?;
+                    spec.objective = column.to_string();
+                }
+                "constraints" => {
+                    let t = self.table(value, &full)?;
+                    for (ck, cv) in t.iter() {
+                        let name = ck.get_ref().as_ref();
+                        let ckey = format!("{full}.{name}");
+                        let (column, is_max) = if let Some(c) = name.strip_suffix("_max") {
+                            (c, true)
+                        } else if let Some(c) = name.strip_suffix("_min") {
+                            (c, false)
+                        } else {
+                            return Err(self.err(
+                                ck.span().start,
+                                &ckey,
+                                "a constraint key must be COLUMN_max or COLUMN_min",
+                            ));
+                        };
+                        self.check_column(column, ck, &ckey)?;
+                        let bound = self.number(cv, &ckey)?;
+                        spec.constraints.push(Constraint { column: column.into(), is_max, bound });
+                    }
+                }
+                "heatmap" => {
+                    let DeValue::Array(list) = value.get_ref() else {
+                        return Err(self.err(
+                            value.span().start,
+                            &full,
+                            "must be an array of tables ([[output.heatmap]])",
+                        ));
+                    };
+                    for h in list.iter() {
+                        spec.heatmaps.push(self.heatmap(h, axes)?);
+                    }
+                }
+                _ => {
+                    return Err(self.unknown(
+                        key,
+                        &full,
+                        "points, max_points, top, objective, constraints, heatmap",
+                    ))
+                }
+            }
+        }
+        Ok(spec)
+    }
+
+    fn heatmap(&self, item: &Item, axes: &[Axis]) -> Result<HeatmapSpec, InputError> {
+        let t = self.table(item, "output.heatmap")?;
+        let (mut x, mut y, mut value, mut reduce) = (None, None, None, Reduce::Max);
+        for (key, v) in t.iter() {
+            let k = key.get_ref().as_ref();
+            let full = format!("output.heatmap.{k}");
+            match k {
+                "x" | "y" => {
+                    let name = self.string(v, &full)?;
+                    let axis = axes.iter().find(|a| a.param.key() == name).ok_or_else(|| {
+                        let names: Vec<_> = axes.iter().map(|a| a.param.key()).collect();
+                        self.err(
+                            v.span().start,
+                            &full,
+                            format!(
+                                "\"{name}\" is not an axis of this sweep (axes: {})",
+                                if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                            ),
+                        )
+                    })?;
+                    if k == "x" {
+                        x = Some((axis.param, v.span().start))
+                    } else {
+                        y = Some((axis.param, v.span().start))
+                    }
+                }
+                "value" => {
+                    let name = self.string(v, &full)?;
+                    self.check_column(name, v, &full)?;
+                    value = Some(name.to_string());
+                }
+                "reduce" => {
+                    reduce = match self.string(v, &full)? {
+                        "max" => Reduce::Max,
+                        "min" => Reduce::Min,
+                        "mean" => Reduce::Mean,
+                        other => {
+                            return Err(self.err(
+                                v.span().start,
+                                &full,
+                                format!("unknown reduce \"{other}\"; expected max, min or mean"),
+                            ))
+                        }
+                    }
+                }
+                _ => return Err(self.unknown(key, &full, "x, y, value, reduce")),
+            }
+        }
+        let start = item.span().start;
+        let (x, _) = x.ok_or_else(|| self.err(start, "output.heatmap.x", "missing key `x`"))?;
+        let (y, y_at) = y.ok_or_else(|| self.err(start, "output.heatmap.y", "missing key `y`"))?;
+        if x == y {
+            return Err(self.err(y_at, "output.heatmap.y", "x and y must be different axes"));
+        }
+        let value = value.ok_or_else(|| self.err(start, "output.heatmap.value", "missing key `value`"))?;
+        Ok(HeatmapSpec { x, y, value, reduce })
+    }
+
+    fn check_column<T>(&self, name: &str, at: &Spanned<T>, key: &str) -> Result<(), InputError> {
+        if columns::find(name).is_some() || Param::ALL.iter().any(|p| p.key() == name) {
+            Ok(())
+        } else {
+            let names: Vec<_> = columns::HOVER_COLUMNS.iter().map(|c| c.name).collect();
+            Err(self.err(
+                at.span().start,
+                key,
+                format!("unknown column \"{name}\"; output columns: {}", names.join(", ")),
+            ))
+        }
+    }
+
+    fn unknown<T>(&self, key: &Spanned<T>, full: &str, expected: &str) -> InputError {
+        self.err(key.span().start, full, format!("unknown key; expected one of: {expected}"))
+    }
+
+    fn table<'t, 'i>(&self, item: &'t Item<'i>, key: &str) -> Result<&'t Table<'i>, InputError> {
+        match item.get_ref() {
+            DeValue::Table(t) => Ok(t),
+            other => {
+                Err(self.err(item.span().start, key, format!("must be a table, found {}", type_name(other))))
+            }
+        }
+    }
+
+    fn string<'t>(&self, item: &'t Item, key: &str) -> Result<&'t str, InputError> {
+        match item.get_ref() {
+            DeValue::String(s) => Ok(s.as_ref()),
+            other => {
+                Err(self.err(item.span().start, key, format!("must be a string, found {}", type_name(other))))
+            }
+        }
+    }
+
+    fn boolean(&self, item: &Item, key: &str) -> Result<bool, InputError> {
+        match item.get_ref() {
+            DeValue::Boolean(b) => Ok(*b),
+            other => Err(self.err(
+                item.span().start,
+                key,
+                format!("must be true or false, found {}", type_name(other)),
+            )),
+        }
+    }
+
+    fn number(&self, item: &Item, key: &str) -> Result<f64, InputError> {
+        let v = match item.get_ref() {
+            DeValue::Integer(i) => {
+                i64::from_str_radix(&i.as_str().replace('_', ""), i.radix()).map(|v| v as f64).ok()
+            }
+            DeValue::Float(f) => f.as_str().replace('_', "").parse::<f64>().ok(),
+            other => {
+                return Err(self.err(
+                    item.span().start,
+                    key,
+                    format!("must be a number, found {}", type_name(other)),
+                ))
+            }
+        };
+        match v {
+            Some(v) if v.is_finite() => Ok(v),
+            _ => Err(self.err(item.span().start, key, "must be a finite number")),
+        }
+    }
+
+    fn integer(&self, item: &Item, key: &str, min: i64, max: i64) -> Result<i64, InputError> {
+        let DeValue::Integer(i) = item.get_ref() else {
+            return Err(self.err(
+                item.span().start,
+                key,
+                format!("must be a whole number, found {}", type_name(item.get_ref())),
+            ));
+        };
+        let v = i64::from_str_radix(&i.as_str().replace('_', ""), i.radix())
+            .map_err(|_| self.err(item.span().start, key, "integer out of range"))?;
+        if v < min || v > max {
+            return Err(self.err(
+                item.span().start,
+                key,
+                format!("must be between {min} and {max}, found {v}"),
+            ));
+        }
+        Ok(v)
+    }
+
+    /// A numeric parameter: number, list, or `{ from, to, steps[, spacing] }`.
+    fn values(&self, item: &Item, key: &str, param: Param) -> Result<Vec<f64>, InputError> {
+        let checked = |v: f64, at: usize| -> Result<f64, InputError> {
+            param.range().check(v).map(|_| v).map_err(|must| {
+                self.err(at, key, format!("value {v} out of range: {} must be {must}", param.key()))
+            })
+        };
+        match item.get_ref() {
+            DeValue::Integer(_) | DeValue::Float(_) => {
+                Ok(vec![checked(self.number(item, key)?, item.span().start)?])
+            }
+            DeValue::Array(list) => {
+                if list.is_empty() {
+                    return Err(self.err(item.span().start, key, "empty list: give at least one value"));
+                }
+                if list.len() > MAX_AXIS_VALUES {
+                    return Err(self.err(
+                        item.span().start,
+                        key,
+                        format!("more than {MAX_AXIS_VALUES} values"),
+                    ));
+                }
+                list.iter().map(|v| checked(self.number(v, key)?, v.span().start)).collect()
+            }
+            DeValue::Table(t) => {
+                let (mut from, mut to, mut steps, mut spacing) = (None, None, None, Spacing::Linear);
+                for (k, v) in t.iter() {
+                    let name = k.get_ref().as_ref();
+                    let sub = format!("{key}.{name}");
+                    match name {
+                        "from" => from = Some((self.number(v, &sub)?, v.span().start)),
+                        "to" => to = Some((self.number(v, &sub)?, v.span().start)),
+                        "steps" => {
+                            steps = Some(self.integer(v, &sub, 1, MAX_AXIS_VALUES as i64).map_err(|e| {
+                                if matches!(v.get_ref(), DeValue::Integer(_)) {
+                                    InputError {
+                                        message: format!(
+                                            "steps must be at least 1 (and at most {MAX_AXIS_VALUES})"
+                                        ),
+                                        ..e
+                                    }
+                                } else {
+                                    e
+                                }
+                            })? as usize)
+                        }
+                        "spacing" => {
+                            spacing = match self.string(v, &sub)? {
+                                "linear" => Spacing::Linear,
+                                "log" => Spacing::Log,
+                                other => {
+                                    return Err(self.err(
+                                        v.span().start,
+                                        &sub,
+                                        format!(
+                                            "unknown spacing \"{other}\"; expected \"linear\" or \"log\""
+                                        ),
+                                    ))
+                                }
+                            }
+                        }
+                        _ => return Err(self.unknown(k, &sub, "from, to, steps, spacing")),
+                    }
+                }
+                let start = item.span().start;
+                let (from, from_at) =
+                    from.ok_or_else(|| self.err(start, &format!("{key}.from"), "a range needs `from`"))?;
+                let (to, to_at) =
+                    to.ok_or_else(|| self.err(start, &format!("{key}.to"), "a range needs `to`"))?;
+                let steps =
+                    steps.ok_or_else(|| self.err(start, &format!("{key}.steps"), "a range needs `steps`"))?;
+                checked(from, from_at)?;
+                checked(to, to_at)?;
+                if spacing == Spacing::Log && (from <= 0.0 || to <= 0.0) {
+                    return Err(self.err(from_at, key, "log spacing needs from > 0 and to > 0"));
+                }
+                range_values(from, to, steps, spacing).into_iter().map(|v| checked(v, start)).collect()
+            }
+            other => Err(self.err(
+                item.span().start,
+                key,
+                format!(
+                    "must be a number, a list of numbers or {{ from, to, steps }}, found {}",
+                    type_name(other)
+                ),
+            )),
+        }
+    }
+}
+
+fn type_name(v: &DeValue) -> &'static str {
+    match v {
+        DeValue::String(_) => "a string",
+        DeValue::Integer(_) => "an integer",
+        DeValue::Float(_) => "a float",
+        DeValue::Boolean(_) => "a boolean",
+        DeValue::Datetime(_) => "a date",
+        DeValue::Array(_) => "an array",
+        DeValue::Table(_) => "a table",
+    }
+}
+
+fn known_keys(section: Section) -> String {
+    let mut keys: Vec<&str> = Param::ALL.iter().filter(|p| p.section() == section).map(|p| p.key()).collect();
+    keys.extend(match section {
+        Section::Rotor => &["twist_kind"][..],
+        Section::Airfoil => &["compressibility", "table"][..],
+        Section::Operating => &["tip_loss", "hub_loss", "swirl", "inflow"][..],
+    });
+    keys.join(", ")
+}

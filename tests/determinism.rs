@@ -1,0 +1,51 @@
+//! The same sweep gives byte-identical `points.csv` twice, and with 1 and 2 threads;
+//! the output folder is replaced whole.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn run(sweep: &str, out: &PathBuf, threads: &str) -> Vec<u8> {
+    let o = Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
+        .args([
+            "run",
+            sweep,
+            "--backend",
+            "cpu",
+            "--quiet",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::read(out.join("points.csv")).unwrap()
+}
+
+#[test]
+fn points_csv_is_byte_identical_across_runs_and_thread_counts() {
+    let dir = std::env::temp_dir().join(format!("rotorsweep-det-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let sweep = concat!(env!("CARGO_MANIFEST_DIR"), "/sweeps/hover_fm_map.toml");
+    let a = run(sweep, &dir.join("a"), "2");
+    let b = run(sweep, &dir.join("b"), "2");
+    let c = run(sweep, &dir.join("c"), "1");
+    assert!(a.len() > 1000);
+    assert!(a == b, "two runs differ");
+    assert!(a == c, "1 and 2 threads differ");
+    // A rerun into an existing folder replaces it whole (a stray file disappears).
+    std::fs::write(dir.join("a").join("stray.txt"), "x").unwrap();
+    let again = run(sweep, &dir.join("a"), "2");
+    assert!(again == a);
+    assert!(!dir.join("a").join("stray.txt").exists());
+    for f in [
+        "optimum.csv",
+        "summary.json",
+        "heatmap_figure_of_merit_twist_deg_solidity.csv",
+        "heatmap_figure_of_merit_twist_deg_solidity.png",
+    ] {
+        assert!(dir.join("a").join(f).exists(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
