@@ -2,6 +2,7 @@
 
 use crate::cpu::evaluator::CpuEvaluator;
 use crate::eval::Evaluator;
+use crate::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
 
 /// The `--backend` choice.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -14,28 +15,50 @@ pub enum BackendKind {
     Cpu,
 }
 
-/// A GPU evaluator: a hardware adapter, or any adapter when `allow_software`;
-/// `None` when there is no suitable adapter and software was not asked for.
+/// A GPU evaluator: a hardware adapter, or any adapter when `allow_software` (with a
+/// notice on stderr for a software one). `None` when `allow_software` is false and there
+/// is no hardware adapter; an error when `allow_software` and there is no adapter at all.
 pub fn gpu_evaluator(allow_software: bool) -> anyhow::Result<Option<Box<dyn Evaluator>>> {
-    if allow_software {
-        anyhow::bail!("no GPU adapter found");
+    let policy = if allow_software { AdapterPolicy::Gpu } else { AdapterPolicy::Auto };
+    match GpuContext::new(policy)? {
+        Some(ctx) => {
+            if ctx.is_software() {
+                eprintln!(
+                    "rotorsweep: notice: GPU adapter \"{}\" is a software (CPU) adapter: correct results, not GPU speed",
+                    ctx.adapter_info().name
+                );
+            }
+            Ok(Some(Box::new(GpuEvaluator::new(ctx))))
+        }
+        None if allow_software => anyhow::bail!(
+            "--backend gpu: no wgpu adapter found (install a Vulkan driver, e.g. mesa-vulkan-drivers, or use --backend cpu)"
+        ),
+        None => Ok(None),
     }
-    Ok(None)
 }
 
 /// Builds the evaluator for `kind`.
 pub fn select(kind: BackendKind) -> anyhow::Result<Box<dyn Evaluator>> {
     match kind {
         BackendKind::Cpu => Ok(Box::new(CpuEvaluator::default())),
-        BackendKind::Auto => {
-            eprintln!("rotorsweep: no hardware GPU adapter; using the CPU path");
-            Ok(Box::new(CpuEvaluator::default()))
-        }
-        BackendKind::Gpu => anyhow::bail!("no GPU adapter found"),
+        BackendKind::Gpu => Ok(gpu_evaluator(true)?.expect("an adapter or an error")),
+        BackendKind::Auto => match gpu_evaluator(false) {
+            Ok(Some(e)) => Ok(e),
+            Ok(None) => {
+                eprintln!(
+                    "rotorsweep: no hardware GPU adapter (only software or none): using the CPU path; --backend gpu forces a software adapter"
+                );
+                Ok(Box::new(CpuEvaluator::default()))
+            }
+            Err(e) => {
+                eprintln!("rotorsweep: GPU unavailable ({e:#}): using the CPU path");
+                Ok(Box::new(CpuEvaluator::default()))
+            }
+        },
     }
 }
 
 /// The `devices` listing.
 pub fn devices_report() -> String {
-    "no GPU adapters\n".into()
+    crate::gpu::devices_report()
 }

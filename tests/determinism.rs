@@ -1,10 +1,10 @@
 //! The same sweep gives byte-identical `points.csv` twice, and with 1 and 2 threads;
 //! the output folder is replaced whole.
 
-use std::path::PathBuf;
+use std::path::Path;
 use std::process::Command;
 
-fn run(sweep: &str, out: &PathBuf, threads: &str) -> Vec<u8> {
+fn run(sweep: &str, out: &Path, threads: &str) -> Vec<u8> {
     let o = Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
         .args([
             "run",

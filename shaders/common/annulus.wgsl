@@ -9,6 +9,9 @@
 const PHI_TOL: f32 = 1e-6;
 // Iteration bound of the Brent solve.
 const MAX_BRENT_ITER: u32 = 100u;
+// Twin of GUESS_STEP: the first step from the closed-form estimate, as a fraction of its
+// induced angle.
+const GUESS_STEP: f32 = 0.05;
 // Iteration bound of the outward bracket search.
 const MAX_BRACKET_STEPS: u32 = 60u;
 // Closest approach of phi to +-pi/2 in full-angle mode. The CPU's pi/2 - 1e-9 rounds to
@@ -179,7 +182,8 @@ fn opposite(f: f32, s: f32) -> bool {
 }
 
 // Solves the annulus at pitch `theta`: the natural bracket [phi_c, phi_z] where it
-// exists (split by the closed-form estimate when inside), else the outward walk.
+// exists, tightened by a GUESS_STEP step from the closed-form estimate; else the
+// outward walk.
 fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
     let phi_c = zero_induction_phi(d, st.r);
     let ev_c = element(d, st, theta, phi_c);
@@ -190,33 +194,58 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
     }
     let s = sign(f_c);
     let phi_z = limit(d, theta - d.polar.alpha0);
-    let guess = limit(d, closed_form_phi(d, st, theta));
-    // Start of the outward walk when the natural bracket does not hold. (`inside(guess,
-    // s * inf)` on the CPU: only its first condition can fail.)
-    var walk_from = limit(d, phi_c + s * 1e-3);
-    if s * (guess - phi_c) > 0.0 {
-        walk_from = guess;
-    }
-    if s * (phi_z - phi_c) > 0.0 {
-        if inside(guess, phi_z, phi_c, s) {
-            let ev_g = element(d, st, theta, guess);
-            if opposite(ev_g.residual, s) {
-                return brent_phi(d, st, theta, phi_c, f_c, el_c, guess, ev_g.residual, ev_g.el);
-            }
-            let ev_z = element(d, st, theta, phi_z);
-            if opposite(ev_z.residual, s) {
-                return brent_phi(d, st, theta, guess, ev_g.residual, ev_g.el, phi_z, ev_z.residual, ev_z.el);
-            }
-            walk_from = phi_z;
-        } else {
-            let ev_z = element(d, st, theta, phi_z);
-            if opposite(ev_z.residual, s) {
-                return brent_phi(d, st, theta, phi_c, f_c, el_c, phi_z, ev_z.residual, ev_z.el);
-            }
-            walk_from = phi_z;
+    if s * (phi_z - phi_c) <= 0.0 {
+        let guess = limit(d, closed_form_phi(d, st, theta));
+        var start = limit(d, phi_c + s * 1e-3);
+        if s * (guess - phi_c) > 0.0 {
+            start = guess;
         }
+        return walk(d, st, theta, phi_c, f_c, el_c, start);
     }
-    return walk(d, st, theta, phi_c, f_c, el_c, walk_from);
+    // Inside the natural bracket (phi_c, phi_z): the estimate, then one step from it
+    // toward the side the root is on.
+    let guess = closed_form_phi(d, st, theta);
+    if inside(guess, phi_z, phi_c, s) {
+        let ev_g = element(d, st, theta, guess);
+        let f_g = ev_g.residual;
+        if f_g == 0.0 {
+            return AnnulusSolution(ev_g.el, true);
+        }
+        let step = GUESS_STEP * abs(guess - phi_c);
+        if opposite(f_g, s) {
+            // The root lies between phi_c and the estimate.
+            let next = guess - s * step;
+            let ev_n = element(d, st, theta, next);
+            if opposite(ev_n.residual, s) {
+                return brent_phi(d, st, theta, phi_c, f_c, el_c, next, ev_n.residual, ev_n.el);
+            }
+            return brent_phi(d, st, theta, next, ev_n.residual, ev_n.el, guess, f_g, ev_g.el);
+        }
+        // The root lies between the estimate and phi_z.
+        var lo = guess;
+        var f_lo = f_g;
+        var el_lo = ev_g.el;
+        let next = guess + s * step;
+        if inside(next, phi_z, phi_c, s) {
+            let ev_n = element(d, st, theta, next);
+            if opposite(ev_n.residual, s) {
+                return brent_phi(d, st, theta, guess, f_g, ev_g.el, next, ev_n.residual, ev_n.el);
+            }
+            lo = next;
+            f_lo = ev_n.residual;
+            el_lo = ev_n.el;
+        }
+        let ev_z = element(d, st, theta, phi_z);
+        if opposite(ev_z.residual, s) {
+            return brent_phi(d, st, theta, lo, f_lo, el_lo, phi_z, ev_z.residual, ev_z.el);
+        }
+        return walk(d, st, theta, phi_c, f_c, el_c, phi_z);
+    }
+    let ev_z = element(d, st, theta, phi_z);
+    if opposite(ev_z.residual, s) {
+        return brent_phi(d, st, theta, phi_c, f_c, el_c, phi_z, ev_z.residual, ev_z.el);
+    }
+    return walk(d, st, theta, phi_c, f_c, el_c, phi_z);
 }
 
 // Outward bracket search from `phi_c` through `start`, then Brent.

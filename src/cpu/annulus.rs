@@ -210,7 +210,8 @@ pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
         let start = if s * (guess - phi_c) > 0.0 { guess } else { limit(phi_c + s * 1e-3) };
         return walk(d, st, theta, (phi_c, f_c, el_c), start);
     }
-    // Inside the natural bracket (phi_c, phi_z): the estimate, then one step from it.
+    // Inside the natural bracket (phi_c, phi_z): the estimate, then one step from it
+    // toward the side the root is on.
     let guess = closed_form_phi(d, st, theta);
     let inside = |phi: f64| s * (phi - phi_c) > 0.0 && s * (phi_z - phi) > 0.0;
     if inside(guess) {
@@ -218,26 +219,31 @@ pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
         if f_g == 0.0 {
             return AnnulusSolution { element: el_g, converged: true };
         }
-        // Toward phi_z when the loading still exceeds the momentum, else toward phi_c.
-        let toward = if f_g.signum() == s { s } else { -s };
-        let next = guess + toward * GUESS_STEP * (guess - phi_c).abs();
+        let step = GUESS_STEP * (guess - phi_c).abs();
+        if opposite(f_g) {
+            // The root lies between phi_c and the estimate.
+            let next = guess - s * step;
+            let (f_n, el_n) = element(d, st, theta, next);
+            if opposite(f_n) {
+                return bracket(phi_c, f_c, el_c, next, f_n, el_n);
+            }
+            return bracket(next, f_n, el_n, guess, f_g, el_g);
+        }
+        // The root lies between the estimate and phi_z.
+        let (mut lo, mut f_lo, mut el_lo) = (guess, f_g, el_g);
+        let next = guess + s * step;
         if inside(next) {
             let (f_n, el_n) = element(d, st, theta, next);
-            if f_n.signum() != f_g.signum() || f_n == 0.0 {
+            if opposite(f_n) {
                 return bracket(guess, f_g, el_g, next, f_n, el_n);
             }
-            if toward == s {
-                let (f_z, el_z) = element(d, st, theta, phi_z);
-                if opposite(f_z) {
-                    return bracket(next, f_n, el_n, phi_z, f_z, el_z);
-                }
-                return walk(d, st, theta, (phi_c, f_c, el_c), phi_z);
-            }
-            return bracket(phi_c, f_c, el_c, next, f_n, el_n);
+            (lo, f_lo, el_lo) = (next, f_n, el_n);
         }
-        if opposite(f_g) {
-            return bracket(phi_c, f_c, el_c, guess, f_g, el_g);
+        let (f_z, el_z) = element(d, st, theta, phi_z);
+        if opposite(f_z) {
+            return bracket(lo, f_lo, el_lo, phi_z, f_z, el_z);
         }
+        return walk(d, st, theta, (phi_c, f_c, el_c), phi_z);
     }
     let (f_z, el_z) = element(d, st, theta, phi_z);
     if opposite(f_z) {

@@ -1,5 +1,5 @@
 //! One axial-flight design, start to finish: stations, trim or fixed collective, outputs.
-//! Twin of `hover_design` in `shaders/hover.wgsl`.
+//! Twin of `evaluate_hover` in `shaders/hover.wgsl`.
 
 use crate::cpu::annulus::Station;
 use crate::cpu::inflow::ideal_induced_inflow;

@@ -1,5 +1,5 @@
 //! The rotor integral in axial flight: every annulus solved and summed by the midpoint
-//! rule over equal annuli. Twin of `rotor_integral` in `shaders/hover.wgsl`.
+//! rule over equal annuli. Twin of `rotor_loads` in `shaders/hover.wgsl`.
 
 use crate::cpu::annulus::{solve_annulus, Station};
 use crate::cpu::polar::wrap_angle;

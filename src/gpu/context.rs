@@ -146,9 +146,11 @@ impl GpuContext {
         let info = adapter.get_info();
         let have = adapter.limits();
         // Defaults, raised to the adapter's own buffer limits (never beyond them).
-        let mut limits = wgpu::Limits::default();
-        limits.max_storage_buffer_binding_size = have.max_storage_buffer_binding_size;
-        limits.max_buffer_size = have.max_buffer_size;
+        let limits = wgpu::Limits {
+            max_storage_buffer_binding_size: have.max_storage_buffer_binding_size,
+            max_buffer_size: have.max_buffer_size,
+            ..Default::default()
+        };
         if !limits.check_limits(&have) {
             anyhow::bail!("GPU adapter {} lacks the default WebGPU limits", info.name);
         }

@@ -1,0 +1,570 @@
+//! The GPU path against the CPU reference: the same designs through both, statuses and
+//! values compared design by design.
+//!
+//! Adapter policy: any adapter, software ones included (lavapipe in CI:
+//! `VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json WGPU_BACKEND=vulkan`).
+//! Without one the comparisons are skipped loudly, unless `ROTORSWEEP_REQUIRE_GPU=1`.
+//! Run in release mode (`cargo test --release --test gpu_vs_cpu`): debug builds of the
+//! CPU reference make this file several times slower.
+//!
+//! Status rule: identical bits on every design, except documented near-boundary cases,
+//! which must stay below 1 % of the designs:
+//! - `stalled` differs and, on the CPU solution at the CPU collective, some station's
+//!   angle of attack lies within `STALL_EPS` rad of a stall angle;
+//! - `thrust_unreachable` differs and the side that flags it reports a CT within
+//!   `REACH_EPS` relative of the target (the target sits on the maximum thrust, or on the
+//!   thrust at a collective bound);
+//! - status or values differ and, at either path's collective, some station has several
+//!   roots of its residual inside the natural bracket `[phi_c, phi_z]` (sign changes on
+//!   `ROOT_SAMPLES` samples): Brent may land on any of them, and f32 against f64 rounding
+//!   decides which (seen in descent, mostly with stall and swirl). These are bounded
+//!   separately (< 2 %): they are an ambiguity of the model, not of the GPU port. The
+//!   same count takes trimmed designs whose collectives differ while the GPU's collective
+//!   is also a trim solution of the CPU model (CT(theta) not monotonic).
+//!
+//! Value rule, on designs with identical status and no failure bit: CT, CP within
+//! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
+//! fixed-collective designs near zero thrust), FM within `REL_EPS` relative or absolute,
+//! collective within 0.01 deg.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rotorsweep::cpu::annulus::{element, solve_annulus, Station, PHI_EDGE};
+use rotorsweep::cpu::evaluator::CpuEvaluator;
+use rotorsweep::cpu::polar::{lift_slope_at, stall_angles, wrap_angle};
+use rotorsweep::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
+use rotorsweep::eval::Evaluator;
+use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+use rotorsweep::model::design::Design;
+use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
+use rotorsweep::sweep::parse::parse_str;
+use rotorsweep::sweep::Sweep;
+use std::ops::Range;
+use std::path::Path;
+
+const STALL_EPS: f64 = 1e-4;
+const REACH_EPS: f64 = 1e-3;
+const REL_EPS: f64 = 1e-3;
+const COLLECTIVE_EPS_DEG: f64 = 0.01;
+const MAX_EXCEPTION_FRACTION: f64 = 0.01;
+const MAX_ROOT_EXCEPTION_FRACTION: f64 = 0.02;
+const ROOT_SAMPLES: usize = 512;
+
+/// A GPU context on any adapter, or `None` (after a loud notice) when there is none.
+fn gpu() -> Option<GpuContext> {
+    let ctx = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context");
+    if ctx.is_none() {
+        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
+            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
+        }
+        eprintln!("\n*** GPU comparisons SKIPPED: no wgpu adapter ***\n");
+    }
+    ctx
+}
+
+/// Results of `range` and the `first` index of every chunk handed to the sink.
+fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<HoverResult>, Vec<u64>) {
+    let mut out = Vec::new();
+    let mut firsts = Vec::new();
+    ev.evaluate(sweep, range, &mut |first, chunk| {
+        firsts.push(first);
+        out.extend_from_slice(chunk);
+        Ok(())
+    })
+    .expect("evaluate");
+    (out, firsts)
+}
+
+/// Whether some station of the CPU solution at the CPU collective has its angle of
+/// attack within `STALL_EPS` of a stall angle.
+fn near_stall(sweep: &Sweep, index: u64, cpu: &HoverResult) -> bool {
+    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = vec![zero; MAX_STATIONS];
+    let n = stations(&d, &mut st);
+    let theta_75 = cpu.collective_deg.to_radians();
+    st[..n].iter().any(|s| {
+        let el = solve_annulus(&d, s, d.theta_at(theta_75, s.r)).element;
+        let mach = d.tip_mach() * s.r / el.phi.cos().abs().max(1e-12);
+        let (lo, hi) = stall_angles(&d.polar, lift_slope_at(&d.polar, mach));
+        let alpha = wrap_angle(el.alpha);
+        (alpha - lo).abs() < STALL_EPS || (alpha - hi).abs() < STALL_EPS
+    })
+}
+
+/// Whether some station at one of `collectives_deg` has more than one root of its residual
+/// inside the natural bracket `[phi_c, phi_z]` of `cpu::annulus::solve_annulus` (or, where
+/// that does not hold, between `phi_c` and the edge the walk heads for).
+fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
+    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = vec![zero; MAX_STATIONS];
+    let n = stations(&d, &mut st);
+    collectives_deg.iter().any(|c| {
+        let theta_75 = c.to_radians();
+        st[..n].iter().any(|s| {
+            let theta = d.theta_at(theta_75, s.r);
+            let (phi_c, phi_z) = if d.small_angle {
+                (d.lambda_c / s.r, theta - d.polar.alpha0)
+            } else {
+                (d.lambda_c.atan2(s.r), (theta - d.polar.alpha0).clamp(-PHI_EDGE, PHI_EDGE))
+            };
+            // Where the natural bracket does not hold, the walk's range up to the edge.
+            let f_c = element(&d, s, theta, phi_c).0;
+            let far = if f_c.signum() * (phi_z - phi_c) > 0.0 { phi_z } else { f_c.signum() * PHI_EDGE };
+            let phi_z = far;
+            let mut changes = 0;
+            let mut prev = f_c;
+            for k in 1..=ROOT_SAMPLES {
+                let phi = phi_c + (phi_z - phi_c) * k as f64 / ROOT_SAMPLES as f64;
+                let f = element(&d, s, theta, phi).0;
+                if (f > 0.0) != (prev > 0.0) {
+                    changes += 1;
+                }
+                prev = f;
+            }
+            changes > 1
+        })
+    })
+}
+
+/// Whether the GPU's trimmed collective is also a trim solution of the CPU model (CT at
+/// that collective, on the CPU, within `REACH_EPS` of the target): CT(theta) is not
+/// monotonic there, and the two paths found different roots of the trim.
+fn other_trim_root(sweep: &Sweep, index: u64, gpu: &HoverResult) -> bool {
+    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let Some(target) = d.ct_target else { return false };
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = vec![zero; MAX_STATIONS];
+    let n = stations(&d, &mut st);
+    let ct = rotor_loads(&d, &st[..n], gpu.collective_deg.to_radians()).ct;
+    rel(ct, target, 0.0) <= REACH_EPS
+}
+
+/// The thrust target of design `index`, when trimmed.
+fn ct_target(sweep: &Sweep, index: u64) -> Option<f64> {
+    Design::new(&sweep.design_params(index), &sweep.options).ct_target
+}
+
+fn rel(g: f64, c: f64, floor: f64) -> f64 {
+    (g - c).abs() / c.abs().max(floor)
+}
+
+/// One compared quantity's worst case.
+#[derive(Default)]
+struct Worst {
+    value: f64,
+    at: String,
+}
+
+impl Worst {
+    fn note(&mut self, v: f64, at: impl FnOnce() -> String) {
+        if v > self.value || !v.is_finite() {
+            self.value = v;
+            self.at = at();
+        }
+    }
+}
+
+/// Counts and worst differences over many compared designs.
+#[derive(Default)]
+struct Report {
+    designs: usize,
+    compared: usize,
+    stall_exceptions: usize,
+    reach_exceptions: usize,
+    root_exceptions: usize,
+    mismatches: Vec<String>,
+    ct: Worst,
+    cp: Worst,
+    fm: Worst,
+    collective: Worst,
+}
+
+impl Report {
+    fn compare(
+        &mut self,
+        label: &str,
+        sweep: &Sweep,
+        range: Range<u64>,
+        cpu: &[HoverResult],
+        gpu: &[HoverResult],
+    ) {
+        assert_eq!(cpu.len(), gpu.len(), "{label}: result counts");
+        for (k, (c, g)) in cpu.iter().zip(gpu).enumerate() {
+            let i = range.start + k as u64;
+            self.designs += 1;
+            let show = || format!("{label} #{i}: cpu {c:?}\n    gpu {g:?}");
+            let collectives = [c.collective_deg, g.collective_deg];
+            if c.status != g.status {
+                let diff = c.status ^ g.status;
+                if diff == STALLED && near_stall(sweep, i, c) {
+                    self.stall_exceptions += 1;
+                } else if diff & !STALLED == THRUST_UNREACHABLE
+                    && ct_target(sweep, i).is_some_and(|t| {
+                        let flagged = if c.status & THRUST_UNREACHABLE != 0 { c } else { g };
+                        rel(flagged.ct, t, 0.0) <= REACH_EPS
+                    })
+                {
+                    self.reach_exceptions += 1;
+                } else if multi_root(sweep, i, collectives) {
+                    self.root_exceptions += 1;
+                } else {
+                    self.mismatches.push(format!(
+                        "{label} #{i}: status cpu {} gpu {}\n    cpu {c:?}\n    gpu {g:?}",
+                        status_text(c.status),
+                        status_text(g.status)
+                    ));
+                }
+                continue;
+            }
+            if c.status & FAILED != 0 {
+                continue;
+            }
+            let ct = rel(g.ct, c.ct, 1e-4);
+            let cp = rel(g.cp, c.cp, 1e-5);
+            let collective = (g.collective_deg - c.collective_deg).abs();
+            let fm = match (c.figure_of_merit, g.figure_of_merit) {
+                (Some(a), Some(b)) => (b - a).abs() / a.abs().max(1.0),
+                (None, None) => 0.0,
+                _ => f64::INFINITY,
+            };
+            let bad = ct > REL_EPS || cp > REL_EPS || fm > REL_EPS || collective > COLLECTIVE_EPS_DEG;
+            if bad && (multi_root(sweep, i, collectives) || (ct <= REL_EPS && other_trim_root(sweep, i, g))) {
+                self.root_exceptions += 1;
+                continue;
+            }
+            self.compared += 1;
+            self.ct.note(ct, show);
+            self.cp.note(cp, show);
+            self.fm.note(fm, show);
+            self.collective.note(collective, show);
+        }
+    }
+
+    fn check(&self) {
+        eprintln!(
+            "{} designs, {} values compared; exceptions: {} stall-boundary, {} max-thrust-boundary, {} multi-root; {} mismatches",
+            self.designs,
+            self.compared,
+            self.stall_exceptions,
+            self.reach_exceptions,
+            self.root_exceptions,
+            self.mismatches.len()
+        );
+        for (name, w) in
+            [("CT", &self.ct), ("CP", &self.cp), ("FM", &self.fm), ("collective [deg]", &self.collective)]
+        {
+            eprintln!("worst {name}: {:.3e}  {}", w.value, w.at.lines().next().unwrap_or(""));
+        }
+        let mut failed = false;
+        for m in self.mismatches.iter().take(10) {
+            eprintln!("STATUS MISMATCH {m}");
+            failed = true;
+        }
+        for (name, w, eps) in [
+            ("CT", &self.ct, REL_EPS),
+            ("CP", &self.cp, REL_EPS),
+            ("FM", &self.fm, REL_EPS),
+            ("collective", &self.collective, COLLECTIVE_EPS_DEG),
+        ] {
+            if w.value.is_nan() || w.value > eps {
+                eprintln!("WORST {name} {:.3e} > {eps:.0e} at {}", w.value, w.at);
+                failed = true;
+            }
+        }
+        let boundary = self.stall_exceptions + self.reach_exceptions;
+        assert!(
+            (boundary as f64) < MAX_EXCEPTION_FRACTION * self.designs as f64,
+            "{boundary} boundary exceptions of {} designs",
+            self.designs
+        );
+        // Multi-root annuli are an ambiguity of the model (which root Brent returns is
+        // arbitrary on both paths), reported to the lead; bounded separately.
+        assert!(
+            (self.root_exceptions as f64) < MAX_ROOT_EXCEPTION_FRACTION * self.designs as f64,
+            "{} multi-root exceptions of {} designs",
+            self.root_exceptions,
+            self.designs
+        );
+        assert!(!failed, "GPU and CPU disagree (see above)");
+    }
+}
+
+/// `n` uniform random values in `lo..hi`, as a TOML list.
+fn list(rng: &mut ChaCha8Rng, n: usize, lo: f64, hi: f64) -> String {
+    let v: Vec<String> = (0..n).map(|_| format!("{:?}", rng.random_range(lo..hi))).collect();
+    format!("[{}]", v.join(", "))
+}
+
+/// A random sweep: 6-7 axes of 2-3 random values across the design space, with a random
+/// option set.
+fn random_sweep(seed: u64) -> Sweep {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let r = &mut rng;
+    let n = |r: &mut ChaCha8Rng| r.random_range(2..=3usize);
+    // Which parameters are axes: climb speed and the control always, four more of these.
+    let mut pool =
+        vec!["solidity", "twist_deg", "taper", "root_cutout", "tip_speed_mps", "blades", "airfoil"];
+    let mut axes = Vec::new();
+    for _ in 0..4 {
+        let k = r.random_range(0..pool.len());
+        axes.push(pool.swap_remove(k));
+    }
+    let is_axis = |k: &str| axes.contains(&k);
+    let value = |r: &mut ChaCha8Rng, key: &str, lo: f64, hi: f64| {
+        if is_axis(key) {
+            let m = n(r);
+            list(r, m, lo, hi)
+        } else {
+            format!("{:?}", r.random_range(lo..hi))
+        }
+    };
+    let solidity = value(r, "solidity", 0.01, 0.3);
+    let twist = value(r, "twist_deg", -40.0, 10.0);
+    let taper = value(r, "taper", 0.3, 1.0);
+    let root_cutout = value(r, "root_cutout", 0.0, 0.5);
+    let tip_speed: f64 = r.random_range(100.0..260.0);
+    let tip_speed_text = if is_axis("tip_speed_mps") {
+        {
+            let m = n(r);
+            list(r, m, 100.0, 260.0)
+        }
+    } else {
+        format!("{tip_speed:?}")
+    };
+    let blades = if is_axis("blades") {
+        let m = n(r);
+        format!("[{}]", (0..m).map(|_| r.random_range(2..=6u32).to_string()).collect::<Vec<_>>().join(", "))
+    } else {
+        r.random_range(2..=6u32).to_string()
+    };
+    let twist_kind = if r.random_bool(0.3) { "ideal" } else { "linear" };
+    // The airfoil: one random variation, or an axis of lift slope / cd0 / cl_max.
+    let (lift_slope, cd0, cl_max) = if is_axis("airfoil") {
+        (list(r, 2, 5.0, 6.5), list(r, 2, 0.007, 0.016), list(r, 2, 1.0, 1.6))
+    } else {
+        (
+            format!("{:?}", r.random_range(5.0..6.5)),
+            format!("{:?}", r.random_range(0.007..0.016)),
+            format!("{:?}", r.random_range(1.0..1.6)),
+        )
+    };
+    let cl_min = r.random_range(-1.4..-0.8);
+    let alpha0 = r.random_range(-3.0..0.5);
+    let mach_crit = r.random_range(0.65..0.8);
+    let compressibility = r.random_bool(0.5);
+    let trimmed = r.random_bool(0.6);
+    let control = if trimmed {
+        let m = n(r);
+        format!("thrust_coefficient = {}", list(r, m, 0.001, 0.02))
+    } else {
+        let m = n(r);
+        format!("collective_deg = {}", list(r, m, -5.0, 25.0))
+    };
+    // vh of a typical design of the sweep (CT = 0.008 for fixed collective).
+    let vh = tip_speed * (0.5 * if trimmed { 0.0105_f64 } else { 0.008 }).sqrt();
+    let m = n(r);
+    let mut climb: Vec<String> =
+        (0..m).map(|_| format!("{:?}", r.random_range(-3.0 * vh..3.0 * vh))).collect();
+    if r.random_bool(0.5) {
+        climb[0] = "0.0".into();
+    }
+    let atmosphere = if r.random_bool(0.7) {
+        format!("altitude_m = {:?}", r.random_range(0.0..4000.0))
+    } else {
+        format!(
+            "density_kgm3 = {:?}\nsound_speed_mps = {:?}",
+            r.random_range(0.8..1.3),
+            r.random_range(320.0..345.0)
+        )
+    };
+    let tip_loss = if r.random_bool(0.75) { "prandtl" } else { "none" };
+    let hub_loss = r.random_bool(0.3);
+    let swirl = r.random_bool(0.3);
+    let small_angle = r.random_bool(0.1);
+    let stations = [12, 20, 30][r.random_range(0..3)];
+    let text = format!(
+        r#"
+name = "random {seed}"
+mode = "hover"
+[rotor]
+radius_m = {radius:?}
+blades = {blades}
+root_cutout = {root_cutout}
+twist_deg = {twist}
+twist_kind = "{twist_kind}"
+taper = {taper}
+solidity = {solidity}
+tip_speed_mps = {tip_speed_text}
+[airfoil]
+lift_slope = {lift_slope}
+alpha0_deg = {alpha0:?}
+cd0 = {cd0}
+cl_max = {cl_max}
+cl_min = {cl_min:?}
+mach_crit = {mach_crit:?}
+compressibility = {compressibility}
+[operating]
+{atmosphere}
+{control}
+climb_speed_mps = [{climb}]
+tip_loss = "{tip_loss}"
+hub_loss = {hub_loss}
+swirl = {swirl}
+[numerics]
+radial_stations = {stations}
+small_angle = {small_angle}
+"#,
+        radius = r.random_range(0.5..10.0),
+        climb = climb.join(", "),
+    );
+    parse_str(Path::new(&format!("random-{seed}.toml")), &text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+}
+
+#[test]
+fn random_designs_match_the_cpu() {
+    let Some(ctx) = gpu() else { return };
+    eprintln!("adapter: {:?}", ctx.adapter_info());
+    let mut ev = GpuEvaluator::new(ctx);
+    let mut cpu_ev = CpuEvaluator::default();
+    let mut report = Report::default();
+    let (mut t_cpu, mut t_gpu) = (0.0, 0.0);
+    for seed in 0..16 {
+        let sweep = random_sweep(seed);
+        let range = 0..sweep.len();
+        let t = std::time::Instant::now();
+        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
+        t_cpu += t.elapsed().as_secs_f64();
+        let t = std::time::Instant::now();
+        let (gpu, _) = run(&mut ev, &sweep, range.clone());
+        t_gpu += t.elapsed().as_secs_f64();
+        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+    }
+    eprintln!("cpu {t_cpu:.2} s, gpu {t_gpu:.2} s");
+    report.check();
+}
+
+/// Ranges of at most `n` designs spread over `sweep` (all of it when small).
+fn windows(sweep: &Sweep, n: u64) -> Vec<Range<u64>> {
+    let len = sweep.len();
+    if len <= 3 * n {
+        return std::iter::once(0..len).collect();
+    }
+    [0, len / 2 - n / 2, len - n].iter().map(|&s| s..s + n).collect()
+}
+
+#[test]
+fn shipped_sweeps_match_the_cpu() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .map(|d| {
+            d.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    if files.is_empty() {
+        eprintln!("no sweep files in {}", dir.display());
+        return;
+    }
+    let Some(ctx) = gpu() else { return };
+    let mut ev = GpuEvaluator::new(ctx);
+    let mut cpu_ev = CpuEvaluator::default();
+    let mut report = Report::default();
+    for f in &files {
+        let sweep = match rotorsweep::sweep::parse::load(f) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("skipping {} (not a hover sweep of this build?): {e}", f.display());
+                continue;
+            }
+        };
+        for range in windows(&sweep, 200) {
+            let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
+            let (gpu, _) = run(&mut ev, &sweep, range.clone());
+            report.compare(&f.file_name().unwrap().to_string_lossy(), &sweep, range, &cpu, &gpu);
+        }
+    }
+    report.check();
+}
+
+/// A cheap sweep of `twist x solidity` (fixed collective) plus optional extra axes text.
+fn grid_sweep(twist_steps: usize, solidity_steps: usize, extra: &str) -> Sweep {
+    let text = format!(
+        r#"
+[rotor]
+radius_m = 5.0
+blades = 4
+root_cutout = 0.1
+twist_deg = {{ from = -20.0, to = 0.0, steps = {twist_steps} }}
+solidity = {{ from = 0.04, to = 0.14, steps = {solidity_steps} }}
+tip_speed_mps = 200.0
+{extra}
+[operating]
+collective_deg = 9.0
+[numerics]
+radial_stations = 12
+"#
+    );
+    parse_str(Path::new("grid.toml"), &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn small_chunks_give_every_design_once_in_order() {
+    let Some(ctx) = gpu() else { return };
+    let sweep = grid_sweep(17, 59, "");
+    let range = 5..sweep.len(); // 998 designs: 9 chunks of 100 and one of 98
+    let (cpu, _) = run(&mut CpuEvaluator::default(), &sweep, range.clone());
+    let mut ev = GpuEvaluator::with_chunk_size(ctx, 100);
+    let (chunked, firsts) = run(&mut ev, &sweep, range.clone());
+    assert_eq!(firsts, (0..10).map(|k| 5 + 100 * k).collect::<Vec<u64>>());
+    assert_eq!(chunked.len(), cpu.len());
+    for (k, (c, g)) in cpu.iter().zip(&chunked).enumerate() {
+        assert_eq!(c.status, g.status, "design {}", range.start + k as u64);
+        assert!(
+            rel(g.ct, c.ct, 1e-4) <= REL_EPS,
+            "design {}: cpu {} gpu {}",
+            range.start + k as u64,
+            c.ct,
+            g.ct
+        );
+    }
+    // A failing sink stops the run with its error, and the evaluator stays usable.
+    let mut calls = 0;
+    let err = ev.evaluate(&sweep, range.clone(), &mut |_, _| {
+        calls += 1;
+        if calls == 2 {
+            anyhow::bail!("sink full")
+        } else {
+            Ok(())
+        }
+    });
+    assert!(err.is_err() && calls == 2);
+    let (again, _) = run(&mut ev, &sweep, range.clone());
+    assert_eq!(again, chunked, "rerun after an error differs");
+}
+
+#[test]
+fn grids_beyond_two_to_the_32_decode_on_the_device() {
+    let Some(ctx) = gpu() else { return };
+    // 2048^3 = 2^33 designs; the last ones need every digit.
+    let sweep = grid_sweep(2048, 2048, "taper = { from = 0.5, to = 1.0, steps = 2048 }");
+    assert_eq!(sweep.len(), 1 << 33);
+    let range = sweep.len() - 130..sweep.len() - 7;
+    let (cpu, _) = run(&mut CpuEvaluator::default(), &sweep, range.clone());
+    let (gpu, firsts) = run(&mut GpuEvaluator::with_chunk_size(ctx, 50), &sweep, range.clone());
+    assert_eq!(firsts, vec![range.start, range.start + 50, range.start + 100]);
+    for (k, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
+        assert_eq!(c.status, g.status, "design {}", range.start + k as u64);
+        assert!(
+            rel(g.ct, c.ct, 1e-4) <= REL_EPS,
+            "design {}: cpu {} gpu {}",
+            range.start + k as u64,
+            c.ct,
+            g.ct
+        );
+    }
+}
