@@ -102,31 +102,27 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
         let n = s.len();
         let n_cpu = cpu_designs.unwrap_or(n).min(n);
         println!("\n{label}: {n} designs, {} radial stations", s.options.radial_stations);
-        let cpu_run = if kind == BackendKind::Gpu { None } else { Some(timed(&mut cpu, s, n_cpu)?) };
-        if let Some((_, rate)) = &cpu_run {
-            println!(
-                "  cpu: {rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
-                rayon::current_num_threads()
-            );
-        }
+        let (cres, cpu_rate) = timed(&mut cpu, s, n_cpu)?;
+        println!(
+            "  cpu: {cpu_rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
+            rayon::current_num_threads()
+        );
         if let Some(g) = gpu.as_mut() {
             // Warm-up (pipeline caches, first allocation), then the timed run.
             timed(g.as_mut(), s, n.min(1024))?;
             let (res, rate) = timed(g.as_mut(), s, n)?;
             println!("  gpu: {rate:>14.0} designs/s ({n} designs)");
-            if let Some((cres, crate_)) = &cpu_run {
-                let d = compare(cres, &res[..cres.len()]);
-                println!("  gpu/cpu ratio: {:.2}", rate / crate_);
-                println!(
-                    "  worst differences over {} designs (status ok on both): CT {:.2e} rel, CP {:.2e} rel, FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
-                    cres.len(),
-                    d.ct,
-                    d.cp,
-                    d.fm,
-                    d.collective_deg,
-                    d.status_mismatch
-                );
-            }
+            let d = compare(&cres, &res[..cres.len()]);
+            println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);
+            println!(
+                "  worst differences over {} designs (status ok on both): CT {:.2e} rel, CP {:.2e} rel, FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
+                cres.len(),
+                d.ct,
+                d.cp,
+                d.fm,
+                d.collective_deg,
+                d.status_mismatch
+            );
         }
     }
     Ok(())

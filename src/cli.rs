@@ -47,7 +47,7 @@ enum Command {
     Bench {
         /// A sweep file; without one, two built-in UH-60-like grids (fixed collective, trimmed).
         sweep: Option<PathBuf>,
-        /// Paths to measure: `auto` both where a GPU exists, `cpu` or `gpu` one.
+        /// GPU adapter next to the CPU path: `auto` a hardware one if any, `gpu` any (software too), `cpu` none.
         #[arg(long, value_enum, default_value_t = BackendKind::Auto)]
         backend: BackendKind,
         /// Designs measured on the CPU path (the GPU path runs the whole grid).
