@@ -2,6 +2,7 @@
 
 use crate::backend::{self, BackendKind};
 use crate::bench;
+use crate::shard::ShardSpec;
 use crate::sweep::parse;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
@@ -35,6 +36,19 @@ enum Command {
         /// CPU threads [default: all cores].
         #[arg(long)]
         threads: Option<usize>,
+        /// Evaluate only shard I of N (0-based, block-cyclic) and write a shard folder
+        /// for `merge` [default out: out/<stem>.shard-I-of-N/].
+        #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+        shard: Option<ShardSpec>,
+    },
+    /// Merge the shard folders of one sweep into the outputs of a single run.
+    Merge {
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Shard folders (each of 0..N exactly once).
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Validate a sweep file; print grid size, axes and estimated work.
     Check {
@@ -59,6 +73,10 @@ enum Command {
     },
 }
 
+fn parse_shard(text: &str) -> Result<ShardSpec, String> {
+    ShardSpec::parse(text)
+}
+
 fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
     if let Some(n) = threads {
         rayon::ThreadPoolBuilder::new().num_threads(n).build_global().context("setting the thread count")?;
@@ -69,7 +87,7 @@ fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
 /// Runs the command line; errors are reported by `main` on one line.
 pub fn main_with(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Run { sweep, out, backend, quiet, threads } => {
+        Command::Run { sweep, out, backend, quiet, threads, shard } => {
             set_threads(threads)?;
             let s = parse::load(&sweep)?;
             crate::run::check_points_limit(&s)?;
@@ -92,7 +110,7 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                     info.adapter
                 );
             }
-            let outcome = crate::run::run(&s, &out, evaluator.as_mut(), !quiet, interrupt)?;
+            let outcome = crate::run::run(&s, &out, evaluator.as_mut(), !quiet, interrupt, shard)?;
             if !quiet {
                 eprintln!(
                     "rotorsweep: {} designs in {:.2} s ({:.0} designs/s); {} feasible in optimum.csv; output in {}",
@@ -103,6 +121,15 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                     out.display()
                 );
             }
+            Ok(())
+        }
+        Command::Merge { out, shards } => {
+            let designs = crate::shard::merge(&out, &shards)?;
+            eprintln!(
+                "rotorsweep: merged {} shards ({designs} designs) into {}",
+                shards.len(),
+                out.display()
+            );
             Ok(())
         }
         Command::Check { sweep } => {

@@ -16,4 +16,5 @@ pub mod model;
 pub mod output;
 pub mod reduce;
 pub mod run;
+pub mod shard;
 pub mod sweep;

@@ -1,13 +1,17 @@
 //! One run: sweep → evaluator → reducers → writers, into a staged output folder.
+//! A sharded run (`--shard I/N`) evaluates its share of the designs and writes a shard
+//! folder instead (`crate::shard`); `merge` turns shard folders into the same outputs
+//! through [`write_outputs`].
 
-use crate::eval::Evaluator;
+use crate::eval::{BackendInfo, Evaluator};
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{stem, write_heatmap};
-use crate::output::rows::RowWriter;
-use crate::output::summary::{summary_json, RunReport};
+use crate::output::rows::{fill_row, RowWriter};
+use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::HeatmapAccumulator;
 use crate::reduce::topk::TopK;
+use crate::shard::{self, ShardSpec};
 use crate::sweep::Sweep;
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -28,6 +32,29 @@ pub struct RunOutcome {
     pub optimum_rows: usize,
 }
 
+/// One ranked design, formatted: what `optimum.csv` and `summary.json` need of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// Objective value.
+    pub objective: f64,
+    /// Design index.
+    pub index: u64,
+    /// Its `optimum.csv` row.
+    pub fields: Vec<String>,
+    /// Its `summary.json` object.
+    pub design: serde_json::Value,
+}
+
+/// Everything reduced from a set of designs.
+pub struct Reduced {
+    /// Status counts and ranges.
+    pub counts: Counts,
+    /// The best feasible designs, best first (at most `output.top`).
+    pub candidates: Vec<Candidate>,
+    /// Heatmap envelopes.
+    pub maps: Vec<HeatmapAccumulator>,
+}
+
 /// Refuses a sweep whose `points.csv` would exceed `max_points` (before any work).
 pub fn check_points_limit(sweep: &Sweep) -> anyhow::Result<()> {
     let n = sweep.len();
@@ -41,20 +68,40 @@ pub fn check_points_limit(sweep: &Sweep) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs `sweep` on `evaluator` into `out`. `interrupt` stops the run cleanly (nothing
-/// is written); `progress` shows a bar on stderr when it is a terminal.
+fn progress_bar(total: u64, progress: bool) -> ProgressBar {
+    if !progress {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    b.set_style(
+        ProgressStyle::with_template(
+            "{bar:40} {percent:>3}% {human_pos}/{human_len} designs, {per_sec}, ETA {eta}",
+        )
+        .expect("static template"),
+    );
+    b
+}
+
+/// Runs `sweep` (or its shard `shard`) on `evaluator` into `out`. `interrupt` stops the
+/// run cleanly (nothing is written); `progress` shows a bar on stderr when it is a terminal.
 pub fn run(
     sweep: &Sweep,
     out: &Path,
     evaluator: &mut dyn Evaluator,
     progress: bool,
     interrupt: Arc<AtomicBool>,
+    shard: Option<ShardSpec>,
 ) -> anyhow::Result<RunOutcome> {
     check_points_limit(sweep)?;
     let started = Instant::now();
     let folder = StagedFolder::create(out)?;
     let info = evaluator.info();
     let n = sweep.len();
+    let ranges = match shard {
+        Some(s) => s.ranges(n),
+        None => std::iter::once(0..n).collect(),
+    };
+    let designs: u64 = ranges.iter().map(|r| r.end - r.start).sum();
     let mut points = if sweep.output.points {
         let f = File::create(folder.file("points.csv")).context("creating points.csv")?;
         Some(RowWriter::new(BufWriter::new(f), sweep, info.precision)?)
@@ -65,63 +112,98 @@ pub fn run(
     let mut topk = TopK::new(&sweep.output);
     let mut maps: Vec<HeatmapAccumulator> =
         sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(sweep, h)).collect();
-    let bar = if progress {
-        let b = ProgressBar::with_draw_target(Some(n), ProgressDrawTarget::stderr());
-        b.set_style(
-            ProgressStyle::with_template(
-                "{bar:40} {percent:>3}% {human_pos}/{human_len} designs, {per_sec}, ETA {eta}",
-            )
-            .expect("static template"),
-        );
-        b
-    } else {
-        ProgressBar::hidden()
-    };
-    evaluator.evaluate(sweep, 0..n, &mut |first, results| {
-        if interrupt.load(Ordering::Relaxed) {
-            bail!("interrupted: no output written");
-        }
-        for (k, r) in results.iter().enumerate() {
-            let index = first + k as u64;
-            counts.add(r);
-            topk.add(sweep, index, r);
-            for m in &mut maps {
-                m.add(sweep, index, r);
+    let bar = progress_bar(designs, progress);
+    for range in ranges {
+        evaluator.evaluate(sweep, range, &mut |first, results| {
+            if interrupt.load(Ordering::Relaxed) {
+                bail!("interrupted: no output written");
             }
-            if let Some(p) = &mut points {
-                p.write(sweep, index, r)?;
+            for (k, r) in results.iter().enumerate() {
+                let index = first + k as u64;
+                counts.add(r);
+                topk.add(sweep, index, r);
+                for m in &mut maps {
+                    m.add(sweep, index, r);
+                }
+                if let Some(p) = &mut points {
+                    p.write(sweep, index, r)?;
+                }
             }
-        }
-        bar.inc(results.len() as u64);
-        Ok(())
-    })?;
+            bar.inc(results.len() as u64);
+            Ok(())
+        })?;
+    }
     bar.finish_and_clear();
+    let points_written = match points {
+        Some(p) => {
+            p.finish()?;
+            true
+        }
+        None => false,
+    };
+    let candidates = topk
+        .ranked()
+        .iter()
+        .map(|r| {
+            let mut fields = Vec::new();
+            fill_row(&mut fields, sweep, r.index, &r.result, info.precision);
+            Candidate {
+                objective: r.objective,
+                index: r.index,
+                fields,
+                design: design_json(sweep, r.index, &r.result),
+            }
+        })
+        .collect();
+    let reduced = Reduced { counts, candidates, maps };
+    let wall_time_s = started.elapsed().as_secs_f64();
+    match shard {
+        Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
+        None => write_outputs(&folder, sweep, &info, &reduced, points_written, wall_time_s)?,
+    }
+    if interrupt.load(Ordering::Relaxed) {
+        bail!("interrupted: no output written");
+    }
+    folder.commit()?;
+    Ok(RunOutcome { designs, wall_time_s, optimum_rows: reduced.candidates.len() })
+}
+
+/// Writes `optimum.csv`, the heatmaps and `summary.json` of reduced results into the
+/// staged folder (`points.csv`, when written, is already there).
+pub fn write_outputs(
+    folder: &StagedFolder,
+    sweep: &Sweep,
+    info: &BackendInfo,
+    reduced: &Reduced,
+    points_written: bool,
+    wall_time_s: f64,
+) -> anyhow::Result<()> {
     let mut files = Vec::new();
-    if let Some(p) = points {
-        p.finish()?;
+    if points_written {
         files.push("points.csv".to_string());
     }
     let mut opt =
         RowWriter::new(BufWriter::new(File::create(folder.file("optimum.csv"))?), sweep, info.precision)?;
-    for r in topk.ranked() {
-        opt.write(sweep, r.index, &r.result)?;
+    for c in &reduced.candidates {
+        opt.write_fields(&c.fields)?;
     }
     opt.finish()?;
     files.push("optimum.csv".into());
-    let best = topk.ranked().first();
-    for m in &maps {
+    let best = reduced.candidates.first();
+    for m in &reduced.maps {
         write_heatmap(&folder.file(""), sweep, m, best.map(|b| b.index), info.precision)?;
         files.push(format!("{}.csv", stem(m)));
         files.push(format!("{}.png", stem(m)));
     }
     files.push("summary.json".into());
-    let wall_time_s = started.elapsed().as_secs_f64();
-    let json =
-        summary_json(&RunReport { sweep, backend: &info, counts: &counts, best, wall_time_s, files: &files });
+    let json = summary_json(&RunReport {
+        sweep,
+        backend: info,
+        counts: &reduced.counts,
+        best: best.map(|b| &b.design),
+        wall_time_s,
+        files: &files,
+    });
     std::fs::write(folder.file("summary.json"), json)?;
-    if interrupt.load(Ordering::Relaxed) {
-        bail!("interrupted: no output written");
-    }
-    folder.commit()?;
-    Ok(RunOutcome { designs: n, wall_time_s, optimum_rows: topk.ranked().len() })
+    Ok(())
 }

@@ -38,6 +38,19 @@ pub fn header(sweep: &Sweep) -> Vec<&'static str> {
     h
 }
 
+/// The fields of design `index`'s row, into `record`.
+pub fn fill_row(record: &mut Vec<String>, sweep: &Sweep, index: u64, r: &HoverResult, precision: Precision) {
+    record.clear();
+    for (pos, axis) in sweep.axes.iter().enumerate() {
+        record.push(format!("{}", axis.values[sweep.axis_digit(index, pos)]));
+    }
+    for c in output_columns(sweep) {
+        record.push((c.get)(r).map_or_else(String::new, |v| format_number(v, precision)));
+    }
+    record.push(status_text(r.status));
+    record.push(index.to_string());
+}
+
 impl<W: Write> RowWriter<W> {
     /// Starts a table on `out` and writes its header.
     pub fn new(out: W, sweep: &Sweep, precision: Precision) -> anyhow::Result<Self> {
@@ -48,16 +61,14 @@ impl<W: Write> RowWriter<W> {
 
     /// Writes the row of design `index`.
     pub fn write(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) -> anyhow::Result<()> {
-        self.record.clear();
-        for (pos, axis) in sweep.axes.iter().enumerate() {
-            self.record.push(format!("{}", axis.values[sweep.axis_digit(index, pos)]));
-        }
-        for c in output_columns(sweep) {
-            self.record.push((c.get)(r).map_or_else(String::new, |v| format_number(v, self.precision)));
-        }
-        self.record.push(status_text(r.status));
-        self.record.push(index.to_string());
+        fill_row(&mut self.record, sweep, index, r, self.precision);
         self.out.write_record(&self.record)?;
+        Ok(())
+    }
+
+    /// Writes a row already formatted (a candidate of a shard, when merging).
+    pub fn write_fields(&mut self, fields: &[String]) -> anyhow::Result<()> {
+        self.out.write_record(fields)?;
         Ok(())
     }
 

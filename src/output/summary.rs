@@ -4,7 +4,6 @@ use crate::eval::BackendInfo;
 use crate::model::status::{status_text, FLAGS};
 use crate::output::columns::HOVER_COLUMNS;
 use crate::reduce::counts::Counts;
-use crate::reduce::topk::Ranked;
 use crate::sweep::Sweep;
 use serde_json::{json, Map, Value};
 
@@ -16,8 +15,8 @@ pub struct RunReport<'a> {
     pub backend: &'a BackendInfo,
     /// Status counts and ranges.
     pub counts: &'a Counts,
-    /// The best design, if any was feasible.
-    pub best: Option<&'a Ranked>,
+    /// The best design (its `design_json`), if any was feasible.
+    pub best: Option<&'a Value>,
     /// Wall time of the evaluation and writing [s].
     pub wall_time_s: f64,
     /// Files written, by name.
@@ -73,7 +72,7 @@ pub fn summary_json(rep: &RunReport) -> String {
         "designs_per_s": rate,
         "objective": format!("{}:{}", if s.output.maximize { "max" } else { "min" }, s.output.objective),
         "constraints": s.output.constraints.iter().map(|c| json!({ "column": c.column, "bound": if c.is_max { "max" } else { "min" }, "value": c.bound })).collect::<Vec<_>>(),
-        "best": rep.best.map_or(Value::Null, |b| design_json(s, b.index, &b.result)),
+        "best": rep.best.cloned().unwrap_or(Value::Null),
         "ranges": ranges,
         "files": rep.files,
     });

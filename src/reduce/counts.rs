@@ -5,7 +5,7 @@ use crate::model::status::{FAILED, FLAGS};
 use crate::output::columns::HOVER_COLUMNS;
 
 /// Designs per status and min/max of each output column over designs that did not fail.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Counts {
     /// Designs seen.
     pub total: u64,
@@ -32,6 +32,22 @@ impl Default for Counts {
 }
 
 impl Counts {
+    /// Folds in the counts of a disjoint set of designs.
+    pub fn merge(&mut self, other: &Counts) {
+        self.total += other.total;
+        self.ok += other.ok;
+        self.failed += other.failed;
+        for (a, b) in self.per_flag.iter_mut().zip(&other.per_flag) {
+            *a += b;
+        }
+        for (a, b) in self.ranges.iter_mut().zip(&other.ranges) {
+            *a = match (*a, *b) {
+                (None, x) | (x, None) => x,
+                (Some((l1, h1)), Some((l2, h2))) => Some((l1.min(l2), h1.max(h2))),
+            };
+        }
+    }
+
     /// Adds one design.
     pub fn add(&mut self, r: &HoverResult) {
         self.total += 1;

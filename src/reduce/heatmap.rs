@@ -6,15 +6,51 @@ use crate::model::status::FAILED;
 use crate::reduce::value::ValueSource;
 use crate::sweep::{HeatmapSpec, Reduce, Sweep};
 
+/// Scale of the fixed-point sum behind `mean` cells: 2^56, resolution 1.4e-17, room for
+/// 2^30 designs of magnitude up to 2^41 in an i128. A fixed-point sum is exact and so
+/// independent of the order of summation: a sharded run merges to the same means.
+pub const MEAN_SCALE: f64 = (1u64 << 56) as f64;
+
 /// One cell of the envelope.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Cell {
-    /// Max or min so far, or the running sum for `mean`.
+    /// Max or min so far (unused for `mean`).
     pub value: f64,
+    /// Fixed-point sum (`MEAN_SCALE`) of the values, for `mean`.
+    pub sum: i128,
     /// Design achieving `value` (max/min), or the first design counted (mean).
     pub index: u64,
     /// Valid designs counted.
     pub count: u64,
+}
+
+impl Cell {
+    /// Folds `other` (the same cell of a disjoint set of designs) into this one, exactly
+    /// as if its designs had been added here: ties go to the lower design index.
+    pub fn merge(&mut self, other: &Cell, reduce: Reduce) {
+        if other.count == 0 {
+            return;
+        }
+        if self.count == 0 {
+            *self = *other;
+            return;
+        }
+        match reduce {
+            Reduce::Max | Reduce::Min => {
+                let better =
+                    if reduce == Reduce::Max { other.value > self.value } else { other.value < self.value };
+                if better || (other.value == self.value && other.index < self.index) {
+                    self.value = other.value;
+                    self.index = other.index;
+                }
+            }
+            Reduce::Mean => {
+                self.sum += other.sum;
+                self.index = self.index.min(other.index);
+            }
+        }
+        self.count += other.count;
+    }
 }
 
 /// Accumulates one heatmap.
@@ -66,7 +102,7 @@ impl HeatmapAccumulator {
             if cell.count == 0 {
                 cell.index = index;
             }
-            cell.value += v;
+            cell.sum += (v * MEAN_SCALE).round() as i128;
         } else if better {
             cell.value = v;
             cell.index = index;
@@ -79,13 +115,18 @@ impl HeatmapAccumulator {
         let c = &self.cells[iy * self.nx + ix];
         match (c.count, self.spec.reduce) {
             (0, _) => None,
-            (n, Reduce::Mean) => Some(c.value / n as f64),
+            (n, Reduce::Mean) => Some(c.sum as f64 / MEAN_SCALE / n as f64),
             _ => Some(c.value),
         }
     }
 
-    /// The raw cell (ix, iy).
-    pub fn cell(&self, ix: usize, iy: usize) -> &Cell {
-        &self.cells[iy * self.nx + ix]
+    /// Every cell, row-major (`iy * nx + ix`).
+    pub fn cells(&self) -> &[Cell] {
+        &self.cells
+    }
+
+    /// Every cell, row-major, to merge into.
+    pub fn cells_mut(&mut self) -> &mut [Cell] {
+        &mut self.cells
     }
 }

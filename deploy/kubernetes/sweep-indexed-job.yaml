@@ -1,0 +1,35 @@
+# One shard of a rotorsweep sweep per completion index, one GPU each, then a merge Job.
+# Edit IMAGE, the sweep path and the volume, then:
+#   kubectl apply -f deploy/kubernetes/sweep-indexed-job.yaml
+#   kubectl wait --for=condition=complete job/rotorsweep-shards --timeout=24h
+#   kubectl apply -f deploy/kubernetes/merge-job.yaml
+# completions (N) and the N of --shard must agree: both are 16 here.
+apiVersion: batch/v1
+kind: Job
+metadata:
+  name: rotorsweep-shards
+spec:
+  completionMode: Indexed
+  completions: 16
+  parallelism: 16
+  backoffLimitPerIndex: 2        # a failed shard is retried on its own
+  template:
+    spec:
+      restartPolicy: Never
+      containers:
+        - name: shard
+          image: IMAGE               # an image with the rotorsweep binary and the Vulkan loader
+          command: ["/bin/sh", "-c"]
+          args:
+            - >-
+              rotorsweep run /work/sweeps/bench_10m_trimmed.toml --backend auto --quiet
+              --shard ${JOB_COMPLETION_INDEX}/16
+              --out /work/run/shard-${JOB_COMPLETION_INDEX}
+          resources:
+            limits:
+              nvidia.com/gpu: 1
+          volumeMounts:
+            - { name: work, mountPath: /work }
+      volumes:
+        - name: work
+          persistentVolumeClaim: { claimName: rotorsweep-work }   # ReadWriteMany
