@@ -37,6 +37,14 @@ pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverRes
     Value::Object(m)
 }
 
+/// Peak resident memory of this process so far [MiB] (Linux `VmHWM`; `None` elsewhere).
+pub fn peak_memory_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
 /// The JSON text of `summary.json`.
 pub fn summary_json(rep: &RunReport) -> String {
     let s = rep.sweep;
@@ -70,6 +78,7 @@ pub fn summary_json(rep: &RunReport) -> String {
         "status_counts": counts,
         "wall_time_s": rep.wall_time_s,
         "designs_per_s": rate,
+        "peak_memory_mib": peak_memory_mib(),
         "objective": format!("{}:{}", if s.output.maximize { "max" } else { "min" }, s.output.objective),
         "constraints": s.output.constraints.iter().map(|c| json!({ "column": c.column, "bound": if c.is_max { "max" } else { "min" }, "value": c.bound })).collect::<Vec<_>>(),
         "best": rep.best.cloned().unwrap_or(Value::Null),
