@@ -106,7 +106,7 @@ fn merged_shards_equal_the_whole_run() {
         let summary = |p: &Path| {
             let mut v: serde_json::Value =
                 serde_json::from_str(&std::fs::read_to_string(p.join("summary.json")).unwrap()).unwrap();
-            for k in ["wall_time_s", "designs_per_s", "adapter", "backend", "precision"] {
+            for k in ["wall_time_s", "designs_per_s", "peak_memory_mib", "adapter", "backend", "precision"] {
                 v.as_object_mut().unwrap().remove(k);
             }
             v
