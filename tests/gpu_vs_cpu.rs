@@ -31,11 +31,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rotorsweep::cpu::annulus::{element, solve_annulus, Station, PHI_EDGE};
 use rotorsweep::cpu::evaluator::CpuEvaluator;
-use rotorsweep::cpu::polar::{lift_slope_at, stall_angles, wrap_angle};
+use rotorsweep::cpu::polar::{section_stall_angles, wrap_angle};
 use rotorsweep::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
 use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
-use rotorsweep::model::design::Design;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
 use rotorsweep::sweep::parse::parse_str;
@@ -79,7 +78,7 @@ fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<HoverRe
 /// Whether some station of the CPU solution at the CPU collective has its angle of
 /// attack within `STALL_EPS` of a stall angle.
 fn near_stall(sweep: &Sweep, index: u64, cpu: &HoverResult) -> bool {
-    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let d = sweep.design(index);
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
@@ -87,7 +86,7 @@ fn near_stall(sweep: &Sweep, index: u64, cpu: &HoverResult) -> bool {
     st[..n].iter().any(|s| {
         let el = solve_annulus(&d, s, d.theta_at(theta_75, s.r)).element;
         let mach = d.tip_mach() * s.r / el.phi.cos().abs().max(1e-12);
-        let (lo, hi) = stall_angles(&d.polar, lift_slope_at(&d.polar, mach));
+        let (lo, hi) = section_stall_angles(&d, mach);
         let alpha = wrap_angle(el.alpha);
         (alpha - lo).abs() < STALL_EPS || (alpha - hi).abs() < STALL_EPS
     })
@@ -97,7 +96,7 @@ fn near_stall(sweep: &Sweep, index: u64, cpu: &HoverResult) -> bool {
 /// inside the natural bracket `[phi_c, phi_z]` of `cpu::annulus::solve_annulus` (or, where
 /// that does not hold, between `phi_c` and the edge the walk heads for).
 fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
-    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let d = sweep.design(index);
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
@@ -133,7 +132,7 @@ fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
 /// that collective, on the CPU, within `REACH_EPS` of the target): CT(theta) is not
 /// monotonic there, and the two paths found different roots of the trim.
 fn other_trim_root(sweep: &Sweep, index: u64, gpu: &HoverResult) -> bool {
-    let d = Design::new(&sweep.design_params(index), &sweep.options);
+    let d = sweep.design(index);
     let Some(target) = d.ct_target else { return false };
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
     let mut st = vec![zero; MAX_STATIONS];
@@ -144,7 +143,7 @@ fn other_trim_root(sweep: &Sweep, index: u64, gpu: &HoverResult) -> bool {
 
 /// The thrust target of design `index`, when trimmed.
 fn ct_target(sweep: &Sweep, index: u64) -> Option<f64> {
-    Design::new(&sweep.design_params(index), &sweep.options).ct_target
+    sweep.design(index).ct_target
 }
 
 fn rel(g: f64, c: f64, floor: f64) -> f64 {
@@ -482,6 +481,11 @@ fn shipped_sweeps_match_the_cpu() {
                 continue;
             }
         };
+        if sweep.table.is_some() {
+            // The GPU path refuses tabulated polars in this build (see shaders/README.md).
+            eprintln!("skipping {} (tabulated polar: CPU path only)", f.display());
+            continue;
+        }
         for range in windows(&sweep, 200) {
             let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
             let (gpu, _) = run(&mut ev, &sweep, range.clone());

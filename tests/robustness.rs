@@ -11,7 +11,7 @@ use rotorsweep::model::params::{Param, N_PARAMS};
 use rotorsweep::model::status;
 
 /// A random design: every numeric parameter drawn over its range of interest.
-pub fn random_design(rng: &mut ChaCha8Rng) -> (Design, f64) {
+pub fn random_design(rng: &mut ChaCha8Rng) -> (Design<'static>, f64) {
     let mut p = [0.0; N_PARAMS];
     for q in Param::ALL {
         p[q.index()] = q.default_value().unwrap_or(0.0);

@@ -13,7 +13,7 @@
 
 use crate::cpu::brent::brent;
 use crate::cpu::inflow::momentum_loading;
-use crate::cpu::polar::{lift_slope_at, polar};
+use crate::cpu::polar::{lift_slope_at, section};
 use crate::model::design::Design;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -105,7 +105,7 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
     let loss = prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs());
     // Local Mach from the resultant without swirl (swirl changes it by well under 1 %).
     let mach = d.tip_mach() * r / cos_phi.abs().max(1e-12);
-    let sec = polar(&d.polar, alpha, mach);
+    let sec = section(d, alpha, mach);
     let (cn, cq) = if d.small_angle {
         (sec.cl, sec.cl * phi + sec.cd)
     } else {

@@ -3,7 +3,6 @@
 
 use crate::cpu::hover::{evaluate_hover, Scratch};
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
-use crate::model::design::Design;
 use crate::model::result::HoverResult;
 use crate::sweep::Sweep;
 use rayon::prelude::*;
@@ -21,8 +20,7 @@ pub struct CpuEvaluator {
 
 /// Evaluates one design of `sweep` by index (the single-design entry point).
 pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut Scratch) -> HoverResult {
-    let design = Design::new(&sweep.design_params(index), &sweep.options);
-    evaluate_hover(&design, scratch)
+    evaluate_hover(&sweep.design(index), scratch)
 }
 
 impl Evaluator for CpuEvaluator {

@@ -1,6 +1,7 @@
-//! The parametric section polar. Twin of `shaders/common/polar.wgsl`.
+//! The section polar: parametric, or a tabulated one. Twin of `shaders/common/polar.wgsl`.
 
-use crate::model::design::PolarCoeffs;
+use crate::model::design::{Design, PolarCoeffs};
+use crate::model::table::PolarTable;
 use std::f64::consts::PI;
 
 /// Width of the blend from attached flow to the flat plate past each stall angle [rad].
@@ -90,6 +91,81 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
     let cl = (1.0 - w) * cl_a.clamp(p.cl_min, p.cl_max) + w * cl_f;
     let cd = (1.0 - w) * cd_a + w * cd_f + rise;
     SectionLoads { cl, cd, stalled: true }
+}
+
+/// Section loads of design `d`: its table when it has one, else the parametric polar.
+pub fn section(d: &Design, alpha: f64, mach: f64) -> SectionLoads {
+    match d.table {
+        Some(t) => table_polar(t, alpha, mach),
+        None => polar(&d.polar, alpha, mach),
+    }
+}
+
+/// Stall angles (alpha_lo, alpha_hi) [rad] of design `d` at local Mach `mach`.
+pub fn section_stall_angles(d: &Design, mach: f64) -> (f64, f64) {
+    match d.table {
+        Some(t) => {
+            let (j, u) = mach_interval(t, mach);
+            let k = (j + 1).min(t.mach.len() - 1);
+            let lerp = |v: &[f64]| v[j] + u * (v[k] - v[j]);
+            (lerp(&t.stall_lo), lerp(&t.stall_hi))
+        }
+        None => stall_angles(&d.polar, lift_slope_at(&d.polar, mach)),
+    }
+}
+
+/// Index `i` of the interval `alpha[i]..alpha[i + 1]` holding `a` (binary search; the
+/// WGSL twin runs the same loop) and the fraction along it.
+pub fn alpha_interval(t: &PolarTable, a: f64) -> (usize, f64) {
+    let n = t.alpha.len();
+    let a = a.clamp(t.alpha[0], t.alpha[n - 1]);
+    let (mut lo, mut hi) = (0usize, n - 1);
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if t.alpha[mid] <= a {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let width = t.alpha[hi] - t.alpha[lo];
+    let f = if width > 0.0 { ((a - t.alpha[lo]) / width).clamp(0.0, 1.0) } else { 0.0 };
+    (lo, f)
+}
+
+/// Mach interval `j` (the row below) and fraction `u`, clamped at the table's ends
+/// (`u = 0` on a single-Mach table).
+pub fn mach_interval(t: &PolarTable, mach: f64) -> (usize, f64) {
+    let m = &t.mach;
+    let n = m.len();
+    if n == 1 || mach <= m[0] {
+        return (0, 0.0);
+    }
+    if mach >= m[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let mut j = 0;
+    while j + 2 < n && m[j + 1] <= mach {
+        j += 1;
+    }
+    (j, ((mach - m[j]) / (m[j + 1] - m[j])).clamp(0.0, 1.0))
+}
+
+/// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]) and in Mach (clamped
+/// at the table's Mach ends). Stalled beyond the table's stall angles (its cl maximum
+/// and minimum around the zero-lift angle), interpolated in Mach the same way.
+pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
+    let alpha = wrap_angle(alpha);
+    let na = t.alpha.len();
+    let (i, f) = alpha_interval(t, alpha);
+    let (j, u) = mach_interval(t, mach);
+    let k = (j + 1).min(t.mach.len() - 1);
+    let at = |v: &[f64], row: usize| v[row * na + i] + f * (v[row * na + i + 1] - v[row * na + i]);
+    let cl = at(&t.cl, j) + u * (at(&t.cl, k) - at(&t.cl, j));
+    let cd = at(&t.cd, j) + u * (at(&t.cd, k) - at(&t.cd, j));
+    let lo = t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]);
+    let hi = t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]);
+    SectionLoads { cl, cd, stalled: alpha > hi || alpha < lo }
 }
 
 #[cfg(test)]

@@ -107,6 +107,10 @@ impl Evaluator for GpuEvaluator {
         anyhow::ensure!(sweep.options.mode == Mode::Hover, "the GPU path evaluates hover/axial sweeps only");
         anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
         anyhow::ensure!(
+            sweep.table.is_none(),
+            "tabulated polars ([airfoil] table) run on the CPU path only in this build; use --backend cpu or auto"
+        );
+        anyhow::ensure!(
             sweep.options.radial_stations as usize <= MAX_STATIONS,
             "more than {MAX_STATIONS} radial stations"
         );

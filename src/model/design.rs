@@ -5,6 +5,7 @@
 use crate::model::atmosphere;
 use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
 use crate::model::params::{Param, ParamValues};
+use crate::model::table::PolarTable;
 
 /// Parametric airfoil polar coefficients (physics.md, "Airfoil section"), angles in radians.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,8 +33,12 @@ pub struct PolarCoeffs {
 }
 
 /// A design in non-dimensional form plus what turns it back into SI units.
+///
+/// `table` is the sweep's tabulated polar (the same for every design), borrowed from the
+/// [`crate::sweep::Sweep`]; with a table, `polar` holds the table's nominal values (for
+/// the closed-form starting guesses) and compressibility off.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Design {
+pub struct Design<'a> {
     /// Radius R [m].
     pub radius_m: f64,
     /// Blade count N.
@@ -72,11 +77,23 @@ pub struct Design {
     pub small_angle: bool,
     /// Number of radial stations.
     pub radial_stations: u32,
+    /// Tabulated polar instead of the parametric one.
+    pub table: Option<&'a PolarTable>,
 }
 
-impl Design {
-    /// Builds the design from its parameter values and the sweep's options.
-    pub fn new(p: &ParamValues, o: &Options) -> Design {
+impl Design<'static> {
+    /// The design with the sweep's tabulated polar (`None`: the parametric one).
+    pub fn with_table(self, table: Option<&PolarTable>) -> Design<'_> {
+        let mut d: Design<'_> = self;
+        d.table = table;
+        d
+    }
+}
+
+impl Design<'_> {
+    /// Builds the design from its parameter values and the sweep's options, with the
+    /// parametric polar (see [`Design::with_table`]).
+    pub fn new(p: &ParamValues, o: &Options) -> Design<'static> {
         let get = |k: Param| p[k.index()];
         let (density_kgm3, sound_speed_mps) = match o.atmosphere {
             AtmosphereSource::Isa => atmosphere::isa(get(Param::AltitudeM)),
@@ -123,6 +140,7 @@ impl Design {
             swirl: o.swirl,
             small_angle: o.small_angle,
             radial_stations: o.radial_stations,
+            table: None,
         }
     }
 

@@ -7,3 +7,4 @@ pub mod options;
 pub mod params;
 pub mod result;
 pub mod status;
+pub mod table;

@@ -7,10 +7,14 @@
 
 pub mod axis;
 pub mod parse;
+pub mod table;
 
+use crate::model::design::Design;
 use crate::model::options::Options;
 use crate::model::params::{Param, ParamValues};
+use crate::model::table::PolarTable;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 pub use axis::Axis;
 
@@ -96,6 +100,8 @@ pub struct Sweep {
     pub axes: Vec<Axis>,
     /// What to write.
     pub output: OutputSpec,
+    /// The tabulated polar of `[airfoil] table`, shared by every design.
+    pub table: Option<Arc<PolarTable>>,
 }
 
 impl Sweep {
@@ -127,6 +133,11 @@ impl Sweep {
     pub fn axis_digit(&self, index: u64, pos: usize) -> usize {
         let stride: u64 = self.axes[pos + 1..].iter().map(|a| a.values.len() as u64).product();
         ((index / stride) % self.axes[pos].values.len() as u64) as usize
+    }
+
+    /// Design `index`, with the sweep's tabulated polar when it has one.
+    pub fn design(&self, index: u64) -> Design<'_> {
+        Design::new(&self.design_params(index), &self.options).with_table(self.table.as_deref())
     }
 
     /// Parameter values of design `index`.

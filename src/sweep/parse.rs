@@ -29,6 +29,9 @@ pub fn load(path: &Path) -> Result<Sweep, InputError> {
         .map_err(|_| InputError::file(path, "the sweep file is not UTF-8 text"))?;
     let mut sweep = parse_str(path, &text)?;
     sweep.sha256 = hex(&Sha256::digest(&bytes));
+    if let Some(notice) = sweep.table.as_ref().and_then(|t| t.extension_notice()) {
+        eprintln!("{notice}");
+    }
     Ok(sweep)
 }
 
@@ -73,6 +76,11 @@ impl<'a> Parser<'a> {
         let mut radial_stations = 40u32;
         let mut small_angle = false;
         let mut output_item = None;
+        // `[airfoil] table` (text, offset), `cd_offset` (value, offset), `compressibility` offset.
+        let mut table_key: Option<(String, usize)> = None;
+        let mut cd_offset: Option<(f64, usize)> = None;
+        let mut compressibility_at = None;
+        let mut small_angle_at = None;
         for (key, item) in root.iter() {
             let k = key.get_ref().as_ref();
             match k {
@@ -116,10 +124,20 @@ impl<'a> Parser<'a> {
                                     other => return Err(self.err(value.span().start, &full, format!("unknown twist_kind \"{other}\"; expected \"linear\" or \"ideal\""))),
                                 }
                             }
-                            (Section::Airfoil, "compressibility") => compressibility = self.boolean(value, &full)?,
+                            (Section::Airfoil, "compressibility") => {
+                                compressibility = self.boolean(value, &full)?;
+                                compressibility_at = Some(value.span().start);
+                            }
                             (Section::Airfoil, "table") => {
-                                self.string(value, &full)?;
-                                return Err(self.err(value.span().start, &full, "tabulated polars are not available in this build; use the parametric polar keys"));
+                                let t = self.string(value, &full)?;
+                                if t.trim().is_empty() {
+                                    return Err(self.err(value.span().start, &full, "empty path: give the polar table file, relative to the sweep file's folder"));
+                                }
+                                table_key = Some((t.to_string(), value.span().start));
+                            }
+                            (Section::Airfoil, "cd_offset") => {
+                                let v = self.number(value, &full)?;
+                                cd_offset = Some((v, value.span().start));
                             }
                             (Section::Operating, "tip_loss") => {
                                 tip_loss = match self.string(value, &full)? {
@@ -152,7 +170,10 @@ impl<'a> Parser<'a> {
                             "azimuth_stations" => {
                                 self.integer(value, &full, 4, 1024)?;
                             }
-                            "small_angle" => small_angle = self.boolean(value, &full)?,
+                            "small_angle" => {
+                                small_angle = self.boolean(value, &full)?;
+                                small_angle_at = Some(value.span().start);
+                            }
                             _ => {
                                 return Err(self.unknown(
                                     sub,
@@ -267,6 +288,58 @@ impl<'a> Parser<'a> {
             }
         }
 
+        // A tabulated polar replaces the parametric one: its keys are refused beside it,
+        // and the nominal lift slope, zero-lift angle and stall lift of the table stand in
+        // for them (the closed-form starting guesses of the solvers use them).
+        let table = match &table_key {
+            None => {
+                if let Some((_, at)) = cd_offset {
+                    return Err(self.err(
+                        at,
+                        "airfoil.cd_offset",
+                        "applies to a tabulated polar only: give `table` too",
+                    ));
+                }
+                None
+            }
+            Some((file, at)) => {
+                if let Some((&p, (_, off))) =
+                    gathered.values.iter().find(|(p, _)| p.section() == Section::Airfoil)
+                {
+                    return Err(self.err(*off, &full_key(p), format!("`{}` belongs to the parametric polar; with `table` the tabulated polar gives lift and drag (remove one of them)", p.key())));
+                }
+                if let Some(off) = compressibility_at {
+                    return Err(self.err(
+                        off,
+                        "airfoil.compressibility",
+                        "with `table` the table's Mach numbers give the compressibility (remove one of them)",
+                    ));
+                }
+                if small_angle {
+                    return Err(self.err(
+                        small_angle_at.unwrap_or(*at),
+                        "numerics.small_angle",
+                        "the textbook small-angle mode needs the parametric polar, not `table`",
+                    ));
+                }
+                let dir = self.path.parent().unwrap_or(Path::new(""));
+                let path = dir.join(file);
+                if !path.is_file() {
+                    return Err(self.err(
+                        *at,
+                        "airfoil.table",
+                        format!("cannot read the polar table {}: no such file", path.display()),
+                    ));
+                }
+                let t = crate::sweep::table::read_table(&path, cd_offset.map_or(0.0, |c| c.0))?;
+                base[Param::LiftSlope.index()] = t.nominal.lift_slope;
+                base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
+                base[Param::ClMax.index()] = t.nominal.cl_max;
+                base[Param::ClMin.index()] = t.nominal.cl_min;
+                compressibility = false;
+                Some(std::sync::Arc::new(t))
+            }
+        };
         let options = Options {
             mode,
             twist_kind,
@@ -292,7 +365,16 @@ impl<'a> Parser<'a> {
         let name = name.unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
         });
-        Ok(Sweep { path: self.path.to_path_buf(), sha256: String::new(), name, options, base, axes, output })
+        Ok(Sweep {
+            path: self.path.to_path_buf(),
+            sha256: String::new(),
+            name,
+            options,
+            base,
+            axes,
+            output,
+            table,
+        })
     }
 
     fn output(&self, item: Option<&Item>, axes: &[Axis]) -> Result<OutputSpec, InputError> {
@@ -632,7 +714,7 @@ fn known_keys(section: Section) -> String {
     let mut keys: Vec<&str> = Param::ALL.iter().filter(|p| p.section() == section).map(|p| p.key()).collect();
     keys.extend(match section {
         Section::Rotor => &["twist_kind"][..],
-        Section::Airfoil => &["compressibility", "table"][..],
+        Section::Airfoil => &["compressibility", "table", "cd_offset"][..],
         Section::Operating => &["tip_loss", "hub_loss", "swirl", "inflow"][..],
     });
     keys.join(", ")
