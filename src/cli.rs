@@ -95,13 +95,6 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                 PathBuf::from("out")
                     .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))
             });
-            // Tabulated polars run on the CPU path only (the GPU path refuses them).
-            let backend = if s.table.is_some() && backend == backend::BackendKind::Auto {
-                eprintln!("rotorsweep: tabulated polar: using the CPU path (the GPU path does not take tables in this build)");
-                backend::BackendKind::Cpu
-            } else {
-                backend
-            };
             let mut evaluator = backend::select(backend)?;
             let interrupt = Arc::new(AtomicBool::new(false));
             let flag = interrupt.clone();

@@ -26,6 +26,10 @@
 //! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
 //! fixed-collective designs near zero thrust), FM within `REL_EPS` relative or absolute,
 //! collective within 0.01 deg.
+//!
+//! Tabulated polars: the same rules over random designs on the NACA 0012 table (full
+//! circle, one Mach number) and on a Mach-dependent table over -20..20 deg (extended to
+//! the full circle), through deep stall, descent and reverse flow inboard.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -298,14 +302,16 @@ fn list(rng: &mut ChaCha8Rng, n: usize, lo: f64, hi: f64) -> String {
 }
 
 /// A random sweep: 6-7 axes of 2-3 random values across the design space, with a random
-/// option set.
-fn random_sweep(seed: u64) -> Sweep {
+/// option set; on the polar table `table` when given (else a random parametric polar).
+fn random_sweep(seed: u64, table: Option<&Path>) -> Sweep {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let r = &mut rng;
     let n = |r: &mut ChaCha8Rng| r.random_range(2..=3usize);
     // Which parameters are axes: climb speed and the control always, four more of these.
-    let mut pool =
-        vec!["solidity", "twist_deg", "taper", "root_cutout", "tip_speed_mps", "blades", "airfoil"];
+    let mut pool = vec!["solidity", "twist_deg", "taper", "root_cutout", "tip_speed_mps", "blades"];
+    if table.is_none() {
+        pool.push("airfoil");
+    }
     let mut axes = Vec::new();
     for _ in 0..4 {
         let k = r.random_range(0..pool.len());
@@ -382,8 +388,14 @@ fn random_sweep(seed: u64) -> Sweep {
     let tip_loss = if r.random_bool(0.75) { "prandtl" } else { "none" };
     let hub_loss = r.random_bool(0.3);
     let swirl = r.random_bool(0.3);
-    let small_angle = r.random_bool(0.1);
+    let small_angle = r.random_bool(0.1) && table.is_none();
     let stations = [12, 20, 30][r.random_range(0..3)];
+    let airfoil = match table {
+        Some(t) => format!("table = {:?}", t.display().to_string()),
+        None => format!(
+            "lift_slope = {lift_slope}\nalpha0_deg = {alpha0:?}\ncd0 = {cd0}\ncl_max = {cl_max}\ncl_min = {cl_min:?}\nmach_crit = {mach_crit:?}\ncompressibility = {compressibility}"
+        ),
+    };
     let text = format!(
         r#"
 name = "random {seed}"
@@ -398,13 +410,7 @@ taper = {taper}
 solidity = {solidity}
 tip_speed_mps = {tip_speed_text}
 [airfoil]
-lift_slope = {lift_slope}
-alpha0_deg = {alpha0:?}
-cd0 = {cd0}
-cl_max = {cl_max}
-cl_min = {cl_min:?}
-mach_crit = {mach_crit:?}
-compressibility = {compressibility}
+{airfoil}
 [operating]
 {atmosphere}
 {control}
@@ -431,7 +437,7 @@ fn random_designs_match_the_cpu() {
     let mut report = Report::default();
     let (mut t_cpu, mut t_gpu) = (0.0, 0.0);
     for seed in 0..16 {
-        let sweep = random_sweep(seed);
+        let sweep = random_sweep(seed, None);
         let range = 0..sweep.len();
         let t = std::time::Instant::now();
         let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
@@ -442,6 +448,49 @@ fn random_designs_match_the_cpu() {
         report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
     }
     eprintln!("cpu {t_cpu:.2} s, gpu {t_gpu:.2} s");
+    report.check();
+}
+
+/// A Mach-dependent CSV polar over -20..20 deg only (so extended to the full circle):
+/// lift slope and stall falling with Mach, drag rising.
+fn mach_table_csv() -> String {
+    let mut s = String::from("mach,alpha_deg,cl,cd\n");
+    for (m, slope, stall) in [(0.2, 0.105, 14.0), (0.5, 0.118, 11.0), (0.75, 0.13, 7.5)] {
+        for k in 0..=40 {
+            let a = -20.0 + k as f64;
+            let attached = slope * (a + 0.5);
+            let cl = if a.abs() <= stall {
+                attached
+            } else {
+                slope * (stall * a.signum() + 0.5) * (1.0 - 0.03 * (a.abs() - stall))
+            };
+            let cd = 0.008 + 0.3 * m * m * 0.05 + 0.0004 * a * a;
+            s.push_str(&format!("{m},{a},{cl},{cd}\n"));
+        }
+    }
+    s
+}
+
+#[test]
+fn random_tabulated_designs_match_the_cpu() {
+    let Some(ctx) = gpu() else { return };
+    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-tables-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mach_table = dir.join("mach_table.csv");
+    std::fs::write(&mach_table, mach_table_csv()).unwrap();
+    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let mut ev = GpuEvaluator::new(ctx);
+    let mut cpu_ev = CpuEvaluator::default();
+    let mut report = Report::default();
+    for seed in 100..110 {
+        let table = if seed % 2 == 0 { &naca } else { &mach_table };
+        let sweep = random_sweep(seed, Some(table));
+        let range = 0..sweep.len();
+        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
+        let (gpu, _) = run(&mut ev, &sweep, range.clone());
+        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+    }
+    std::fs::remove_dir_all(&dir).ok();
     report.check();
 }
 
@@ -481,11 +530,6 @@ fn shipped_sweeps_match_the_cpu() {
                 continue;
             }
         };
-        if sweep.table.is_some() {
-            // The GPU path refuses tabulated polars in this build (see shaders/README.md).
-            eprintln!("skipping {} (tabulated polar: CPU path only)", f.display());
-            continue;
-        }
         for range in windows(&sweep, 200) {
             let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
             let (gpu, _) = run(&mut ev, &sweep, range.clone());

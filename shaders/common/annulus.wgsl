@@ -2,7 +2,8 @@
 // angle. Twin of `src/cpu/annulus.rs` (see there for the residual and the physical-root
 // rule: the natural bracket [phi_c, phi_z] between the zero-induction and zero-lift
 // angles, else a walk outward from phi_c), with the Brent loop of `src/cpu/brent.rs`
-// written out as `brent_phi`, since WGSL cannot pass the residual as a function.
+// written out (`brent_start`, `brent_advance`), since WGSL cannot pass the residual as a
+// function. `solve_annulus` visits the CPU's points in the CPU's order, as one loop.
 
 // Absolute tolerance of the inflow angle [rad]: f32 resolves phi to ~1e-7, the CPU's
 // 1e-13 is out of reach.
@@ -14,6 +15,9 @@ const MAX_BRENT_ITER: u32 = 100u;
 const GUESS_STEP: f32 = 0.05;
 // Iteration bound of the outward bracket search.
 const MAX_BRACKET_STEPS: u32 = 60u;
+// Most passes of the loop of one annulus solve: phi_c, the estimate, its step, phi_z, the
+// pass that reuses phi_z, the walk's start and steps, the Brent iterations (one spare).
+const MAX_ANNULUS_EVALS: u32 = 7u + MAX_BRACKET_STEPS + MAX_BRENT_ITER;
 // Closest approach of phi to +-pi/2 in full-angle mode. The CPU's pi/2 - 1e-9 rounds to
 // f32(pi/2) > pi/2, where cos(phi) < 0; pi/2 - 1e-4 keeps cos(phi) >= ~1e-4 > 0.
 const PHI_EDGE: f32 = 1.5707;
@@ -84,7 +88,7 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     let loss = prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi));
     // Local Mach from the resultant without swirl (swirl changes it by well under 1 %).
     let mach = tip_mach(d) * r / max(abs(cos_phi), 1e-12);
-    let sec = polar(d.polar, alpha, mach);
+    let sec = section_polar(d, alpha, mach);
     var cn: f32;
     var cq: f32;
     if d.small_angle {
@@ -181,198 +185,324 @@ fn opposite(f: f32, s: f32) -> bool {
     return sign(f) != s || f == 0.0;
 }
 
-// Solves the annulus at pitch `theta`: the natural bracket [phi_c, phi_z] where it
-// exists, tightened by a GUESS_STEP step from the closed-form estimate; else the
-// outward walk.
-fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
-    let phi_c = zero_induction_phi(d, st.r);
-    let ev_c = element(d, st, theta, phi_c);
-    let f_c = ev_c.residual;
-    let el_c = ev_c.el;
-    if f_c == 0.0 {
-        return AnnulusSolution(el_c, true);
-    }
-    let s = sign(f_c);
-    let phi_z = limit(d, theta - d.polar.alpha0);
-    if s * (phi_z - phi_c) <= 0.0 {
-        let guess = limit(d, closed_form_phi(d, st, theta));
-        var start = limit(d, phi_c + s * 1e-3);
-        if s * (guess - phi_c) > 0.0 {
-            start = guess;
-        }
-        return walk(d, st, theta, phi_c, f_c, el_c, start);
-    }
-    // Inside the natural bracket (phi_c, phi_z): the estimate, then one step from it
-    // toward the side the root is on.
-    let guess = closed_form_phi(d, st, theta);
-    if inside(guess, phi_z, phi_c, s) {
-        let ev_g = element(d, st, theta, guess);
-        let f_g = ev_g.residual;
-        if f_g == 0.0 {
-            return AnnulusSolution(ev_g.el, true);
-        }
-        let step = GUESS_STEP * abs(guess - phi_c);
-        if opposite(f_g, s) {
-            // The root lies between phi_c and the estimate.
-            let next = guess - s * step;
-            let ev_n = element(d, st, theta, next);
-            if opposite(ev_n.residual, s) {
-                return brent_phi(d, st, theta, phi_c, f_c, el_c, next, ev_n.residual, ev_n.el);
-            }
-            return brent_phi(d, st, theta, next, ev_n.residual, ev_n.el, guess, f_g, ev_g.el);
-        }
-        // The root lies between the estimate and phi_z.
-        var lo = guess;
-        var f_lo = f_g;
-        var el_lo = ev_g.el;
-        let next = guess + s * step;
-        if inside(next, phi_z, phi_c, s) {
-            let ev_n = element(d, st, theta, next);
-            if opposite(ev_n.residual, s) {
-                return brent_phi(d, st, theta, guess, f_g, ev_g.el, next, ev_n.residual, ev_n.el);
-            }
-            lo = next;
-            f_lo = ev_n.residual;
-            el_lo = ev_n.el;
-        }
-        let ev_z = element(d, st, theta, phi_z);
-        if opposite(ev_z.residual, s) {
-            return brent_phi(d, st, theta, lo, f_lo, el_lo, phi_z, ev_z.residual, ev_z.el);
-        }
-        return walk(d, st, theta, phi_c, f_c, el_c, phi_z);
-    }
-    let ev_z = element(d, st, theta, phi_z);
-    if opposite(ev_z.residual, s) {
-        return brent_phi(d, st, theta, phi_c, f_c, el_c, phi_z, ev_z.residual, ev_z.el);
-    }
-    return walk(d, st, theta, phi_c, f_c, el_c, phi_z);
+// Phases of `solve_annulus`: what the point just evaluated is.
+const PH_ZERO_INDUCTION: u32 = 0u;
+const PH_GUESS: u32 = 1u;
+const PH_STEP_TOWARD_C: u32 = 2u;
+const PH_STEP_TOWARD_Z: u32 = 3u;
+const PH_ZERO_LIFT: u32 = 4u;
+const PH_WALK: u32 = 5u;
+const PH_BRENT: u32 = 6u;
+
+// State of the Brent loop of `cpu::brent::brent` (tol = PHI_TOL): `el_b` belongs to b,
+// `el_a` to a, `el_cc` to c; the CPU's step `d` is `dd` here (`d` is the design).
+struct BrentState {
+    a: f32,
+    fa: f32,
+    el_a: Element,
+    b: f32,
+    fb: f32,
+    el_b: Element,
+    c: f32,
+    fc: f32,
+    el_cc: Element,
+    dd: f32,
+    e: f32,
+    it: u32,
 }
 
-// Outward bracket search from `phi_c` through `start`, then Brent.
-fn walk(d: Design, st: Station, theta: f32, phi_c: f32, f_c: f32, el_c: Element, start: f32) -> AnnulusSolution {
-    let s = sign(f_c);
-    var a = phi_c;
-    var f_a = f_c;
-    var el_a = el_c;
-    var b = start;
-    var ev_b = element(d, st, theta, b);
-    var f_b = ev_b.residual;
-    var el_b = ev_b.el;
-    var step = max(abs(b - phi_c), 1e-3);
-    var steps = 0u;
-    // `sign(f_b) == s` with f_b != 0 is the CPU's `f_b.signum() == s && f_b != 0.0`.
-    while sign(f_b) == s && f_b != 0.0 {
-        if steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= PHI_EDGE) {
-            return AnnulusSolution(el_b, false);
-        }
-        // Secant extrapolation from the last two points with 50 % overshoot, at least
-        // a doubling step, so that the bracket closes in one or two steps.
-        var secant = 0.0;
-        if f_a != f_b {
-            secant = (b - a) * f_b / (f_a - f_b);
-        }
-        let jump = max(1.5 * abs(secant), step);
-        step *= 2.0;
-        a = b;
-        f_a = f_b;
-        el_a = el_b;
-        b = limit(d, b + s * jump);
-        ev_b = element(d, st, theta, b);
-        f_b = ev_b.residual;
-        el_b = ev_b.el;
-        steps += 1u;
-    }
-    return brent_phi(d, st, theta, a, f_a, el_a, b, f_b, el_b);
-}
-
-// `cpu::brent::brent` with `element` as the function and tol = PHI_TOL (WGSL cannot
-// pass the residual, so the loop is written out for it; `brent_theta` in hover.wgsl is
-// the same loop for the trim). `el_b` belongs to b, `el_a` to a, `el_cc` to c; the
-// CPU's step `d` is `dd` here (`d` is the design). Returns the root's element.
-fn brent_phi(d: Design, st: Station, theta: f32, a_in: f32, fa_in: f32, el_a_in: Element, b_in: f32, fb_in: f32, el_b_in: Element) -> AnnulusSolution {
-    var a = a_in;
-    var fa = fa_in;
-    var el_a = el_a_in;
-    var b = b_in;
-    var fb = fb_in;
-    var el_b = el_b_in;
+// The start of `brent`: orders the bracket so that b is the better end.
+fn brent_start(a: f32, fa: f32, el_a: Element, b: f32, fb: f32, el_b: Element) -> BrentState {
     if abs(fa) < abs(fb) {
-        let ta = a; a = b; b = ta;
-        let tf = fa; fa = fb; fb = tf;
-        let te = el_a; el_a = el_b; el_b = te;
+        return BrentState(b, fb, el_b, a, fa, el_a, b, fb, el_b, a - b, a - b, 0u);
     }
-    var c = a;
-    var fc = fa;
-    var el_cc = el_a;
-    var dd = b - a;
-    var e = dd;
-    for (var it = 0u; it < MAX_BRENT_ITER; it++) {
-        if (fb > 0.0) == (fc > 0.0) && fb != 0.0 {
-            c = a;
-            fc = fa;
-            el_cc = el_a;
-            dd = b - a;
+    return BrentState(a, fa, el_a, b, fb, el_b, a, fa, el_a, b - a, b - a, 0u);
+}
+
+// One Brent iteration up to its evaluation: true when b has converged; else b moves to
+// the next point to evaluate.
+fn brent_advance(st: ptr<function, BrentState>) -> bool {
+    if ((*st).fb > 0.0) == ((*st).fc > 0.0) && (*st).fb != 0.0 {
+        (*st).c = (*st).a;
+        (*st).fc = (*st).fa;
+        (*st).el_cc = (*st).el_a;
+        (*st).dd = (*st).b - (*st).a;
+        (*st).e = (*st).dd;
+    }
+    if abs((*st).fc) < abs((*st).fb) {
+        (*st).a = (*st).b;
+        (*st).fa = (*st).fb;
+        (*st).el_a = (*st).el_b;
+        (*st).b = (*st).c;
+        (*st).fb = (*st).fc;
+        (*st).el_b = (*st).el_cc;
+        (*st).c = (*st).a;
+        (*st).fc = (*st).fa;
+        (*st).el_cc = (*st).el_a;
+    }
+    let a = (*st).a;
+    let b = (*st).b;
+    let c = (*st).c;
+    let fa = (*st).fa;
+    let fb = (*st).fb;
+    let fc = (*st).fc;
+    let tol1 = 2.0 * F32_EPSILON * abs(b) + 0.5 * PHI_TOL;
+    let xm = 0.5 * (c - b);
+    if abs(xm) <= tol1 || fb == 0.0 {
+        return true;
+    }
+    // fa != 0 (|fa| > |fb| >= 0) and fc != 0 (|fc| >= |fb| > 0) in the divisions;
+    // q == 0 makes `2 p < min(min1, min2)` false, so `p / q` is never taken then.
+    var dd = (*st).dd;
+    var e = (*st).e;
+    if abs(e) >= tol1 && abs(fa) > abs(fb) {
+        let sr = fb / fa;
+        var p: f32;
+        var q: f32;
+        if a == c {
+            p = 2.0 * xm * sr;
+            q = 1.0 - sr;
+        } else {
+            let qq = fa / fc;
+            let rr = fb / fc;
+            p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
+            q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
+        }
+        if p > 0.0 {
+            q = -q;
+        }
+        p = abs(p);
+        let min1 = 3.0 * xm * q - abs(tol1 * q);
+        let min2 = abs(e * q);
+        if 2.0 * p < min(min1, min2) {
             e = dd;
-        }
-        if abs(fc) < abs(fb) {
-            a = b;
-            fa = fb;
-            el_a = el_b;
-            b = c;
-            fb = fc;
-            el_b = el_cc;
-            c = a;
-            fc = fa;
-            el_cc = el_a;
-        }
-        let tol1 = 2.0 * F32_EPSILON * abs(b) + 0.5 * PHI_TOL;
-        let xm = 0.5 * (c - b);
-        if abs(xm) <= tol1 || fb == 0.0 {
-            return AnnulusSolution(el_b, true);
-        }
-        // fa != 0 (|fa| > |fb| >= 0) and fc != 0 (|fc| >= |fb| > 0) in the divisions;
-        // q == 0 makes `2 p < min(min1, min2)` false, so `p / q` is never taken then.
-        if abs(e) >= tol1 && abs(fa) > abs(fb) {
-            let sr = fb / fa;
-            var p: f32;
-            var q: f32;
-            if a == c {
-                p = 2.0 * xm * sr;
-                q = 1.0 - sr;
-            } else {
-                let qq = fa / fc;
-                let rr = fb / fc;
-                p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
-                q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = abs(p);
-            let min1 = 3.0 * xm * q - abs(tol1 * q);
-            let min2 = abs(e * q);
-            if 2.0 * p < min(min1, min2) {
-                e = dd;
-                dd = p / q;
-            } else {
-                dd = xm;
-                e = dd;
-            }
+            dd = p / q;
         } else {
             dd = xm;
             e = dd;
         }
-        a = b;
-        fa = fb;
-        el_a = el_b;
-        if abs(dd) > tol1 {
-            b += dd;
-        } else {
-            b += select(-tol1, tol1, xm > 0.0);
-        }
-        let ev = element(d, st, theta, b);
-        fb = ev.residual;
-        el_b = ev.el;
+    } else {
+        dd = xm;
+        e = dd;
     }
-    return AnnulusSolution(el_b, false);
+    (*st).dd = dd;
+    (*st).e = e;
+    (*st).a = b;
+    (*st).fa = fb;
+    (*st).el_a = (*st).el_b;
+    if abs(dd) > tol1 {
+        (*st).b = b + dd;
+    } else {
+        (*st).b = b + select(-tol1, tol1, xm > 0.0);
+    }
+    return false;
+}
+
+// Solves the annulus at pitch `theta`: the natural bracket [phi_c, phi_z] where it
+// exists, tightened by a GUESS_STEP step from the closed-form estimate; else the
+// outward walk; then Brent. The same points in the same order as the CPU's
+// `solve_annulus` (with its `brent`), written as one loop around a single `element`
+// call: every pipeline inlines all functions, and the CPU's shape (a dozen call sites
+// of `element`, inlined at each of the trim's evaluations) made the kernel's code, and
+// its compile time, many times larger. `phase` says what the point `x` just evaluated
+// is; the walk's first point phi_z reuses the element already evaluated there.
+fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
+    let phi_c = zero_induction_phi(d, st.r);
+    let phi_z = limit(d, theta - d.polar.alpha0);
+    var phase = PH_ZERO_INDUCTION;
+    var x = phi_c;
+    var s = 0.0;
+    var f_c = 0.0;
+    var el_c: Element;
+    var guess = 0.0;
+    var f_g = 0.0;
+    var el_g: Element;
+    var lo = 0.0;
+    var f_lo = 0.0;
+    var el_lo: Element;
+    // The walk: last two points (a, b), step and count.
+    var wa = 0.0;
+    var f_wa = 0.0;
+    var el_wa: Element;
+    var step = 0.0;
+    var steps = 0u;
+    var br: BrentState;
+    // A point to evaluate next, or `br` set up with its first point evaluated.
+    var brent_now = false;
+    // The last evaluation, and whether the next pass takes it again instead of a new one.
+    var ev: ElementEval;
+    var reuse = false;
+    for (var n = 0u; n < MAX_ANNULUS_EVALS; n++) {
+        if brent_now {
+            brent_now = false;
+            if brent_advance(&br) {
+                return AnnulusSolution(br.el_b, true);
+            }
+            x = br.b;
+            phase = PH_BRENT;
+        }
+        if !reuse {
+            ev = element(d, st, theta, x);
+        }
+        reuse = false;
+        let f = ev.residual;
+        switch phase {
+            case PH_ZERO_INDUCTION: {
+                f_c = f;
+                el_c = ev.el;
+                if f == 0.0 {
+                    return AnnulusSolution(ev.el, true);
+                }
+                s = sign(f);
+                if s * (phi_z - phi_c) <= 0.0 {
+                    // No natural bracket: walk outward from phi_c.
+                    let g = limit(d, closed_form_phi(d, st, theta));
+                    var start = limit(d, phi_c + s * 1e-3);
+                    if s * (g - phi_c) > 0.0 {
+                        start = g;
+                    }
+                    wa = phi_c;
+                    f_wa = f;
+                    el_wa = ev.el;
+                    step = max(abs(start - phi_c), 1e-3);
+                    x = start;
+                    phase = PH_WALK;
+                } else {
+                    guess = closed_form_phi(d, st, theta);
+                    lo = phi_c;
+                    f_lo = f;
+                    el_lo = ev.el;
+                    if inside(guess, phi_z, phi_c, s) {
+                        x = guess;
+                        phase = PH_GUESS;
+                    } else {
+                        x = phi_z;
+                        phase = PH_ZERO_LIFT;
+                    }
+                }
+            }
+            case PH_GUESS: {
+                f_g = f;
+                el_g = ev.el;
+                if f == 0.0 {
+                    return AnnulusSolution(ev.el, true);
+                }
+                let gstep = GUESS_STEP * abs(guess - phi_c);
+                if opposite(f, s) {
+                    // The root lies between phi_c and the estimate.
+                    x = guess - s * gstep;
+                    phase = PH_STEP_TOWARD_C;
+                } else {
+                    // The root lies between the estimate and phi_z.
+                    lo = guess;
+                    f_lo = f;
+                    el_lo = ev.el;
+                    let next = guess + s * gstep;
+                    if inside(next, phi_z, phi_c, s) {
+                        x = next;
+                        phase = PH_STEP_TOWARD_Z;
+                    } else {
+                        x = phi_z;
+                        phase = PH_ZERO_LIFT;
+                    }
+                }
+            }
+            case PH_STEP_TOWARD_C: {
+                if opposite(f, s) {
+                    br = brent_start(phi_c, f_c, el_c, x, f, ev.el);
+                } else {
+                    br = brent_start(x, f, ev.el, guess, f_g, el_g);
+                }
+                brent_now = true;
+            }
+            case PH_STEP_TOWARD_Z: {
+                if opposite(f, s) {
+                    br = brent_start(guess, f_g, el_g, x, f, ev.el);
+                    brent_now = true;
+                } else {
+                    lo = x;
+                    f_lo = f;
+                    el_lo = ev.el;
+                    x = phi_z;
+                    phase = PH_ZERO_LIFT;
+                }
+            }
+            case PH_ZERO_LIFT: {
+                if opposite(f, s) {
+                    br = brent_start(lo, f_lo, el_lo, phi_z, f, ev.el);
+                    brent_now = true;
+                } else {
+                    // No sign change up to phi_z: walk on from there (the walk's first
+                    // point is phi_z, evaluated just now: reused on the next pass).
+                    wa = phi_c;
+                    f_wa = f_c;
+                    el_wa = el_c;
+                    step = max(abs(phi_z - phi_c), 1e-3);
+                    steps = 0u;
+                    phase = PH_WALK;
+                    reuse = true;
+                }
+            }
+            case PH_WALK: {
+                let w = walk_step(d, s, &wa, &f_wa, &el_wa, x, f, ev.el, &step, &steps);
+                if w.done {
+                    return AnnulusSolution(ev.el, false);
+                }
+                if w.bracketed {
+                    br = brent_start(wa, f_wa, el_wa, x, f, ev.el);
+                    brent_now = true;
+                } else {
+                    x = w.next;
+                }
+            }
+            default: {
+                // PH_BRENT: the point b of the Brent loop.
+                br.fb = f;
+                br.el_b = ev.el;
+                br.it += 1u;
+                if br.it >= MAX_BRENT_ITER {
+                    return AnnulusSolution(ev.el, false);
+                }
+                brent_now = true;
+            }
+        }
+    }
+    // Not reached: every phase ends within MAX_ANNULUS_EVALS evaluations.
+    return AnnulusSolution(el_c, false);
+}
+
+// What one step of the outward walk decided.
+struct WalkStep {
+    // The walk gave up (too many steps, or at the edge): not converged.
+    done: bool,
+    // The point just evaluated closes the bracket [a, b].
+    bracketed: bool,
+    // Else the next point.
+    next: f32,
+}
+
+// The body of the CPU's walk loop for the point `b` just evaluated (residual `f_b`,
+// element `el_b`): bracketed when `f_b` is zero or of the sign opposite to `s`; else the
+// secant extrapolation from the last two points with 50 % overshoot, at least a doubling
+// step, so that the bracket closes in one or two steps. `a` moves on to `b` then.
+fn walk_step(d: Design, s: f32, a: ptr<function, f32>, f_a: ptr<function, f32>, el_a: ptr<function, Element>,
+    b: f32, f_b: f32, el_b: Element, step: ptr<function, f32>, steps: ptr<function, u32>) -> WalkStep {
+    // `sign(f_b) == s` with f_b != 0 is the CPU's `f_b.signum() == s && f_b != 0.0`.
+    if !(sign(f_b) == s && f_b != 0.0) {
+        return WalkStep(false, true, b);
+    }
+    if *steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= PHI_EDGE) {
+        return WalkStep(true, false, b);
+    }
+    var secant = 0.0;
+    if *f_a != f_b {
+        secant = (b - *a) * f_b / (*f_a - f_b);
+    }
+    let jump = max(1.5 * abs(secant), *step);
+    *step = *step * 2.0;
+    *a = b;
+    *f_a = f_b;
+    *el_a = el_b;
+    *steps = *steps + 1u;
+    return WalkStep(false, false, limit(d, b + s * jump));
 }

@@ -2,7 +2,7 @@
 //! layout and the reusable chunk buffers.
 
 use crate::gpu::layout::{ChunkHeader, HoverRecord, WORKGROUP_SIZE};
-use crate::gpu::shader::{compose, HOVER_ENTRY, KERNELS};
+use crate::gpu::shader::{compose, PolarSource, HOVER_ENTRY, KERNELS};
 use anyhow::Context as _;
 use std::borrow::Cow;
 
@@ -117,13 +117,77 @@ pub fn devices_report() -> String {
     out
 }
 
-/// Device, queue, pipeline and chunk buffers, built once and reused for every chunk.
+/// A compiled hover pipeline and its bind group layout.
+pub(crate) struct Pipeline {
+    pub(crate) pipeline: wgpu::ComputePipeline,
+    pub(crate) layout: wgpu::BindGroupLayout,
+}
+
+impl Pipeline {
+    /// Compiles the hover kernel with the section polar of `polar` (bindings 0-4, and 5
+    /// for the table).
+    fn new(
+        device: &wgpu::Device,
+        info: &wgpu::AdapterInfo,
+        workgroup_size: u32,
+        polar: PolarSource,
+    ) -> anyhow::Result<Pipeline> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("hover.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(KERNELS[0].1, polar))),
+        });
+        let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let mut entries =
+            vec![entry(0, true), entry(1, true), entry(2, true), entry(3, true), entry(4, false)];
+        if polar == PolarSource::Table {
+            entries.push(entry(5, true));
+        }
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("hover"),
+            entries: &entries,
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("hover"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("hover"),
+            layout: Some(&pipeline_layout),
+            module: &module,
+            entry_point: Some(HOVER_ENTRY),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
+                ..Default::default()
+            },
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            anyhow::bail!("GPU pipeline creation ({polar:?} polar) failed on {}: {e}", info.name);
+        }
+        Ok(Pipeline { pipeline, layout })
+    }
+}
+
+/// Device, queue, pipelines and chunk buffers, built once and reused for every chunk.
 pub struct GpuContext {
     pub(crate) info: wgpu::AdapterInfo,
     pub(crate) device: wgpu::Device,
     pub(crate) queue: wgpu::Queue,
-    pub(crate) pipeline: wgpu::ComputePipeline,
-    pub(crate) layout: wgpu::BindGroupLayout,
+    /// The hover pipeline with the parametric polar.
+    pub(crate) parametric: Pipeline,
+    /// The hover pipeline with a tabulated polar, built on the first sweep with a table.
+    pub(crate) table: Option<Pipeline>,
     pub(crate) header: wgpu::Buffer,
     pub(crate) results: wgpu::Buffer,
     pub(crate) staging: Vec<wgpu::Buffer>,
@@ -162,44 +226,7 @@ impl GpuContext {
         .with_context(|| format!("cannot open GPU device {}", info.name))?;
 
         let workgroup_size = workgroup_size(&info);
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("hover.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(KERNELS[0].1))),
-        });
-        let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("hover"),
-            entries: &[entry(0, true), entry(1, true), entry(2, true), entry(3, true), entry(4, false)],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("hover"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("hover"),
-            layout: Some(&pipeline_layout),
-            module: &module,
-            entry_point: Some(HOVER_ENTRY),
-            compilation_options: wgpu::PipelineCompilationOptions {
-                constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
-                ..Default::default()
-            },
-            cache: None,
-        });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            anyhow::bail!("GPU pipeline creation failed on {}: {e}", info.name);
-        }
+        let parametric = Pipeline::new(&device, &info, workgroup_size, PolarSource::Parametric)?;
 
         // Chunk capacity from the device's limits: the result buffer must fit one storage
         // binding and one buffer; the dispatch folds onto y past the per-dimension limit.
@@ -239,8 +266,8 @@ impl GpuContext {
             info,
             device,
             queue,
-            pipeline,
-            layout,
+            parametric,
+            table: None,
             header,
             results,
             staging,
@@ -257,6 +284,23 @@ impl GpuContext {
     /// Whether the adapter is a software one (`DeviceType::Cpu`).
     pub fn is_software(&self) -> bool {
         is_software(&self.info)
+    }
+
+    /// Compiles the pipeline for `polar` unless it is there (the table one is compiled on
+    /// first use).
+    pub(crate) fn prepare(&mut self, polar: PolarSource) -> anyhow::Result<()> {
+        if polar == PolarSource::Table && self.table.is_none() {
+            self.table = Some(Pipeline::new(&self.device, &self.info, self.workgroup_size, polar)?);
+        }
+        Ok(())
+    }
+
+    /// The pipeline for `polar` ([`GpuContext::prepare`] must have built it).
+    pub(crate) fn pipeline(&self, polar: PolarSource) -> &Pipeline {
+        match polar {
+            PolarSource::Parametric => &self.parametric,
+            PolarSource::Table => self.table.as_ref().expect("GpuContext::prepare built the table pipeline"),
+        }
     }
 
     /// Largest number of designs per chunk.

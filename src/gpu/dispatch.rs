@@ -5,6 +5,8 @@ use crate::cpu::rotor::MAX_STATIONS;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
 use crate::gpu::context::GpuContext;
 use crate::gpu::layout::{control_code, option_flags, AxisDesc, ChunkHeader, HoverRecord, MAX_AXES};
+use crate::gpu::shader::PolarSource;
+use crate::gpu::table::table_buffer;
 use crate::model::options::Mode;
 use crate::model::params::N_PARAMS;
 use crate::model::result::HoverResult;
@@ -107,10 +109,6 @@ impl Evaluator for GpuEvaluator {
         anyhow::ensure!(sweep.options.mode == Mode::Hover, "the GPU path evaluates hover/axial sweeps only");
         anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
         anyhow::ensure!(
-            sweep.table.is_none(),
-            "tabulated polars ([airfoil] table) run on the CPU path only in this build; use --backend cpu or auto"
-        );
-        anyhow::ensure!(
             sweep.options.radial_stations as usize <= MAX_STATIONS,
             "more than {MAX_STATIONS} radial stations"
         );
@@ -122,6 +120,12 @@ impl Evaluator for GpuEvaluator {
         if range.is_empty() {
             return Ok(());
         }
+        let polar = if sweep.table.is_some() { PolarSource::Table } else { PolarSource::Parametric };
+        let table = match &sweep.table {
+            Some(t) => Some(table_buffer(t).map_err(|e| anyhow::anyhow!("{}: {e}", t.file.display()))?),
+            None => None,
+        };
+        self.ctx.prepare(polar)?;
         let ctx = &self.ctx;
         // Per-sweep inputs: base values, axis descriptors and values (f32).
         let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
@@ -153,16 +157,25 @@ impl Evaluator for GpuEvaluator {
         let base_buf = storage("base values", bytemuck::cast_slice(&base));
         let axes_buf = storage("axes", bytemuck::cast_slice(&descs));
         let values_buf = storage("axis values", bytemuck::cast_slice(&values));
+        let table_buf = table.map(|(head, values)| {
+            let mut bytes = bytemuck::bytes_of(&head).to_vec();
+            bytes.extend_from_slice(bytemuck::cast_slice(&values));
+            storage("polar table", &bytes)
+        });
+        let mut entries = vec![
+            wgpu::BindGroupEntry { binding: 0, resource: ctx.header.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 1, resource: base_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 2, resource: axes_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 3, resource: values_buf.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: 4, resource: ctx.results.as_entire_binding() },
+        ];
+        if let Some(b) = &table_buf {
+            entries.push(wgpu::BindGroupEntry { binding: 5, resource: b.as_entire_binding() });
+        }
         let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("hover"),
-            layout: &ctx.layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: ctx.header.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: base_buf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: axes_buf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: values_buf.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 4, resource: ctx.results.as_entire_binding() },
-            ],
+            layout: &ctx.pipeline(polar).layout,
+            entries: &entries,
         });
         let mut header = ChunkHeader {
             count: 0,
@@ -207,7 +220,7 @@ impl Evaluator for GpuEvaluator {
                     label: Some("hover"),
                     timestamp_writes: None,
                 });
-                pass.set_pipeline(&ctx.pipeline);
+                pass.set_pipeline(&ctx.pipeline(polar).pipeline);
                 pass.set_bind_group(0, &bind, &[]);
                 pass.dispatch_workgroups(gx, gy, 1);
             }

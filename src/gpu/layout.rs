@@ -125,6 +125,21 @@ pub struct ChunkHeader {
     pub base_digits: [u32; MAX_AXES],
 }
 
+/// Counts at the head of the tabulated-polar buffer. WGSL twin: `struct TableHeader` in
+/// `shaders/common/section_table.wgsl`; the values follow it (see `gpu::table`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct TableHeader {
+    /// Angles of attack per Mach row.
+    pub n_alpha: u32,
+    /// Mach rows.
+    pub n_mach: u32,
+    /// Bins of the angle lookup over -pi..pi.
+    pub n_bins: u32,
+    /// `n_bins / (2 pi)` [1/rad].
+    pub bin_scale: f32,
+}
+
 /// One axis. WGSL twin: `struct AxisDesc` in `shaders/hover.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
@@ -207,7 +222,7 @@ impl HoverRecord {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gpu::shader::{compose, KERNELS};
+    use crate::gpu::shader::{compose, PolarSource, KERNELS};
     use std::mem::{offset_of, size_of};
 
     /// Size and `(member, offset)` list of the WGSL struct `name` in `module`.
@@ -235,8 +250,9 @@ mod tests {
 
     #[test]
     fn wgsl_structs_match_rust_layout() {
-        let src = compose(KERNELS[0].1);
+        let src = compose(KERNELS[0].1, PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed WGSL parses");
+        assert_layout!(&module, TableHeader { n_alpha, n_mach, n_bins, bin_scale });
         assert_layout!(
             &module,
             ChunkHeader { count, row_len, n_axes, flags, control, radial_stations, base_digits }

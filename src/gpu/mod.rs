@@ -6,7 +6,8 @@
 //! - [`dispatch`]: [`GpuEvaluator`], the [`crate::eval::Evaluator`] of this path.
 //! - [`layout`]: the buffer structs shared with WGSL and the generated option constants.
 //! - [`shader`]: composition of a kernel's source (generated prelude + `shaders/common` +
-//!   kernel).
+//!   kernel), with the parametric or the tabulated section polar.
+//! - [`table`]: a tabulated polar as the table pipeline's storage buffer.
 //!
 //! ```no_run
 //! use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
@@ -20,6 +21,7 @@ pub mod context;
 pub mod dispatch;
 pub mod layout;
 pub mod shader;
+pub mod table;
 
 pub use context::{devices_report, AdapterPolicy, GpuContext};
 pub use dispatch::GpuEvaluator;

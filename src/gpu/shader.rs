@@ -1,9 +1,10 @@
 //! Composition of the WGSL kernels: generated prelude, shared snippets, kernel.
 //!
 //! The final source of a kernel is the fixed concatenation
-//! `prelude + common/polar + common/inflow + common/design + common/annulus + kernel`
-//! (WGSL resolves module-scope names in any order, so the order only keeps the text
-//! readable). The prelude is generated from Rust, the one source of truth for indices
+//! `prelude + common/polar + common/inflow + common/design + common/annulus + section +
+//! kernel`, where `section` is `common/section_parametric` or `common/section_table`
+//! ([`PolarSource`]: each pipeline compiles one polar only). WGSL resolves module-scope
+//! names in any order, so the order only keeps the text readable. The prelude is generated from Rust, the one source of truth for indices
 //! and bits: `Param::wgsl_constants` (`P_*`, `N_PARAMS`), `status::wgsl_constants`
 //! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `PRESENT_*`,
 //! `MAX_AXES`, `MAX_STATIONS`, `WORKGROUP_SIZE`). See `shaders/README.md`.
@@ -18,6 +19,30 @@ pub const COMMON: &[(&str, &str)] = &[
     ("common/design.wgsl", include_str!("../../shaders/common/design.wgsl")),
     ("common/annulus.wgsl", include_str!("../../shaders/common/annulus.wgsl")),
 ];
+
+/// Which section polar a kernel is composed with (`section_polar` in WGSL).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PolarSource {
+    /// The parametric polar (`common/section_parametric.wgsl`).
+    Parametric,
+    /// A tabulated polar in a storage buffer at binding 5 (`common/section_table.wgsl`).
+    Table,
+}
+
+impl PolarSource {
+    /// File name and text of the snippet that defines `section_polar`.
+    pub fn snippet(self) -> (&'static str, &'static str) {
+        match self {
+            PolarSource::Parametric => (
+                "common/section_parametric.wgsl",
+                include_str!("../../shaders/common/section_parametric.wgsl"),
+            ),
+            PolarSource::Table => {
+                ("common/section_table.wgsl", include_str!("../../shaders/common/section_table.wgsl"))
+            }
+        }
+    }
+}
 
 /// Every kernel: file name and text.
 pub const KERNELS: &[(&str, &str)] = &[("hover.wgsl", include_str!("../../shaders/hover.wgsl"))];
@@ -34,10 +59,11 @@ pub fn prelude() -> String {
     s
 }
 
-/// The full WGSL source of `kernel` (the text of one of [`KERNELS`]).
-pub fn compose(kernel: &str) -> String {
+/// The full WGSL source of `kernel` (the text of one of [`KERNELS`]) with the section
+/// polar of `polar`.
+pub fn compose(kernel: &str, polar: PolarSource) -> String {
     let mut s = prelude();
-    for (name, text) in COMMON {
+    for (name, text) in COMMON.iter().chain([polar.snippet()].iter()) {
         s.push_str(&format!("\n// ---- {name} ----\n"));
         s.push_str(text);
     }
@@ -52,16 +78,18 @@ mod tests {
 
     #[test]
     fn every_kernel_parses_and_validates() {
-        for (name, text) in KERNELS {
-            let src = compose(text);
+        for ((name, text), polar) in
+            KERNELS.iter().flat_map(|k| [PolarSource::Parametric, PolarSource::Table].map(|p| (k, p)))
+        {
+            let src = compose(text, polar);
             let module = naga::front::wgsl::parse_str(&src)
-                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&src)));
+                .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
             naga::valid::Validator::new(
                 naga::valid::ValidationFlags::all(),
                 naga::valid::Capabilities::default(),
             )
             .validate(&module)
-            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&src)));
+            .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
         }
     }
 }

@@ -1,7 +1,7 @@
 //! A tabulated section polar (`[airfoil] table = "..."`): cl and cd on one alpha x Mach
 //! grid, interpolated linearly in alpha and linearly in Mach (clamped at the table's
-//! Mach ends). The evaluation is `cpu::polar::table_polar` (WGSL twin `table_polar` in
-//! `shaders/common/polar.wgsl`); the readers of the file formats are in
+//! Mach ends). The evaluation is `cpu::polar::table_polar` (WGSL twin `section_polar` in
+//! `shaders/common/section_table.wgsl`); the readers of the file formats are in
 //! `sweep::table`.
 //!
 //! Building the grid from the curves of a file:
@@ -280,17 +280,6 @@ impl PolarTable {
             }
         }
         (alpha0, lo, hi)
-    }
-
-    /// The table as an f32 storage buffer for the GPU path (draft twin in
-    /// `shaders/drafts/polar_table.wgsl`): Mach numbers, angles, cl (Mach-major), cd,
-    /// negative and positive stall angles.
-    pub fn gpu_data(&self) -> Vec<f32> {
-        let mut v = Vec::new();
-        for part in [&self.mach, &self.alpha, &self.cl, &self.cd, &self.stall_lo, &self.stall_hi] {
-            v.extend(part.iter().map(|&x| x as f32));
-        }
-        v
     }
 
     /// One line for stderr when the table was extended.

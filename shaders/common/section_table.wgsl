@@ -1,0 +1,130 @@
+// Section loads of a tabulated polar: the `Some(table)` arm of `cpu::polar::section`
+// (twin of `table_polar`), composed instead of `section_parametric.wgsl`.
+//
+// The buffer (built by `gpu::table::table_buffer`) holds a header, then the Mach numbers
+// [n_mach], the angles [n_alpha] (-pi..pi), cl [n_mach * n_alpha] (Mach-major), cd (same),
+// the stall angles lo [n_mach] and hi [n_mach], and the bin index [n_bins]: for each of
+// n_bins equal bins over -pi..pi, the interval holding the bin's start. Every bin is no
+// wider than the closest two angles, so a bin holds at most one angle: the lookup is the
+// bin plus at most two steps up and one down (f32 rounding of the bin), with no loop.
+
+// Counts of the table buffer (twin of `gpu::layout::TableHeader`).
+struct TableHeader {
+    n_alpha: u32,
+    n_mach: u32,
+    n_bins: u32,
+    // n_bins / (2 pi) [1/rad].
+    bin_scale: f32,
+}
+
+struct PolarTableData {
+    head: TableHeader,
+    values: array<f32>,
+}
+
+@group(0) @binding(5) var<storage, read> polar_table: PolarTableData;
+
+// Element `i` of the table's values, the index clamped into the buffer.
+fn tab(i: u32) -> f32 {
+    let n = arrayLength(&polar_table.values);
+    return polar_table.values[min(i, max(n, 1u) - 1u)];
+}
+
+// Interval and fraction along it.
+struct Interval {
+    i: u32,
+    f: f32,
+}
+
+// Interval `i` of the angles holding `a` (twin of `alpha_interval`, which binary-searches
+// for the same interval) and the fraction along it.
+fn alpha_interval(a_in: f32) -> Interval {
+    let h = polar_table.head;
+    let o = h.n_mach;
+    let last = h.n_alpha - 2u;
+    let a = clamp(a_in, tab(o), tab(o + h.n_alpha - 1u));
+    let b = u32(clamp(floor((a - tab(o)) * h.bin_scale), 0.0, f32(h.n_bins - 1u)));
+    let o_bins = o + h.n_alpha + 2u * h.n_mach * h.n_alpha + 2u * h.n_mach;
+    var i = min(u32(tab(o_bins + b)), last);
+    if i < last && tab(o + i + 1u) <= a {
+        i += 1u;
+    }
+    if i < last && tab(o + i + 1u) <= a {
+        i += 1u;
+    }
+    if i > 0u && tab(o + i) > a {
+        i -= 1u;
+    }
+    let width = tab(o + i + 1u) - tab(o + i);
+    var f = 0.0;
+    if width > 0.0 {
+        f = clamp((a - tab(o + i)) / width, 0.0, 1.0);
+    }
+    return Interval(i, f);
+}
+
+// One halving of the Mach search `lo..hi` (`tab(lo) <= mach < tab(hi)`).
+fn mach_halving(s: vec2<u32>, mach: f32) -> vec2<u32> {
+    if s.y - s.x <= 1u {
+        return s;
+    }
+    let mid = (s.x + s.y) / 2u;
+    if tab(mid) <= mach {
+        return vec2<u32>(mid, s.y);
+    }
+    return vec2<u32>(s.x, mid);
+}
+
+// Mach interval `j` (the row below) and fraction, clamped at the table's ends (twin of
+// `mach_interval`): a binary search of six unrolled halvings, enough for the 64 rows of
+// `model::table::MAX_TABLE_MACHS` (`gpu::table::MACH_HALVINGS` asserts it).
+fn mach_interval(mach: f32) -> Interval {
+    let nm = polar_table.head.n_mach;
+    if nm <= 1u || mach <= tab(0u) {
+        return Interval(0u, 0.0);
+    }
+    if mach >= tab(nm - 1u) {
+        return Interval(nm - 2u, 1.0);
+    }
+    var s = vec2<u32>(0u, nm - 1u);
+    s = mach_halving(s, mach);
+    s = mach_halving(s, mach);
+    s = mach_halving(s, mach);
+    s = mach_halving(s, mach);
+    s = mach_halving(s, mach);
+    s = mach_halving(s, mach);
+    let j = s.x;
+    let w = tab(j + 1u) - tab(j);
+    var u = 0.0;
+    if w > 0.0 {
+        u = clamp((mach - tab(j)) / w, 0.0, 1.0);
+    }
+    return Interval(j, u);
+}
+
+// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]) and in Mach (clamped
+// at the table's Mach ends); stalled beyond the stall angles interpolated in Mach.
+fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
+    let h = polar_table.head;
+    let na = h.n_alpha;
+    let nm = h.n_mach;
+    let alpha = wrap_angle(alpha_in);
+    let ai = alpha_interval(alpha);
+    let mi = mach_interval(mach);
+    let j = mi.i;
+    let k = min(j + 1u, nm - 1u);
+    let o_cl = nm + na;
+    let o_cd = o_cl + nm * na;
+    let o_lo = o_cd + nm * na;
+    let o_hi = o_lo + nm;
+    let i = ai.i;
+    let f = ai.f;
+    let cl_j = tab(o_cl + j * na + i) + f * (tab(o_cl + j * na + i + 1u) - tab(o_cl + j * na + i));
+    let cl_k = tab(o_cl + k * na + i) + f * (tab(o_cl + k * na + i + 1u) - tab(o_cl + k * na + i));
+    let cd_j = tab(o_cd + j * na + i) + f * (tab(o_cd + j * na + i + 1u) - tab(o_cd + j * na + i));
+    let cd_k = tab(o_cd + k * na + i) + f * (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i));
+    let u = mi.f;
+    let lo = tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j));
+    let hi = tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j));
+    return SectionLoads(cl_j + u * (cl_k - cl_j), cd_j + u * (cd_k - cd_j), alpha > hi || alpha < lo);
+}
