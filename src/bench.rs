@@ -63,8 +63,11 @@ struct Diff {
     collective_deg: f64,
 }
 
+/// Worst differences of `b` against `a`: CT relative to max(|CT|, 1e-4), CP relative to
+/// max(|CP|, 1e-5) (the floors of the CPU-vs-GPU tests, for designs near zero thrust or
+/// power), FM and collective absolute.
 fn compare(a: &[HoverResult], b: &[HoverResult]) -> Diff {
-    let rel = |x: f64, y: f64| (x - y).abs() / x.abs().max(1e-12);
+    let rel = |x: f64, y: f64, floor: f64| (x - y).abs() / x.abs().max(floor);
     let mut d = Diff { status_mismatch: 0, ct: 0.0, cp: 0.0, fm: 0.0, collective_deg: 0.0 };
     for (x, y) in a.iter().zip(b) {
         if x.status != y.status {
@@ -74,8 +77,8 @@ fn compare(a: &[HoverResult], b: &[HoverResult]) -> Diff {
         if x.status != 0 {
             continue;
         }
-        d.ct = d.ct.max(rel(x.ct, y.ct));
-        d.cp = d.cp.max(rel(x.cp, y.cp));
+        d.ct = d.ct.max(rel(x.ct, y.ct, 1e-4));
+        d.cp = d.cp.max(rel(x.cp, y.cp, 1e-5));
         if let (Some(f), Some(g)) = (x.figure_of_merit, y.figure_of_merit) {
             d.fm = d.fm.max((f - g).abs());
         }
@@ -115,7 +118,7 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             let d = compare(&cres, &res[..cres.len()]);
             println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);
             println!(
-                "  worst differences over {} designs (status ok on both): CT {:.2e} rel, CP {:.2e} rel, FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
+                "  worst differences over {} designs (status ok on both): CT {:.2e} rel (floor 1e-4), CP {:.2e} rel (floor 1e-5), FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
                 cres.len(),
                 d.ct,
                 d.cp,
