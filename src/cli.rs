@@ -96,8 +96,12 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                     .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))
             });
             // Tabulated polars run on the CPU path only (the GPU path refuses them).
+            let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
             let backend = if s.table.is_some() && backend == backend::BackendKind::Auto {
                 eprintln!("rotorsweep: tabulated polar: using the CPU path (the GPU path does not take tables in this build)");
+                backend::BackendKind::Cpu
+            } else if forward && backend == backend::BackendKind::Auto {
+                eprintln!("rotorsweep: mode \"forward\": using the CPU path (the GPU path evaluates hover/axial flight only in this build)");
                 backend::BackendKind::Cpu
             } else {
                 backend

@@ -486,6 +486,15 @@ fn shipped_sweeps_match_the_cpu() {
             eprintln!("skipping {} (tabulated polar: CPU path only)", f.display());
             continue;
         }
+        if matches!(sweep.options.mode, rotorsweep::model::options::Mode::Forward(_)) {
+            // The GPU path refuses forward flight in this build.
+            let err = ev
+                .evaluate(&sweep, 0..1, &mut |_, _| Ok(()))
+                .expect_err("the GPU path refuses forward flight");
+            assert!(err.to_string().contains("hover/axial sweeps only"), "{err}");
+            eprintln!("skipping {} (forward flight: CPU path only, the GPU path refuses it)", f.display());
+            continue;
+        }
         for range in windows(&sweep, 200) {
             let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
             let (gpu, _) = run(&mut ev, &sweep, range.clone());

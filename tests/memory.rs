@@ -18,7 +18,8 @@ fn peak_mib(designs_per_axis: usize, dir: &std::path::Path) -> (f64, u64) {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     (s["peak_memory_mib"].as_f64().expect("Linux reports VmHWM"), s["designs"].as_u64().unwrap())
 }
 

@@ -81,7 +81,7 @@ pub struct AnnulusSolution {
 }
 
 /// Prandtl's loss factor `(2/pi) acos(exp(-k / |sin phi|))`, 1 where `k = 0`.
-fn prandtl(k: f64, abs_sin_phi: f64) -> f64 {
+pub fn prandtl(k: f64, abs_sin_phi: f64) -> f64 {
     if k <= 0.0 {
         return 1.0;
     }

@@ -1,8 +1,12 @@
 //! The CPU path as an [`Evaluator`]: rayon over designs, deterministic (each design is
 //! independent, results are collected in index order).
 
+use crate::cpu::forward::disk::FlightCase;
+use crate::cpu::forward::evaluate_forward;
 use crate::cpu::hover::{evaluate_hover, Scratch};
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
+use crate::model::design::Design;
+use crate::model::options::Mode;
 use crate::model::result::HoverResult;
 use crate::sweep::Sweep;
 use rayon::prelude::*;
@@ -20,7 +24,14 @@ pub struct CpuEvaluator {
 
 /// Evaluates one design of `sweep` by index (the single-design entry point).
 pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut Scratch) -> HoverResult {
-    evaluate_hover(&sweep.design(index), scratch)
+    match sweep.options.mode {
+        Mode::Hover => evaluate_hover(&sweep.design(index), scratch),
+        Mode::Forward(settings) => {
+            let p = sweep.design_params(index);
+            let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
+            evaluate_forward(&d, FlightCase::new(&p, settings), settings)
+        }
+    }
 }
 
 impl Evaluator for CpuEvaluator {

@@ -73,5 +73,6 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
         max_alpha_deg: loads.max_alpha.to_degrees(),
         stall_fraction: loads.stall_fraction,
         status: bits,
+        forward: None,
     }
 }

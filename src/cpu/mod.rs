@@ -3,6 +3,7 @@
 pub mod annulus;
 pub mod brent;
 pub mod evaluator;
+pub mod forward;
 pub mod hover;
 pub mod inflow;
 pub mod polar;

@@ -104,7 +104,10 @@ impl Evaluator for GpuEvaluator {
     }
 
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
-        anyhow::ensure!(sweep.options.mode == Mode::Hover, "the GPU path evaluates hover/axial sweeps only");
+        anyhow::ensure!(
+            sweep.options.mode == Mode::Hover,
+            "the GPU path evaluates hover/axial sweeps only: run mode \"forward\" with --backend cpu (or auto)"
+        );
         anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
         anyhow::ensure!(
             sweep.table.is_none(),

@@ -200,6 +200,7 @@ impl HoverRecord {
             max_alpha_deg: self.max_alpha_deg.into(),
             stall_fraction: self.stall_fraction.into(),
             status: self.status,
+            forward: None,
         }
     }
 }

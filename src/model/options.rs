@@ -5,6 +5,30 @@
 pub enum Mode {
     /// Axial flight: hover, climb and descent.
     Hover,
+    /// Forward flight (CPU path only): blade elements over azimuth and radius.
+    Forward(ForwardSettings),
+}
+
+/// Induced-inflow model of forward flight (`[operating] inflow`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForwardInflow {
+    /// Annulus momentum (Glauert per annulus) with Drees' variation: at `mu = 0` the hover BEMT.
+    Bemt,
+    /// One Glauert mean inflow with Drees' first-harmonic variation.
+    Glauert,
+    /// One Glauert mean inflow, uniform over the disk.
+    Uniform,
+}
+
+/// The settings of forward-flight mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ForwardSettings {
+    /// Inflow model.
+    pub inflow: ForwardInflow,
+    /// Number of azimuth stations (equally spaced from `psi = 0`).
+    pub azimuth_stations: u32,
+    /// Propulsive trim from `flat_plate_area_m2` (else `disk_angle_deg` is given).
+    pub propulsive: bool,
 }
 
 /// Spanwise pitch distribution.

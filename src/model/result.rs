@@ -1,6 +1,7 @@
-//! What one hover/axial design evaluation yields, in the units of `points.csv`.
+//! What one design evaluation yields, in the units of `points.csv`.
 
-/// Outputs of one axial-flight design (columns of `points.csv` after the inputs).
+/// Outputs of one design (columns of `points.csv` after the inputs): axial flight, and
+/// forward flight with its extra outputs in `forward`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct HoverResult {
     /// Collective pitch theta_75 [deg] (trimmed or given).
@@ -35,4 +36,39 @@ pub struct HoverResult {
     pub stall_fraction: f64,
     /// Status bits (`model::status`).
     pub status: u32,
+    /// Forward-flight outputs (`mode = "forward"` only; the GPU path never sets them).
+    pub forward: Option<ForwardResult>,
+}
+
+/// The outputs only forward flight has (physics.md, "Forward flight").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ForwardResult {
+    /// Lateral cyclic theta_1c [deg] (coefficient of cos psi).
+    pub theta_1c_deg: f64,
+    /// Longitudinal cyclic theta_1s [deg] (coefficient of sin psi).
+    pub theta_1s_deg: f64,
+    /// Coning beta0 [deg].
+    pub beta0_deg: f64,
+    /// Longitudinal flapping beta1c [deg] relative to the reference plane (0 when trimmed).
+    pub beta1c_deg: f64,
+    /// Lateral flapping beta1s [deg] relative to the reference plane (0 when trimmed).
+    pub beta1s_deg: f64,
+    /// Tip-path-plane (reference-plane) angle alpha_tpp [deg], positive forward.
+    pub disk_angle_deg: f64,
+    /// Parasite (propulsive) power coefficient `mu (CT tan alpha_tpp - CH)`.
+    pub cp_parasite: f64,
+    /// Climb power coefficient `lambda_c CT` (a part of `cp_induced`).
+    pub cp_climb: f64,
+    /// H-force coefficient CH (in-plane, aft positive).
+    pub ch: f64,
+    /// Rotor lift-to-effective-drag `CT mu / (CP - CP_parasite)` (where the denominator is positive).
+    pub l_over_de: Option<f64>,
+    /// Advancing-tip Mach number `M_tip (1 + mu)`.
+    pub advancing_tip_mach: f64,
+    /// Fraction of the disk (r0..1) in reverse flow, `UT < 0`.
+    pub reverse_flow_fraction: f64,
+    /// Thrust-weighted mean inflow ratio lambda through the tip-path plane.
+    pub inflow_ratio: f64,
+    /// Newton iterations of the trim (or of the free-flapping solve).
+    pub trim_iterations: u32,
 }

@@ -12,12 +12,16 @@ pub const STALLED: u32 = 4;
 /// induced-velocity curve was used.
 pub const VORTEX_RING: u32 = 8;
 
+/// Forward flight: the advancing-tip Mach number `M_tip (1 + mu)` exceeds `mach_crit`.
+pub const ADVANCING_TIP_MACH: u32 = 16;
+
 /// Every flag with its name, in the order names are joined in `status`.
 pub const FLAGS: &[(u32, &str)] = &[
     (THRUST_UNREACHABLE, "thrust_unreachable"),
     (NOT_CONVERGED, "not_converged"),
     (STALLED, "stalled"),
     (VORTEX_RING, "vortex_ring"),
+    (ADVANCING_TIP_MACH, "advancing_tip_mach"),
 ];
 
 /// Flags that make a design's numbers unusable as a solution: such designs never

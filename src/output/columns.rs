@@ -1,8 +1,10 @@
-//! The output columns of an axial-flight design: name (with unit), meaning, and how to
-//! read it from a result. One table drives `points.csv`, `optimum.csv`, objectives,
-//! constraints, heatmaps and the README's column reference.
+//! The output columns of a design: name (with unit), meaning, and how to read it from a
+//! result. These tables drive `points.csv`, `optimum.csv`, objectives, constraints,
+//! heatmaps and the README's column reference: [`HOVER_COLUMNS`] in every mode, then
+//! [`FORWARD_COLUMNS`] in forward mode.
 
-use crate::model::result::HoverResult;
+use crate::model::options::Mode;
+use crate::model::result::{ForwardResult, HoverResult};
 
 /// One output column of `points.csv`.
 pub struct Column {
@@ -22,20 +24,57 @@ pub const HOVER_COLUMNS: &[Column] = &[
     Column { name: "ct", unit: "-", doc: "Thrust coefficient T / (rho A (Omega R)^2)", get: |r| Some(r.ct) },
     Column { name: "cp", unit: "-", doc: "Power coefficient P / (rho A (Omega R)^3), equal to CQ", get: |r| Some(r.cp) },
     Column { name: "ct_over_sigma", unit: "-", doc: "Blade loading CT / sigma_e", get: |r| Some(r.ct_over_sigma) },
-    Column { name: "figure_of_merit", unit: "-", doc: "CT^1.5 / sqrt(2) / CP; hover (climb speed 0) with CT, CP > 0 only, else empty", get: |r| r.figure_of_merit },
-    Column { name: "kappa", unit: "-", doc: "Induced power factor: integral lambda_i dCT / (CT lambda_i,ideal), the ideal from momentum theory (hover: CT^1.5/sqrt 2); CT > 0 only", get: |r| r.kappa },
-    Column { name: "cp_induced", unit: "-", doc: "Induced plus climb power coefficient, integral lambda dCT", get: |r| Some(r.cp_induced) },
-    Column { name: "cp_profile", unit: "-", doc: "Profile power coefficient CP - cp_induced (includes the swirl loss when swirl is on)", get: |r| Some(r.cp_profile) },
+    Column { name: "figure_of_merit", unit: "-", doc: "CT^1.5 / sqrt(2) / CP; hover (climb speed 0) with CT, CP > 0 only, else empty (always empty in forward mode)", get: |r| r.figure_of_merit },
+    Column { name: "kappa", unit: "-", doc: "Induced power factor: integral lambda_i dCT / (CT lambda_i,ideal), the ideal from momentum theory (hover: CT^1.5/sqrt 2; forward: Glauert CT^2 / (2 sqrt(mu^2 + lambda^2)) at the same disk angle); CT > 0 only", get: |r| r.kappa },
+    Column { name: "cp_induced", unit: "-", doc: "Induced plus climb power coefficient, integral lambda dCT (forward: integral (lambda_i + lambda_c) dCT)", get: |r| Some(r.cp_induced) },
+    Column { name: "cp_profile", unit: "-", doc: "Profile power coefficient CP - cp_induced (includes the swirl loss when swirl is on; forward: CP - cp_induced - cp_parasite, the profile drag power integral 1/2 sigma u^3 cd)", get: |r| Some(r.cp_profile) },
     Column { name: "thrust_n", unit: "N", doc: "Rotor thrust", get: |r| Some(r.thrust_n) },
     Column { name: "power_kw", unit: "kW", doc: "Shaft power", get: |r| Some(r.power_kw) },
     Column { name: "torque_nm", unit: "N m", doc: "Shaft torque", get: |r| Some(r.torque_nm) },
     Column { name: "induced_velocity_mps", unit: "m/s", doc: "Mean induced velocity over the blade annuli (area-weighted), positive down", get: |r| Some(r.induced_velocity_mps) },
     Column { name: "tip_mach", unit: "-", doc: "Tip Mach number Omega R / a", get: |r| Some(r.tip_mach) },
-    Column { name: "max_alpha_deg", unit: "deg", doc: "Largest section angle of attack", get: |r| Some(r.max_alpha_deg) },
-    Column { name: "stall_fraction", unit: "-", doc: "Fraction of the blade span (r0..1) beyond a stall angle", get: |r| Some(r.stall_fraction) },
+    Column { name: "max_alpha_deg", unit: "deg", doc: "Largest section angle of attack (forward: where the flow is mostly chordwise, UT >= |UP|)", get: |r| Some(r.max_alpha_deg) },
+    Column { name: "stall_fraction", unit: "-", doc: "Fraction of the blade span (r0..1) beyond a stall angle (forward: of the disk area, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)", get: |r| Some(r.stall_fraction) },
 ];
+
+/// Reads a forward-flight output (empty outside forward mode).
+fn fwd(r: &HoverResult, get: fn(&ForwardResult) -> f64) -> Option<f64> {
+    r.forward.as_ref().map(get)
+}
+
+/// Output columns forward mode adds, in `points.csv` order (after [`HOVER_COLUMNS`]).
+pub const FORWARD_COLUMNS: &[Column] = &[
+    Column { name: "cp_parasite", unit: "-", doc: "Forward: parasite (propulsive) power coefficient mu (CT tan alpha_tpp - CH); in propulsive trim the airframe drag power 1/2 (f/A) mu^3 / cos^2 alpha_tpp", get: |r| fwd(r, |f| f.cp_parasite) },
+    Column { name: "cp_climb", unit: "-", doc: "Forward: climb power coefficient lambda_c CT (a part of cp_induced)", get: |r| fwd(r, |f| f.cp_climb) },
+    Column { name: "l_over_de", unit: "-", doc: "Forward: rotor lift-to-effective-drag CT mu / (CP - cp_parasite); empty where the denominator is not positive", get: |r| r.forward.and_then(|f| f.l_over_de) },
+    Column { name: "theta_1c_deg", unit: "deg", doc: "Forward: lateral cyclic theta_1c (pitch term theta_1c cos psi)", get: |r| fwd(r, |f| f.theta_1c_deg) },
+    Column { name: "theta_1s_deg", unit: "deg", doc: "Forward: longitudinal cyclic theta_1s (pitch term theta_1s sin psi)", get: |r| fwd(r, |f| f.theta_1s_deg) },
+    Column { name: "beta0_deg", unit: "deg", doc: "Forward: coning angle beta0", get: |r| fwd(r, |f| f.beta0_deg) },
+    Column { name: "beta1c_deg", unit: "deg", doc: "Forward: longitudinal flapping beta1c relative to the reference plane (0 when trimmed to a thrust target: the reference plane is the tip-path plane)", get: |r| fwd(r, |f| f.beta1c_deg) },
+    Column { name: "beta1s_deg", unit: "deg", doc: "Forward: lateral flapping beta1s relative to the reference plane (0 when trimmed)", get: |r| fwd(r, |f| f.beta1s_deg) },
+    Column { name: "disk_angle_deg", unit: "deg", doc: "Forward: tip-path-plane angle alpha_tpp, positive tilted forward (given, or from propulsive trim)", get: |r| fwd(r, |f| f.disk_angle_deg) },
+    Column { name: "ch", unit: "-", doc: "Forward: rotor H-force coefficient H / (rho A (Omega R)^2), in the tip-path plane, aft positive", get: |r| fwd(r, |f| f.ch) },
+    Column { name: "inflow_ratio", unit: "-", doc: "Forward: thrust-weighted mean inflow ratio lambda through the tip-path plane (mu tan alpha_tpp + lambda_c + lambda_i)", get: |r| fwd(r, |f| f.inflow_ratio) },
+    Column { name: "advancing_tip_mach", unit: "-", doc: "Forward: advancing-tip Mach number M_tip (1 + mu)", get: |r| fwd(r, |f| f.advancing_tip_mach) },
+    Column { name: "reverse_flow_fraction", unit: "-", doc: "Forward: fraction of the disk area (r0..1) in reverse flow, UT < 0", get: |r| fwd(r, |f| f.reverse_flow_fraction) },
+    Column { name: "trim_iterations", unit: "-", doc: "Forward: Newton iterations of the trim (or of the free-flapping solve)", get: |r| fwd(r, |f| f64::from(f.trim_iterations)) },
+];
+
+/// Every output column of every mode.
+pub fn all_columns() -> impl Iterator<Item = &'static Column> {
+    HOVER_COLUMNS.iter().chain(FORWARD_COLUMNS)
+}
+
+/// The output columns of `mode`, in `points.csv` order.
+pub fn mode_columns(mode: Mode) -> impl Iterator<Item = &'static Column> {
+    let extra: &'static [Column] = match mode {
+        Mode::Hover => &[],
+        Mode::Forward(_) => FORWARD_COLUMNS,
+    };
+    HOVER_COLUMNS.iter().chain(extra)
+}
 
 /// Looks an output column up by name.
 pub fn find(name: &str) -> Option<&'static Column> {
-    HOVER_COLUMNS.iter().find(|c| c.name == name)
+    all_columns().find(|c| c.name == name)
 }

@@ -2,7 +2,7 @@
 
 use crate::eval::BackendInfo;
 use crate::model::status::{status_text, FLAGS};
-use crate::output::columns::HOVER_COLUMNS;
+use crate::output::columns::{all_columns, mode_columns};
 use crate::reduce::counts::Counts;
 use crate::sweep::Sweep;
 use serde_json::{json, Map, Value};
@@ -30,7 +30,7 @@ pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverRes
     for (pos, axis) in sweep.axes.iter().enumerate() {
         m.insert(axis.param.key().into(), json!(axis.values[sweep.axis_digit(index, pos)]));
     }
-    for c in HOVER_COLUMNS {
+    for c in mode_columns(sweep.options.mode) {
         m.insert(c.name.into(), (c.get)(r).map_or(Value::Null, |v| json!(v)));
     }
     m.insert("status".into(), json!(status_text(r.status)));
@@ -55,7 +55,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     }
     counts.insert("failed".into(), json!(rep.counts.failed));
     let mut ranges = Map::new();
-    for (c, r) in HOVER_COLUMNS.iter().zip(&rep.counts.ranges) {
+    for (c, r) in all_columns().zip(&rep.counts.ranges) {
         if let Some((lo, hi)) = r {
             ranges.insert(c.name.into(), json!({ "min": lo, "max": hi }));
         }

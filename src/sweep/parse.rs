@@ -2,7 +2,9 @@
 
 use crate::cpu::rotor::MAX_STATIONS;
 use crate::error::InputError;
-use crate::model::options::{AtmosphereSource, Control, Mode, Options, TwistKind};
+use crate::model::options::{
+    AtmosphereSource, Control, ForwardInflow, ForwardSettings, Mode, Options, TwistKind,
+};
 use crate::model::params::{Param, ParamValues, Section, N_PARAMS};
 use crate::output::columns;
 use crate::sweep::axis::{range_values, Axis, Spacing};
@@ -81,6 +83,11 @@ impl<'a> Parser<'a> {
         let mut cd_offset: Option<(f64, usize)> = None;
         let mut compressibility_at = None;
         let mut small_angle_at = None;
+        // `mode = "forward"` offset; `inflow` (model, offset); `azimuth_stations`; `swirl` offset.
+        let mut forward_at: Option<usize> = None;
+        let mut inflow: Option<(ForwardInflow, usize)> = None;
+        let mut azimuth_stations = 36u32;
+        let mut swirl_at = None;
         for (key, item) in root.iter() {
             let k = key.get_ref().as_ref();
             match k {
@@ -89,9 +96,13 @@ impl<'a> Parser<'a> {
                     let v = self.string(item, "mode")?;
                     mode = match v {
                         "hover" => Mode::Hover,
-                        "forward" | "mission" => {
+                        "forward" => {
+                            forward_at = Some(item.span().start);
+                            Mode::Hover
+                        }
+                        "mission" => {
                             return Err(self.err(item.span().start, "mode", format!(
-                                "mode \"{v}\" is not available in this build; use \"hover\" (axial flight: hover, climb, descent)"
+                                "mode \"{v}\" is not available in this build; use \"hover\" (axial flight: hover, climb, descent) or \"forward\""
                             )))
                         }
                         _ => {
@@ -121,7 +132,15 @@ impl<'a> Parser<'a> {
                                 twist_kind = match self.string(value, &full)? {
                                     "linear" => TwistKind::Linear,
                                     "ideal" => TwistKind::Ideal,
-                                    other => return Err(self.err(value.span().start, &full, format!("unknown twist_kind \"{other}\"; expected \"linear\" or \"ideal\""))),
+                                    other => {
+                                        return Err(self.err(
+                                            value.span().start,
+                                            &full,
+                                            format!(
+                                        "unknown twist_kind \"{other}\"; expected \"linear\" or \"ideal\""
+                                    ),
+                                        ))
+                                    }
                                 }
                             }
                             (Section::Airfoil, "compressibility") => {
@@ -143,16 +162,30 @@ impl<'a> Parser<'a> {
                                 tip_loss = match self.string(value, &full)? {
                                     "prandtl" => true,
                                     "none" => false,
-                                    other => return Err(self.err(value.span().start, &full, format!("unknown tip_loss \"{other}\"; expected \"prandtl\" or \"none\""))),
+                                    other => {
+                                        return Err(self.err(
+                                            value.span().start,
+                                            &full,
+                                            format!(
+                                            "unknown tip_loss \"{other}\"; expected \"prandtl\" or \"none\""
+                                        ),
+                                        ))
+                                    }
                                 }
                             }
                             (Section::Operating, "hub_loss") => hub_loss = self.boolean(value, &full)?,
-                            (Section::Operating, "swirl") => swirl = self.boolean(value, &full)?,
+                            (Section::Operating, "swirl") => {
+                                swirl = self.boolean(value, &full)?;
+                                swirl_at = Some(value.span().start);
+                            }
                             (Section::Operating, "inflow") => {
-                                match self.string(value, &full)? {
-                                    "bemt" | "glauert" | "uniform" => {}
+                                let model = match self.string(value, &full)? {
+                                    "bemt" => ForwardInflow::Bemt,
+                                    "glauert" => ForwardInflow::Glauert,
+                                    "uniform" => ForwardInflow::Uniform,
                                     other => return Err(self.err(value.span().start, &full, format!("unknown inflow \"{other}\"; expected \"bemt\", \"glauert\" or \"uniform\""))),
-                                }
+                                };
+                                inflow = Some((model, value.span().start));
                             }
                             _ => return Err(self.unknown(sub, &full, &known_keys(section))),
                         }
@@ -168,7 +201,7 @@ impl<'a> Parser<'a> {
                                 radial_stations = self.integer(value, &full, 2, MAX_STATIONS as i64)? as u32
                             }
                             "azimuth_stations" => {
-                                self.integer(value, &full, 4, 1024)?;
+                                azimuth_stations = self.integer(value, &full, 4, 1024)? as u32;
                             }
                             "small_angle" => {
                                 small_angle = self.boolean(value, &full)?;
@@ -276,7 +309,25 @@ impl<'a> Parser<'a> {
                 ))
             }
         };
+        if let Some(mode_at) = forward_at {
+            mode = Mode::Forward(self.forward_settings(
+                &gathered,
+                mode_at,
+                inflow.map(|i| i.0),
+                azimuth_stations,
+                swirl.then_some(swirl_at).flatten(),
+            )?);
+        } else if let Some((_, off)) = inflow {
+            return Err(self.err(
+                off,
+                "operating.inflow",
+                "applies to forward flight only; mode \"hover\" is axial flight",
+            ));
+        }
         for p in [Param::AdvanceRatio, Param::FlatPlateAreaM2, Param::DiskAngleDeg] {
+            if forward_at.is_some() {
+                break;
+            }
             if let Some((values, offset)) = gathered.values.get(&p) {
                 if p != Param::AdvanceRatio || values.iter().any(|&v| v != 0.0) {
                     return Err(self.err(
@@ -375,6 +426,43 @@ impl<'a> Parser<'a> {
             output,
             table,
         })
+    }
+
+    /// The settings of `mode = "forward"`, with its checks: one of `disk_angle_deg` and
+    /// `flat_plate_area_m2`; no swirl and no descent (hover-only models).
+    fn forward_settings(
+        &self,
+        gathered: &Gathered,
+        mode_at: usize,
+        inflow: Option<ForwardInflow>,
+        azimuth_stations: u32,
+        swirl_at: Option<usize>,
+    ) -> Result<ForwardSettings, InputError> {
+        let angle = gathered.values.get(&Param::DiskAngleDeg);
+        let area = gathered.values.get(&Param::FlatPlateAreaM2);
+        let propulsive = match (angle, area) {
+            (Some(_), None) => false,
+            (None, Some(_)) => true,
+            (Some(_), Some((_, off))) => {
+                return Err(self.err(*off, "operating.flat_plate_area_m2", "give only one of disk_angle_deg (disk angle given) and flat_plate_area_m2 (propulsive trim)"))
+            }
+            (None, None) => {
+                return Err(self.err(mode_at, "operating.flat_plate_area_m2", "mode \"forward\" needs the disk angle: give flat_plate_area_m2 (propulsive trim) or disk_angle_deg in [operating]"))
+            }
+        };
+        if let Some(off) = swirl_at {
+            return Err(self.err(
+                off,
+                "operating.swirl",
+                "swirl (wake rotation) is a hover-mode option; forward flight has no swirl model",
+            ));
+        }
+        if let Some((values, off)) = gathered.values.get(&Param::ClimbSpeedMps) {
+            if values.iter().any(|&v| v < 0.0) {
+                return Err(self.err(*off, "operating.climb_speed_mps", "descent is modelled in mode \"hover\" only (vortex ring state); forward flight takes climb_speed_mps >= 0"));
+            }
+        }
+        Ok(ForwardSettings { inflow: inflow.unwrap_or(ForwardInflow::Bemt), azimuth_stations, propulsive })
     }
 
     fn output(&self, item: Option<&Item>, axes: &[Axis]) -> Result<OutputSpec, InputError> {

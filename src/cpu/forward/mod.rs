@@ -1,0 +1,109 @@
+//! Forward flight on the CPU path (physics.md, "Forward flight"): the disk of blade
+//! elements ([`disk`]), the inflow models ([`inflow`]), the trim ([`trim`]), and the
+//! outputs of one design ([`evaluate_forward`]). The GPU path has no twin yet.
+//!
+//! Power breakdown (coefficients; each documented in `output::columns`):
+//! - `cp_induced = integral (lambda_i + lambda_c) dCT` (induced plus climb, as in hover);
+//! - `cp_parasite = mu (CT tan(alpha_tpp) - CH)`: the rotor's propulsive power, `mu` times
+//!   its net propulsive force; in propulsive trim this is the airframe's drag power
+//!   `1/2 (f/A) mu^3 / cos^2(alpha_tpp)`;
+//! - `cp_profile = CP - cp_induced - cp_parasite`. From the element energy balance
+//!   (`CQ = integral lambda dFz + integral 1/2 sigma u^3 cd - mu CH` plus the flap work,
+//!   which vanishes for trimmed first-harmonic flapping) this is the profile drag
+//!   dissipation `integral 1/2 sigma u^3 cd`, for constant `cd0` without radial flow
+//!   `sigma cd0 / 8 (1 + 3 mu^2)` (K = 3).
+
+pub mod disk;
+pub mod inflow;
+pub mod trim;
+
+use crate::cpu::annulus::Station;
+use crate::cpu::rotor::stations;
+use crate::model::design::Design;
+use crate::model::options::ForwardSettings;
+use crate::model::params::{Param, ParamValues};
+use crate::model::result::{ForwardResult, HoverResult};
+use crate::model::status;
+use disk::{Disk, FlightCase};
+use inflow::glauert_inflow;
+
+impl FlightCase {
+    /// The flight condition of a design's parameter values.
+    pub fn new(p: &ParamValues, settings: ForwardSettings) -> FlightCase {
+        let get = |k: Param| p[k.index()];
+        let area = std::f64::consts::PI * get(Param::RadiusM).powi(2);
+        FlightCase {
+            mu: get(Param::AdvanceRatio),
+            lock_number: get(Param::LockNumber),
+            f_over_a: settings.propulsive.then(|| get(Param::FlatPlateAreaM2) / area),
+            disk_angle: (!settings.propulsive).then(|| get(Param::DiskAngleDeg).to_radians()),
+            inflow: settings.inflow,
+        }
+    }
+}
+
+/// Evaluates one forward-flight design on the CPU path.
+pub fn evaluate_forward(d: &Design, case: FlightCase, settings: ForwardSettings) -> HoverResult {
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = vec![zero; d.radial_stations as usize];
+    let n = stations(d, &mut st);
+    let disk = Disk::new(d, &st[..n], case, settings.azimuth_stations);
+    let t = trim::trim(&disk, d.ct_target);
+    let s = t.state;
+    let l = t.loads;
+    let mu = case.mu;
+    let mut bits = 0;
+    if !t.converged {
+        bits |= status::NOT_CONVERGED;
+    }
+    if l.stall_fraction > 0.0 {
+        bits |= status::STALLED;
+    }
+    let advancing_tip_mach = d.tip_mach() * (1.0 + mu);
+    if advancing_tip_mach > d.polar.mach_crit {
+        bits |= status::ADVANCING_TIP_MACH;
+    }
+    let ct = l.ct;
+    let cp = l.cq;
+    let cp_climb = d.lambda_c * ct;
+    let cp_induced = l.cp_induced + cp_climb;
+    let cp_parasite = mu * (ct * s.alpha.tan() - l.ch);
+    let lambda_0 = disk.lambda_0(&s);
+    let kappa = (ct > 0.0).then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
+    let effective = cp - cp_parasite;
+    let scale = d.thrust_scale_n();
+    HoverResult {
+        collective_deg: s.theta_75.to_degrees(),
+        ct,
+        cp,
+        cp_induced,
+        cp_profile: cp - cp_induced - cp_parasite,
+        ct_over_sigma: ct / d.solidity,
+        figure_of_merit: None,
+        kappa,
+        thrust_n: ct * scale,
+        power_kw: cp * scale * d.tip_speed_mps / 1000.0,
+        torque_nm: cp * scale * d.radius_m,
+        induced_velocity_mps: l.lambda_i_mean * d.tip_speed_mps,
+        tip_mach: d.tip_mach(),
+        max_alpha_deg: l.max_alpha.to_degrees(),
+        stall_fraction: l.stall_fraction,
+        status: bits,
+        forward: Some(ForwardResult {
+            theta_1c_deg: s.theta_1c.to_degrees(),
+            theta_1s_deg: s.theta_1s.to_degrees(),
+            beta0_deg: s.beta0.to_degrees(),
+            beta1c_deg: s.beta1c.to_degrees(),
+            beta1s_deg: s.beta1s.to_degrees(),
+            disk_angle_deg: s.alpha.to_degrees(),
+            cp_parasite,
+            cp_climb,
+            ch: l.ch,
+            l_over_de: (effective > 0.0).then(|| ct * mu / effective),
+            advancing_tip_mach,
+            reverse_flow_fraction: l.reverse_fraction,
+            inflow_ratio: l.lambda_bar,
+            trim_iterations: t.iterations,
+        }),
+    }
+}
