@@ -59,7 +59,7 @@ enum Command {
     Devices,
     /// The same grid through the CPU and GPU paths: designs/s, ratio, worst differences.
     Bench {
-        /// A sweep file; without one, two built-in UH-60-like grids (fixed collective, trimmed).
+        /// A sweep file; without one, three built-in UH-60-like grids (fixed collective, trimmed, forward flight).
         sweep: Option<PathBuf>,
         /// GPU adapter next to the CPU path: `auto` a hardware one if any, `gpu` any (software too), `cpu` none.
         #[arg(long, value_enum, default_value_t = BackendKind::Auto)]
@@ -97,6 +97,11 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
             });
             // Tabulated polars run on the CPU path only (the GPU path refuses them).
             let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
+            anyhow::ensure!(
+                !(forward && backend == backend::BackendKind::Gpu),
+                "{}: mode \"forward\" runs on the CPU path only in this build: use --backend cpu or auto",
+                sweep.display()
+            );
             let backend = if s.table.is_some() && backend == backend::BackendKind::Auto {
                 eprintln!("rotorsweep: tabulated polar: using the CPU path (the GPU path does not take tables in this build)");
                 backend::BackendKind::Cpu

@@ -6,10 +6,12 @@
 use crate::eval::{BackendInfo, Evaluator};
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{stem, write_heatmap};
+use crate::output::power_curve::write_power_curves;
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::HeatmapAccumulator;
+use crate::reduce::power_curve::PowerCurves;
 use crate::reduce::topk::TopK;
 use crate::shard::{self, ShardSpec};
 use crate::sweep::Sweep;
@@ -21,6 +23,10 @@ use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
+
+/// Most curves (combinations of the axes other than `advance_ratio`) whose best
+/// endurance and best range a forward sweep reports in `power_curves.csv`.
+pub const MAX_CURVES: u64 = 1_000_000;
 
 /// What a finished run reports back to the command line.
 pub struct RunOutcome {
@@ -53,6 +59,9 @@ pub struct Reduced {
     pub candidates: Vec<Candidate>,
     /// Heatmap envelopes.
     pub maps: Vec<HeatmapAccumulator>,
+    /// Best endurance and best range along the `advance_ratio` axis (forward sweeps,
+    /// unsharded runs only).
+    pub curves: Option<PowerCurves>,
 }
 
 /// Refuses a sweep whose `points.csv` would exceed `max_points` (before any work).
@@ -112,6 +121,7 @@ pub fn run(
     let mut topk = TopK::new(&sweep.output);
     let mut maps: Vec<HeatmapAccumulator> =
         sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(sweep, h)).collect();
+    let mut curves = if shard.is_none() { PowerCurves::new(sweep, MAX_CURVES) } else { None };
     let bar = progress_bar(designs, progress);
     for range in ranges {
         evaluator.evaluate(sweep, range, &mut |first, results| {
@@ -124,6 +134,9 @@ pub fn run(
                 topk.add(sweep, index, r);
                 for m in &mut maps {
                     m.add(sweep, index, r);
+                }
+                if let Some(c) = &mut curves {
+                    c.add(sweep, index, r);
                 }
                 if let Some(p) = &mut points {
                     p.write(sweep, index, r)?;
@@ -155,7 +168,7 @@ pub fn run(
             }
         })
         .collect();
-    let reduced = Reduced { counts, candidates, maps };
+    let reduced = Reduced { counts, candidates, maps, curves };
     let wall_time_s = started.elapsed().as_secs_f64();
     match shard {
         Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
@@ -195,6 +208,15 @@ pub fn write_outputs(
         files.push(format!("{}.csv", stem(m)));
         files.push(format!("{}.png", stem(m)));
     }
+    let power_curve = match &reduced.curves {
+        Some(c) => {
+            let (written, json) =
+                write_power_curves(&folder.file(""), sweep, c, best.map(|b| b.index), info.precision)?;
+            files.extend(written);
+            Some(json)
+        }
+        None => None,
+    };
     files.push("summary.json".into());
     let json = summary_json(&RunReport {
         sweep,
@@ -203,6 +225,7 @@ pub fn write_outputs(
         best: best.map(|b| &b.design),
         wall_time_s,
         files: &files,
+        power_curve: power_curve.as_ref(),
     });
     std::fs::write(folder.file("summary.json"), json)?;
     Ok(())

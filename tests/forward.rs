@@ -299,3 +299,77 @@ fn forward_mode_input_errors_name_the_key() {
         assert!(e.contains("bad.toml") && e.contains(key), "{e}");
     }
 }
+
+/// Runs the binary on a shipped sweep into a fresh folder; returns the folder and stderr.
+fn run_shipped(name: &str, backend: &str) -> (std::path::PathBuf, std::process::Output) {
+    let dir =
+        std::env::temp_dir().join(format!("rotorsweep-forward-{name}-{backend}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let sweep = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps").join(name);
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
+        .args([
+            "run",
+            sweep.to_str().unwrap(),
+            "--backend",
+            backend,
+            "--quiet",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    (dir, o)
+}
+
+#[test]
+fn power_curve_outputs_report_both_optima_and_draw_the_curve() {
+    let (dir, o) = run_shipped("forward_power_curve.toml", "auto");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("mode \"forward\": using the CPU path"), "{stderr}");
+    // Best endurance and best range from points.csv, recomputed here.
+    let mut rd = csv::Reader::from_path(dir.join("points.csv")).unwrap();
+    let h = rd.headers().unwrap().clone();
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    let (imu, ip, icp) = (col("advance_ratio"), col("power_kw"), col("cp"));
+    let rows: Vec<Vec<f64>> = rd
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            vec![r[imu].parse().unwrap(), r[ip].parse().unwrap(), r[icp].parse().unwrap()]
+        })
+        .collect();
+    let endurance = rows.iter().min_by(|a, b| a[1].total_cmp(&b[1])).unwrap()[0];
+    let range =
+        rows.iter().filter(|r| r[0] > 0.0).min_by(|a, b| (a[2] / a[0]).total_cmp(&(b[2] / b[0]))).unwrap()[0];
+    let text = std::fs::read_to_string(dir.join("power_curves.csv")).unwrap();
+    let mut rd = csv::Reader::from_reader(text.as_bytes());
+    let h = rd.headers().unwrap().clone();
+    let row = rd.records().next().unwrap().unwrap();
+    let get = |name: &str| row[h.iter().position(|c| c == name).unwrap()].parse::<f64>().unwrap();
+    assert_eq!(get("best_endurance_mu"), endurance);
+    assert_eq!(get("best_range_mu"), range);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["mode"], "forward");
+    assert_eq!(s["power_curve"]["best_design_curve"]["best_endurance_mu"].as_f64(), Some(endurance));
+    assert_eq!(s["power_curve"]["best_design_curve"]["best_range_mu"].as_f64(), Some(range));
+    let png =
+        png::Decoder::new(std::io::BufReader::new(std::fs::File::open(dir.join("power_curve.png")).unwrap()));
+    let info = png.read_info().unwrap();
+    assert_eq!((info.info().width, info.info().height), (1000, 750));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn design_map_writes_its_heatmap_and_the_gpu_backend_refuses_forward_flight() {
+    let (dir, o) = run_shipped("forward_design_map.toml", "cpu");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("heatmap_power_kw_twist_deg_tip_speed_mps.png").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+    let (dir, o) = run_shipped("forward_design_map.toml", "gpu");
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("CPU path only") && stderr.lines().count() == 1, "{stderr}");
+    assert!(!dir.exists());
+}

@@ -4,5 +4,6 @@ pub mod columns;
 pub mod folder;
 pub mod heatmap;
 pub mod png;
+pub mod power_curve;
 pub mod rows;
 pub mod summary;

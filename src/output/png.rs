@@ -6,6 +6,8 @@
 
 use std::path::Path;
 
+pub mod power_curve;
+
 use ab_glyph::{point, Font, FontRef, GlyphId, PxScale, ScaleFont};
 use anyhow::{bail, Context, Result};
 use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};

@@ -21,6 +21,9 @@ pub struct RunReport<'a> {
     pub wall_time_s: f64,
     /// Files written, by name.
     pub files: &'a [String],
+    /// Forward sweeps along `advance_ratio`: best endurance and best range
+    /// (`output::power_curve`).
+    pub power_curve: Option<&'a Value>,
 }
 
 /// A design as a JSON object: inputs (every axis), outputs, status.
@@ -69,7 +72,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     let v = json!({
         "rotorsweep_version": env!("CARGO_PKG_VERSION"),
         "sweep": { "name": s.name, "file": s.path.display().to_string(), "sha256": s.sha256 },
-        "mode": "hover",
+        "mode": match s.options.mode { crate::model::options::Mode::Hover => "hover", crate::model::options::Mode::Forward(_) => "forward" },
         "backend": rep.backend.backend,
         "adapter": rep.backend.adapter,
         "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
@@ -85,5 +88,9 @@ pub fn summary_json(rep: &RunReport) -> String {
         "ranges": ranges,
         "files": rep.files,
     });
+    let mut v = v;
+    if let (Some(pc), Some(m)) = (rep.power_curve, v.as_object_mut()) {
+        m.insert("power_curve".into(), pc.clone());
+    }
     serde_json::to_string_pretty(&v).expect("JSON of plain values") + "\n"
 }

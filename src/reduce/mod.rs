@@ -2,5 +2,6 @@
 
 pub mod counts;
 pub mod heatmap;
+pub mod power_curve;
 pub mod topk;
 pub mod value;

@@ -238,7 +238,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
         merge_points(&shards, &folder.file("points.csv"))?;
     }
     let designs = counts.total;
-    let reduced = Reduced { counts, candidates, maps };
+    let reduced = Reduced { counts, candidates, maps, curves: None };
     write_outputs(&folder, &sweep, &info, &reduced, points, wall.max(started.elapsed().as_secs_f64()))?;
     folder.commit()?;
     Ok(designs)
