@@ -25,7 +25,29 @@ radial_stations = 40
 points = false
 "#;
 
-/// Built-in grids: fixed-collective hover and trimmed hover.
+/// The forward-flight grid: the UH-60-like rotor in level flight (7,000 kg, f = 2.2 m^2),
+/// five twists x mu 0..0.4, 40 radial x 36 azimuth stations (CPU path only).
+const FORWARD: &str = r#"name = "UH-60-like, level flight, twist x mu 0..0.4"
+mode = "forward"
+[rotor]
+radius_m = 8.18
+blades = 4
+root_cutout = 0.15
+tip_speed_mps = 221.0
+twist_deg = { from = -20.0, to = 0.0, steps = 5 }
+solidity = 0.0826
+[operating]
+weight_n = 68646.55
+flat_plate_area_m2 = 2.2
+advance_ratio = { from = 0.0, to = 0.4, steps = 21 }
+[numerics]
+radial_stations = 40
+azimuth_stations = 36
+[output]
+points = false
+"#;
+
+/// Built-in grids: fixed-collective hover, trimmed hover, and forward flight (CPU only).
 fn builtin() -> Vec<(String, Sweep)> {
     let fixed = format!(
         "name = \"UH-60-like, fixed collective 0..16 deg\"\n{ROTOR}[operating]\ncollective_deg = {{ from = 0.0, to = 16.0, steps = 65 }}\n"
@@ -33,13 +55,17 @@ fn builtin() -> Vec<(String, Sweep)> {
     let trimmed = format!(
         "name = \"UH-60-like, trimmed to CT 0.004..0.009\"\n{ROTOR}[operating]\nthrust_coefficient = {{ from = 0.004, to = 0.009, steps = 6 }}\n"
     );
-    [("fixed collective", fixed), ("trimmed", trimmed)]
-        .into_iter()
-        .map(|(label, text)| {
-            let s = parse::parse_str(Path::new("<built-in>"), &text).expect("built-in grid parses");
-            (label.to_string(), s)
-        })
-        .collect()
+    [
+        ("fixed collective", fixed),
+        ("trimmed", trimmed),
+        ("forward flight, CPU path only", FORWARD.to_string()),
+    ]
+    .into_iter()
+    .map(|(label, text)| {
+        let s = parse::parse_str(Path::new("<built-in>"), &text).expect("built-in grid parses");
+        (label.to_string(), s)
+    })
+    .collect()
 }
 
 /// Evaluates `n` designs, keeping the results; returns them with designs/s.
@@ -107,6 +133,12 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             "  cpu: {cpu_rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
             rayon::current_num_threads()
         );
+        if matches!(s.options.mode, crate::model::options::Mode::Forward(_)) {
+            if gpu.is_some() {
+                println!("  gpu: skipped (the GPU path does not do forward flight in this build)");
+            }
+            continue;
+        }
         if let Some(g) = gpu.as_mut() {
             // Warm-up (pipeline caches, first allocation), then the timed run.
             timed(g.as_mut(), s, n.min(1024))?;
