@@ -2,7 +2,7 @@
 
 use crate::cpu::evaluator::evaluate_index;
 use crate::cpu::hover::Scratch;
-use crate::model::options::Control;
+use crate::model::options::{Control, Mode};
 use crate::sweep::Sweep;
 use std::fmt::Write;
 use std::time::Instant;
@@ -14,7 +14,16 @@ const SAMPLE: u64 = 64;
 pub fn report(s: &Sweep) -> String {
     let mut t = String::new();
     let n = s.len();
-    let _ = writeln!(t, "{}: \"{}\" (mode hover), valid", s.path.display(), s.name);
+    let mode = match s.options.mode {
+        Mode::Hover => "mode hover".to_string(),
+        Mode::Forward(f) => format!(
+            "mode forward, inflow {}, {} azimuth stations, {}; CPU path only",
+            f.inflow.name(),
+            f.azimuth_stations,
+            if f.propulsive { "propulsive trim" } else { "disk angle given" }
+        ),
+    };
+    let _ = writeln!(t, "{}: \"{}\" ({mode}), valid", s.path.display(), s.name);
     let _ = writeln!(t, "designs: {n}");
     let _ = writeln!(t, "axes (canonical order, last fastest):");
     if s.axes.is_empty() {
@@ -32,6 +41,9 @@ pub fn report(s: &Sweep) -> String {
         );
     }
     let control = match s.options.control {
+        Control::Trim(p) if s.options.mode != Mode::Hover => {
+            format!("trim collective and cyclic to {}", p.key())
+        }
         Control::Trim(p) => format!("trim collective to {}", p.key()),
         Control::FixedCollective => "fixed collective_deg (no trim)".into(),
     };
@@ -64,8 +76,11 @@ pub fn report(s: &Sweep) -> String {
     let threads = rayon::current_num_threads();
     let _ = writeln!(
         t,
-        "estimated work: {} annulus solves per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
-        s.options.radial_stations,
+        "estimated work: {} per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
+        match s.options.mode {
+            Mode::Hover => format!("{} annulus solves", s.options.radial_stations),
+            Mode::Forward(f) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
+        },
         per_design * 1e6,
         per_design * n as f64 / threads as f64
     );

@@ -292,6 +292,10 @@ fn forward_mode_input_errors_name_the_key() {
         (format!("mode = \"forward\"\n{UH60}[operating]\nthrust_coefficient = 0.006\ndisk_angle_deg = 1.0\nswirl = true\n"), "operating.swirl"),
         (format!("mode = \"forward\"\n{UH60}[operating]\nthrust_coefficient = 0.006\ndisk_angle_deg = 1.0\nclimb_speed_mps = -3.0\n"), "operating.climb_speed_mps"),
         (format!("{UH60}[operating]\nthrust_coefficient = 0.006\ninflow = \"glauert\"\n"), "operating.inflow"),
+        (
+            format!("mode = \"forward\"\n{UH60}[operating]\ncollective_deg = 8.0\nflat_plate_area_m2 = 2.0\n"),
+            "operating.collective_deg",
+        ),
         (format!("{UH60}[operating]\nthrust_coefficient = 0.006\ndisk_angle_deg = 2.0\n"), "operating.disk_angle_deg"),
     ];
     for (text, key) in bad {
@@ -372,4 +376,108 @@ fn design_map_writes_its_heatmap_and_the_gpu_backend_refuses_forward_flight() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(stderr.contains("CPU path only") && stderr.lines().count() == 1, "{stderr}");
     assert!(!dir.exists());
+}
+
+#[test]
+fn columns_that_are_always_empty_in_a_mode_are_refused_there() {
+    let fwd =
+        format!("mode = \"forward\"\n{UH60}[operating]\nthrust_coefficient = 0.006\ndisk_angle_deg = 1.0\n");
+    let e =
+        parse_str(Path::new("bad.toml"), &format!("{fwd}[output]\nobjective = \"max:figure_of_merit\"\n"))
+            .expect_err("figure_of_merit in forward mode")
+            .to_string();
+    assert!(e.contains("output.objective") && e.contains("figure_of_merit"), "{e}");
+    let hover = format!("{UH60}[operating]\nthrust_coefficient = 0.006\n");
+    let e = parse_str(
+        Path::new("bad.toml"),
+        &format!("{hover}[output]\nconstraints = {{ l_over_de_min = 3.0 }}\n"),
+    )
+    .expect_err("l_over_de in hover mode")
+    .to_string();
+    assert!(e.contains("l_over_de"), "{e}");
+    // Forward mode ranks by least power unless told otherwise.
+    let s = sweep(&fwd);
+    assert_eq!((s.output.objective.as_str(), s.output.maximize), ("power_kw", false));
+}
+
+#[test]
+fn random_forward_designs_give_finite_numbers_and_mostly_trim() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+    let (n, mut failed, mut iters) = (120, Vec::new(), 0u32);
+    for k in 0..n {
+        let mut u = |lo: f64, hi: f64| lo + (hi - lo) * rng.random::<f64>();
+        let control = if u(0.0, 1.0) < 0.7 {
+            format!("thrust_coefficient = {}", u(0.002, 0.011))
+        } else {
+            format!("collective_deg = {}", u(0.0, 14.0))
+        };
+        // Propulsive trim (with a thrust target) from an airframe of f/A 0.002..0.02; not for
+        // ideal twist (theta_tip / r: 40-60 deg at the root), whose H-force in fast flight
+        // can exceed what any disk angle balances.
+        let radius = u(2.0, 10.0);
+        let twist_kind = if u(0.0, 1.0) < 0.2 { "ideal" } else { "linear" };
+        let angle = if control.starts_with("collective") || twist_kind == "ideal" || u(0.0, 1.0) < 0.5 {
+            format!("disk_angle_deg = {}", u(-5.0, 10.0))
+        } else {
+            format!("flat_plate_area_m2 = {}", u(0.002, 0.02) * std::f64::consts::PI * radius * radius)
+        };
+        let inflow = ["bemt", "glauert", "uniform"][(u(0.0, 3.0) as usize).min(2)];
+        let text = format!(
+            "mode = \"forward\"\n[rotor]\nradius_m = {}\nblades = {}\nroot_cutout = {}\ntwist_deg = {}\ntwist_kind = \"{twist_kind}\"\ntaper = {}\nsolidity = {}\ntip_speed_mps = {}\nlock_number = {}\n[airfoil]\ncompressibility = {}\n[operating]\naltitude_m = {}\n{control}\nadvance_ratio = {}\n{angle}\ninflow = \"{inflow}\"\nclimb_speed_mps = {}\n[numerics]\nradial_stations = 16\nazimuth_stations = 16\n",
+            radius,
+            u(2.0, 6.99).floor(),
+            u(0.05, 0.3),
+            u(-25.0, 5.0),
+            u(0.4, 1.0),
+            u(0.04, 0.15),
+            u(150.0, 240.0),
+            u(4.0, 12.0),
+            u(0.0, 1.0) < 0.5,
+            u(0.0, 4000.0),
+            u(0.0, 0.4),
+            if u(0.0, 1.0) < 0.2 { u(0.0, 10.0) } else { 0.0 },
+        );
+        let r = evaluate(&sweep(&text))[0];
+        let f = fwd(&r);
+        let values = [
+            r.ct,
+            r.cp,
+            r.cp_induced,
+            r.cp_profile,
+            r.collective_deg,
+            r.thrust_n,
+            r.power_kw,
+            r.max_alpha_deg,
+            r.stall_fraction,
+            f.theta_1c_deg,
+            f.theta_1s_deg,
+            f.beta0_deg,
+            f.beta1c_deg,
+            f.beta1s_deg,
+            f.disk_angle_deg,
+            f.cp_parasite,
+            f.ch,
+            f.inflow_ratio,
+            f.reverse_flow_fraction,
+        ];
+        assert!(values.iter().all(|v| v.is_finite()), "design {k}: {r:?}\n{text}");
+        assert!(f.l_over_de.is_none_or(f64::is_finite) && r.kappa.is_none_or(f64::is_finite));
+        if r.status & status::NOT_CONVERGED != 0 {
+            failed.push((k, r.ct_over_sigma));
+        }
+        iters = iters.max(f.trim_iterations);
+    }
+    eprintln!(
+        "{n} random forward designs: {} not converged {failed:?}, most trim iterations {iters}",
+        failed.len()
+    );
+    // Up to mu = 0.4, only rotors loaded past the stall limit (CT/sigma above 0.1) may
+    // fail to trim; every design below it trims.
+    assert!(
+        failed.iter().all(|&(_, ct_sigma)| ct_sigma > 0.1),
+        "{} of {n} did not trim: {failed:?}",
+        failed.len()
+    );
+    assert!(failed.len() * 5 <= n, "{} of {n} did not trim: {failed:?}", failed.len());
 }

@@ -20,6 +20,17 @@ pub enum ForwardInflow {
     Uniform,
 }
 
+impl ForwardInflow {
+    /// The sweep-file spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            ForwardInflow::Bemt => "bemt",
+            ForwardInflow::Glauert => "glauert",
+            ForwardInflow::Uniform => "uniform",
+        }
+    }
+}
+
 /// The settings of forward-flight mode.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ForwardSettings {

@@ -412,7 +412,7 @@ impl<'a> Parser<'a> {
                 format!("the grid holds more than {MAX_DESIGNS} designs"),
             ));
         }
-        let output = self.output(output_item, &axes)?;
+        let output = self.output(output_item, &axes, mode)?;
         let name = name.unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
         });
@@ -450,6 +450,11 @@ impl<'a> Parser<'a> {
                 return Err(self.err(mode_at, "operating.flat_plate_area_m2", "mode \"forward\" needs the disk angle: give flat_plate_area_m2 (propulsive trim) or disk_angle_deg in [operating]"))
             }
         };
+        if propulsive {
+            if let Some((_, off)) = gathered.values.get(&Param::CollectiveDeg) {
+                return Err(self.err(*off, "operating.collective_deg", "propulsive trim (flat_plate_area_m2) balances the airframe's weight: give a thrust target (thrust_coefficient, weight_n or disk_loading_nm2), or disk_angle_deg with collective_deg"));
+            }
+        }
         if let Some(off) = swirl_at {
             return Err(self.err(
                 off,
@@ -465,13 +470,14 @@ impl<'a> Parser<'a> {
         Ok(ForwardSettings { inflow: inflow.unwrap_or(ForwardInflow::Bemt), azimuth_stations, propulsive })
     }
 
-    fn output(&self, item: Option<&Item>, axes: &[Axis]) -> Result<OutputSpec, InputError> {
+    fn output(&self, item: Option<&Item>, axes: &[Axis], mode: Mode) -> Result<OutputSpec, InputError> {
         let mut spec = OutputSpec {
             points: true,
             max_points: 1_000_000,
             top: 20,
-            objective: "figure_of_merit".into(),
-            maximize: true,
+            // Forward flight has no figure of merit: its default ranks by least power.
+            objective: if matches!(mode, Mode::Forward(_)) { "power_kw" } else { "figure_of_merit" }.into(),
+            maximize: !matches!(mode, Mode::Forward(_)),
             constraints: Vec::new(),
             heatmaps: Vec::new(),
         };
@@ -504,7 +510,7 @@ impl<'a> Parser<'a> {
                             ))
                         }
                     };
-                    self.check_column(column, value, &full)?;
+                    self.check_column(column, value, &full, mode)?;
                     spec.objective = column.to_string();
                 }
                 "constraints" => {
@@ -523,7 +529,7 @@ impl<'a> Parser<'a> {
                                 "a constraint key must be COLUMN_max or COLUMN_min",
                             ));
                         };
-                        self.check_column(column, ck, &ckey)?;
+                        self.check_column(column, ck, &ckey, mode)?;
                         let bound = self.number(cv, &ckey)?;
                         spec.constraints.push(Constraint { column: column.into(), is_max, bound });
                     }
@@ -537,7 +543,7 @@ impl<'a> Parser<'a> {
                         ));
                     };
                     for h in list.iter() {
-                        spec.heatmaps.push(self.heatmap(h, axes)?);
+                        spec.heatmaps.push(self.heatmap(h, axes, mode)?);
                     }
                 }
                 _ => {
@@ -552,7 +558,7 @@ impl<'a> Parser<'a> {
         Ok(spec)
     }
 
-    fn heatmap(&self, item: &Item, axes: &[Axis]) -> Result<HeatmapSpec, InputError> {
+    fn heatmap(&self, item: &Item, axes: &[Axis], mode: Mode) -> Result<HeatmapSpec, InputError> {
         let t = self.table(item, "output.heatmap")?;
         let (mut x, mut y, mut value, mut reduce) = (None, None, None, Reduce::Max);
         for (key, v) in t.iter() {
@@ -580,7 +586,7 @@ impl<'a> Parser<'a> {
                 }
                 "value" => {
                     let name = self.string(v, &full)?;
-                    self.check_column(name, v, &full)?;
+                    self.check_column(name, v, &full, mode)?;
                     value = Some(name.to_string());
                 }
                 "reduce" => {
@@ -610,11 +616,25 @@ impl<'a> Parser<'a> {
         Ok(HeatmapSpec { x, y, value, reduce })
     }
 
-    fn check_column<T>(&self, name: &str, at: &Spanned<T>, key: &str) -> Result<(), InputError> {
+    /// Checks that `name` is an output column of `mode` (or an input key). The figure of
+    /// merit, empty in forward flight, and the forward-only columns, empty in hover, are
+    /// refused where they could only ever be empty.
+    fn check_column<T>(&self, name: &str, at: &Spanned<T>, key: &str, mode: Mode) -> Result<(), InputError> {
+        let forward = matches!(mode, Mode::Forward(_));
+        if forward && name == "figure_of_merit" {
+            return Err(self.err(at.span().start, key, "figure_of_merit is a hover output (empty in mode \"forward\"); try power_kw, l_over_de or cp"));
+        }
+        if !forward && columns::FORWARD_COLUMNS.iter().any(|c| c.name == name) {
+            return Err(self.err(
+                at.span().start,
+                key,
+                format!("\"{name}\" is a forward-flight output (empty in mode \"hover\")"),
+            ));
+        }
         if columns::find(name).is_some() || Param::ALL.iter().any(|p| p.key() == name) {
             Ok(())
         } else {
-            let names: Vec<_> = columns::HOVER_COLUMNS.iter().map(|c| c.name).collect();
+            let names: Vec<_> = columns::mode_columns(mode).map(|c| c.name).collect();
             Err(self.err(
                 at.span().start,
                 key,

@@ -86,7 +86,8 @@ pub struct DiskLoads {
     pub flap: [f64; 3],
     /// `integral lambda_i dCT` (induced power, without climb).
     pub cp_induced: f64,
-    /// Thrust-weighted mean inflow ratio lambda (area-weighted where CT is not positive).
+    /// Thrust-weighted mean inflow ratio lambda (weights `|dCT|`, so that it stays a mean
+    /// where part of the disk is negatively loaded; area-weighted on an unloaded disk).
     pub lambda_bar: f64,
     /// Area-weighted mean induced inflow over the blade annuli.
     pub lambda_i_mean: f64,
@@ -283,7 +284,7 @@ impl<'a> Disk<'a> {
         let n_psi = self.trig.len() as f64;
         let a_ref = d.polar.lift_slope * d.solidity;
         let mut out = DiskLoads { max_alpha: f64::NEG_INFINITY, converged: true, ..Default::default() };
-        let mut lambda_thrust = 0.0;
+        let (mut lambda_thrust, mut thrust_abs) = (0.0, 0.0);
         let mut lambda_area = 0.0;
         let mut area = 0.0;
         for (st, &li) in self.stations.iter().zip(&field.li) {
@@ -302,7 +303,8 @@ impl<'a> Disk<'a> {
                 out.flap[1] += 2.0 * m * cp;
                 out.flap[2] += 2.0 * m * sp;
                 out.cp_induced += (lambda - lambda_0) * el.fz * w;
-                lambda_thrust += lambda * el.fz * w;
+                lambda_thrust += lambda * el.fz.abs() * w;
+                thrust_abs += el.fz.abs() * w;
                 lambda_area += lambda * area_w;
                 out.lambda_i_mean += (lambda - lambda_0) * area_w;
                 area += area_w;
@@ -316,7 +318,7 @@ impl<'a> Disk<'a> {
                 }
             }
         }
-        out.lambda_bar = if out.ct > 1e-12 { lambda_thrust / out.ct } else { lambda_area / area };
+        out.lambda_bar = if thrust_abs > 1e-12 { lambda_thrust / thrust_abs } else { lambda_area / area };
         out.lambda_i_mean /= area;
         out.reverse_fraction /= area;
         out.stall_fraction /= area;
@@ -326,9 +328,24 @@ impl<'a> Disk<'a> {
         out
     }
 
-    /// Solves the inflow at state `s` (from `field`, updated) and integrates.
+    /// Solves the inflow at state `s` (from `field`, updated) and integrates. Should a
+    /// solve ever leave a non-finite inflow, the field falls back to Glauert's mean inflow
+    /// of the disk's thrust without gradients and the loads are flagged not converged:
+    /// the outputs stay finite.
     pub fn loads(&self, s: &State, field: &mut InflowField) -> DiskLoads {
-        let converged = self.solve_inflow(s, field);
+        let mut converged = self.solve_inflow(s, field);
+        if !(field.kx.is_finite() && field.ky.is_finite() && field.li.iter().all(|v| v.is_finite())) {
+            converged = false;
+            let zero = InflowField { li: vec![0.0; field.li.len()], kx: 0.0, ky: 0.0 };
+            let ct = self.integrate(s, &zero).ct;
+            let li = glauert_inflow(
+                if ct.is_finite() { ct } else { 0.0 },
+                self.case.mu,
+                self.lambda_0(s),
+                KAPPA_F,
+            );
+            *field = InflowField { li: vec![li; field.li.len()], kx: 0.0, ky: 0.0 };
+        }
         let mut l = self.integrate(s, field);
         l.converged = converged;
         l

@@ -56,11 +56,14 @@ pub fn glauert_inflow(ct: f64, mu: f64, lambda_0: f64, kappa: f64) -> f64 {
 /// `kx = (4/3)(tan(chi/2) - 1.8 mu^2 / sin chi)`, `ky = -2 mu` and the wake skew
 /// `chi = atan2(mu, lambda_bar)`. Written with `h = sqrt(mu^2 + lambda_bar^2)`:
 /// `tan(chi/2) = mu / (h + lambda_bar)`, `mu^2 / sin chi = mu h`, so both terms go to 0
-/// with `mu` and nothing divides by zero.
+/// with `mu` and nothing divides by zero. The skew is limited to 90 deg (`lambda_bar`
+/// taken as at least 0): with `lambda_bar < 0` the wake goes up through the disk, where
+/// Drees' fit does not apply and `tan(chi/2)` grows without bound.
 pub fn drees(mu: f64, lambda_bar: f64) -> (f64, f64) {
     if mu <= 0.0 {
         return (0.0, 0.0);
     }
+    let lambda_bar = lambda_bar.max(0.0);
     let h = (mu * mu + lambda_bar * lambda_bar).sqrt();
     let tan_half = mu / (h + lambda_bar);
     ((4.0 / 3.0) * (tan_half - 1.8 * mu * h), -2.0 * mu)
@@ -86,5 +89,8 @@ mod tests {
         let (kx, ky) = drees(0.3, 0.02);
         assert!(kx > 0.5 && kx < 1.5, "{kx}");
         assert_eq!(ky, -0.6);
+        // Skew beyond 90 deg is limited: an upward mean inflow is taken as edgewise flow.
+        assert_eq!(drees(0.03, -0.05), drees(0.03, 0.0));
+        assert!(drees(0.03, 0.0).0.is_finite());
     }
 }

@@ -161,7 +161,10 @@ pub fn trim(disk: &Disk, ct_target: Option<f64>) -> TrimOutcome {
         }
         (r, l)
     };
-    let norm = |r: &DVector<f64>| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // Largest |residual|; NaN counts as infinite (f64::max would drop it).
+    let norm = |r: &DVector<f64>| {
+        r.iter().fold(0.0f64, |m, v| if v.is_nan() { f64::INFINITY } else { m.max(v.abs()) })
+    };
     let mut x = pack(&start);
     let mut field = disk.initial_field(&start, ct_target.unwrap_or(0.005));
     let (mut r, mut loads) = residual(&x, &mut field);
