@@ -481,3 +481,45 @@ fn random_forward_designs_give_finite_numbers_and_mostly_trim() {
     );
     assert!(failed.len() * 5 <= n, "{} of {n} did not trim: {failed:?}", failed.len());
 }
+
+#[test]
+fn forward_runs_are_byte_identical_across_thread_counts() {
+    let sweep = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps").join("forward_power_curve.toml");
+    let dir = std::env::temp_dir().join(format!("rotorsweep-forward-det-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let run = |name: &str, threads: &str| {
+        let out = dir.join(name);
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
+            .args(["run", sweep.to_str().unwrap(), "--backend", "cpu", "--quiet", "--threads", threads])
+            .args(["--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ["points.csv", "power_curves.csv", "optimum.csv"].map(|f| std::fs::read(out.join(f)).unwrap())
+    };
+    let (a, b) = (run("a", "2"), run("b", "1"));
+    assert!(a == b, "1 and 2 threads differ");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_tabulated_polar_runs_through_forward_flight_and_matches_hover_at_mu_zero() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let rotor = "[rotor]\nradius_m = 1.0\nblades = 3\nroot_cutout = 0.15\ntwist_deg = -8.0\nsolidity = 0.08\ntip_speed_mps = 150.0\n[airfoil]\ntable = \"polars/naca0012v2.txt\"\n";
+    let hover =
+        parse_str(&dir.join("t.toml"), &format!("{rotor}[operating]\nthrust_coefficient = 0.006\n")).unwrap();
+    let forward = parse_str(
+        &dir.join("t.toml"),
+        &format!("mode = \"forward\"\n{rotor}[operating]\nthrust_coefficient = 0.006\nadvance_ratio = [0.0, 0.2, 0.35]\ndisk_angle_deg = 2.0\n"),
+    )
+    .unwrap();
+    let h = evaluate(&hover)[0];
+    let f = evaluate(&forward);
+    assert!(rel(f[0].cp, h.cp) < 1e-4, "table polar at mu = 0: CP {} vs hover {}", f[0].cp, h.cp);
+    for r in &f {
+        assert_eq!(r.status & status::FAILED, 0, "{r:?}");
+        assert!(rel(r.ct, 0.006) < 1e-7);
+    }
+    // The reverse-flow circle (mu = 0.35, cut-out 0.15) goes through the table's full circle.
+    assert!(fwd(&f[2]).reverse_flow_fraction > 0.0);
+}
