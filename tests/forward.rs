@@ -523,3 +523,15 @@ fn a_tabulated_polar_runs_through_forward_flight_and_matches_hover_at_mu_zero() 
     // The reverse-flow circle (mu = 0.35, cut-out 0.15) goes through the table's full circle.
     assert!(fwd(&f[2]).reverse_flow_fraction > 0.0);
 }
+
+#[test]
+fn retreating_blade_stall_is_flagged_at_high_thrust_and_speed_only() {
+    // Blade loading CT/sigma 0.06 and 0.11 at mu = 0.35: the heavy rotor stalls, the light one does not.
+    let s = sweep(&format!(
+        "mode = \"forward\"\n{UH60}[airfoil]\ncompressibility = false\n[operating]\nthrust_coefficient = [0.005, 0.0091]\nadvance_ratio = 0.35\ndisk_angle_deg = 4.0\n"
+    ));
+    let rs = evaluate(&s);
+    eprintln!("stall fractions {} {}", rs[0].stall_fraction, rs[1].stall_fraction);
+    assert_eq!(rs[0].status & status::STALLED, 0, "{:?}", rs[0]);
+    assert!(rs[1].status & status::STALLED != 0 && rs[1].stall_fraction > 0.01, "{:?}", rs[1]);
+}

@@ -34,7 +34,7 @@ pub const HOVER_COLUMNS: &[Column] = &[
     Column { name: "induced_velocity_mps", unit: "m/s", doc: "Mean induced velocity over the blade annuli (area-weighted), positive down", get: |r| Some(r.induced_velocity_mps) },
     Column { name: "tip_mach", unit: "-", doc: "Tip Mach number Omega R / a", get: |r| Some(r.tip_mach) },
     Column { name: "max_alpha_deg", unit: "deg", doc: "Largest section angle of attack (forward: where the flow is mostly chordwise, UT >= |UP|)", get: |r| Some(r.max_alpha_deg) },
-    Column { name: "stall_fraction", unit: "-", doc: "Fraction of the blade span (r0..1) beyond a stall angle (forward: of the disk area, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)", get: |r| Some(r.stall_fraction) },
+    Column { name: "stall_fraction", unit: "-", doc: "Fraction of the blade span (r0..1) beyond a stall angle (forward: share of the disk dynamic pressure, area weighted by u^2, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)", get: |r| Some(r.stall_fraction) },
 ];
 
 /// Reads a forward-flight output (empty outside forward mode).

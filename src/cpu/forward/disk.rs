@@ -93,8 +93,9 @@ pub struct DiskLoads {
     pub lambda_i_mean: f64,
     /// Disk fraction (area-weighted) with `UT < 0`.
     pub reverse_fraction: f64,
-    /// Disk fraction (area-weighted) beyond a stall angle where the flow is mostly
-    /// chordwise (`UT >= |UP|`): retreating-blade stall, not the reverse-flow region.
+    /// Fraction of the disk's dynamic pressure (area weighted by `u^2`) on elements beyond
+    /// a stall angle where the flow is mostly chordwise (`UT >= |UP|`): retreating-blade
+    /// and advancing-tip stall, not the reverse-flow region and the slow flow at its edge.
     pub stall_fraction: f64,
     /// Largest angle of attack where the flow is mostly chordwise [rad].
     pub max_alpha: f64,
@@ -109,6 +110,7 @@ struct Element {
     fq: f64,
     ut: f64,
     alpha: f64,
+    u2: f64,
     stalled: bool,
     /// `UT >= |UP|`: the flow is mostly chordwise (outside the edge of the reverse-flow
     /// circle, where it is mostly normal to the blade and the dynamic pressure small).
@@ -174,6 +176,7 @@ impl<'a> Disk<'a> {
             fq: 0.5 * st.sigma * u2 * cq,
             ut,
             alpha,
+            u2,
             stalled: sec.stalled,
             chordwise: ut >= up.abs(),
         }
@@ -286,7 +289,7 @@ impl<'a> Disk<'a> {
         let mut out = DiskLoads { max_alpha: f64::NEG_INFINITY, converged: true, ..Default::default() };
         let (mut lambda_thrust, mut thrust_abs) = (0.0, 0.0);
         let mut lambda_area = 0.0;
-        let mut area = 0.0;
+        let (mut area, mut q_area) = (0.0, 0.0);
         for (st, &li) in self.stations.iter().zip(&field.li) {
             let w = st.dr / n_psi;
             let area_w = st.r * w;
@@ -308,11 +311,12 @@ impl<'a> Disk<'a> {
                 lambda_area += lambda * area_w;
                 out.lambda_i_mean += (lambda - lambda_0) * area_w;
                 area += area_w;
+                q_area += el.u2 * area_w;
                 if el.ut < 0.0 {
                     out.reverse_fraction += area_w;
                 } else if el.chordwise {
                     if el.stalled {
-                        out.stall_fraction += area_w;
+                        out.stall_fraction += el.u2 * area_w;
                     }
                     out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
                 }
@@ -321,7 +325,7 @@ impl<'a> Disk<'a> {
         out.lambda_bar = if thrust_abs > 1e-12 { lambda_thrust / thrust_abs } else { lambda_area / area };
         out.lambda_i_mean /= area;
         out.reverse_fraction /= area;
-        out.stall_fraction /= area;
+        out.stall_fraction /= q_area.max(1e-300);
         if out.max_alpha == f64::NEG_INFINITY {
             out.max_alpha = 0.0;
         }

@@ -42,6 +42,10 @@ impl FlightCase {
     }
 }
 
+/// Stalled share of the disk's dynamic pressure (`stall_fraction`) above which a
+/// forward-flight design is flagged `stalled`.
+pub const STALL_FLAG_FRACTION: f64 = 0.01;
+
 /// Evaluates one forward-flight design on the CPU path.
 pub fn evaluate_forward(d: &Design, case: FlightCase, settings: ForwardSettings) -> HoverResult {
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
@@ -56,7 +60,7 @@ pub fn evaluate_forward(d: &Design, case: FlightCase, settings: ForwardSettings)
     if !t.converged {
         bits |= status::NOT_CONVERGED;
     }
-    if l.stall_fraction > 0.0 {
+    if l.stall_fraction > STALL_FLAG_FRACTION {
         bits |= status::STALLED;
     }
     let advancing_tip_mach = d.tip_mach() * (1.0 + mu);

@@ -21,7 +21,8 @@ pub struct PowerCurvePicture<'a> {
     pub induced_kw: &'a [f64],
     /// Profile power [kW].
     pub profile_kw: &'a [f64],
-    /// Parasite (propulsive) power [kW].
+    /// Parasite (propulsive) power [kW]; parts below zero are drawn as zero in the stack
+    /// and lower the total line.
     pub parasite_kw: &'a [f64],
     /// Index of the best-endurance (minimum power) point.
     pub endurance: usize,
@@ -63,8 +64,9 @@ pub fn write_power_curve_png(path: &Path, pic: &PowerCurvePicture) -> Result<()>
             stacks[k + 1][i] = stacks[k][i] + parts[k][i].max(0.0);
         }
     }
-    let total = &stacks[3];
-    let y_max = total.iter().copied().fold(0.0f64, f64::max) * 1.1;
+    // The total line is the true sum (a negative part lowers it below the stack).
+    let total: Vec<f64> = (0..n).map(|i| parts.iter().map(|p| p[i]).sum()).collect();
+    let y_max = total.iter().chain(&stacks[3]).copied().fold(0.0f64, f64::max) * 1.1;
     let x_max = pic.mu[n - 1];
     if !(y_max > 0.0 && x_max > 0.0) {
         bail!("a power curve needs positive power and advance ratios");
@@ -90,7 +92,7 @@ pub fn write_power_curve_png(path: &Path, pic: &PowerCurvePicture) -> Result<()>
     let stroke = |width: f32| Stroke { width, ..Stroke::default() };
     let mut pb = PathBuilder::new();
     pb.move_to(px(pic.mu[0]), py(total[0]));
-    for (&mu, &p) in pic.mu.iter().zip(total).skip(1) {
+    for (&mu, &p) in pic.mu.iter().zip(&total).skip(1) {
         pb.line_to(px(mu), py(p));
     }
     if let Some(path) = pb.finish() {
