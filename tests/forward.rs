@@ -222,7 +222,10 @@ fn total_power_is_within_a_few_per_cent_of_the_energy_method() {
             + 0.5 * f_over_a * mu.powi(3);
         let d = rel(r.cp, energy);
         eprintln!("mu {mu}: CP {:.6e}, energy method {energy:.6e}, difference {:.2} %", r.cp, 100.0 * d);
-        assert!(d < 0.04, "mu {mu}: CP {} vs energy method {energy}", r.cp);
+        assert!(d < 0.05, "mu {mu}: CP {} vs energy method {energy}", r.cp);
+        // With the model's own K = 3 (no radial-flow drag) in place of 4.65: within 1.5 %.
+        let energy_k3 = energy - sigma * cd0 / 8.0 * 1.65 * mu * mu;
+        assert!(rel(r.cp, energy_k3) < 0.015, "mu {mu}: CP {} vs energy method with K = 3 {energy_k3}", r.cp);
     }
 }
 
