@@ -475,6 +475,18 @@ fn shipped_sweeps_match_the_cpu() {
     let mut report = Report::default();
     for f in &files {
         let sweep = match rotorsweep::sweep::parse::load(f) {
+            Ok(s) if matches!(s.options.mode, rotorsweep::model::options::Mode::Forward(_)) => {
+                // The GPU path refuses forward flight in this build.
+                let err = ev
+                    .evaluate(&s, 0..1, &mut |_, _| Ok(()))
+                    .expect_err("the GPU path refuses forward flight");
+                assert!(err.to_string().contains("hover/axial sweeps only"), "{err}");
+                eprintln!(
+                    "skipping {} (forward flight: CPU path only, the GPU path refuses it)",
+                    f.display()
+                );
+                continue;
+            }
             Ok(s) => s,
             Err(e) => {
                 eprintln!("skipping {} (not a hover sweep of this build?): {e}", f.display());
@@ -484,15 +496,6 @@ fn shipped_sweeps_match_the_cpu() {
         if sweep.table.is_some() {
             // The GPU path refuses tabulated polars in this build (see shaders/README.md).
             eprintln!("skipping {} (tabulated polar: CPU path only)", f.display());
-            continue;
-        }
-        if matches!(sweep.options.mode, rotorsweep::model::options::Mode::Forward(_)) {
-            // The GPU path refuses forward flight in this build.
-            let err = ev
-                .evaluate(&sweep, 0..1, &mut |_, _| Ok(()))
-                .expect_err("the GPU path refuses forward flight");
-            assert!(err.to_string().contains("hover/axial sweeps only"), "{err}");
-            eprintln!("skipping {} (forward flight: CPU path only, the GPU path refuses it)", f.display());
             continue;
         }
         for range in windows(&sweep, 200) {
