@@ -2,7 +2,7 @@
 
 use crate::eval::BackendInfo;
 use crate::model::status::{status_text, FLAGS};
-use crate::output::columns::HOVER_COLUMNS;
+use crate::output::columns::{all_columns, mode_columns};
 use crate::reduce::counts::Counts;
 use crate::sweep::Sweep;
 use serde_json::{json, Map, Value};
@@ -21,6 +21,9 @@ pub struct RunReport<'a> {
     pub wall_time_s: f64,
     /// Files written, by name.
     pub files: &'a [String],
+    /// Forward sweeps along `advance_ratio`: best endurance and best range
+    /// (`output::power_curve`).
+    pub power_curve: Option<&'a Value>,
 }
 
 /// A design as a JSON object: inputs (every axis), outputs, status.
@@ -30,7 +33,7 @@ pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverRes
     for (pos, axis) in sweep.axes.iter().enumerate() {
         m.insert(axis.param.key().into(), json!(axis.values[sweep.axis_digit(index, pos)]));
     }
-    for c in HOVER_COLUMNS {
+    for c in mode_columns(sweep.options.mode) {
         m.insert(c.name.into(), (c.get)(r).map_or(Value::Null, |v| json!(v)));
     }
     m.insert("status".into(), json!(status_text(r.status)));
@@ -55,7 +58,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     }
     counts.insert("failed".into(), json!(rep.counts.failed));
     let mut ranges = Map::new();
-    for (c, r) in HOVER_COLUMNS.iter().zip(&rep.counts.ranges) {
+    for (c, r) in all_columns().zip(&rep.counts.ranges) {
         if let Some((lo, hi)) = r {
             ranges.insert(c.name.into(), json!({ "min": lo, "max": hi }));
         }
@@ -69,7 +72,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     let v = json!({
         "rotorsweep_version": env!("CARGO_PKG_VERSION"),
         "sweep": { "name": s.name, "file": s.path.display().to_string(), "sha256": s.sha256 },
-        "mode": "hover",
+        "mode": match s.options.mode { crate::model::options::Mode::Hover => "hover", crate::model::options::Mode::Forward(_) => "forward" },
         "backend": rep.backend.backend,
         "adapter": rep.backend.adapter,
         "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
@@ -85,5 +88,9 @@ pub fn summary_json(rep: &RunReport) -> String {
         "ranges": ranges,
         "files": rep.files,
     });
+    let mut v = v;
+    if let (Some(pc), Some(m)) = (rep.power_curve, v.as_object_mut()) {
+        m.insert("power_curve".into(), pc.clone());
+    }
     serde_json::to_string_pretty(&v).expect("JSON of plain values") + "\n"
 }
