@@ -368,14 +368,15 @@ fn brent_theta(d: Design, ct_target: f32, lo: TrimPoint, hi: TrimPoint) -> Theta
             dd = xm;
             e = dd;
         }
+        if abs(dd) <= tol1 {
+            // The interpolated correction is below the tolerance (twin of the CPU's
+            // early return).
+            return ThetaRoot(b, fb, aux, true);
+        }
         a = b;
         fa = fb;
         aux_a = aux;
-        if abs(dd) > tol1 {
-            b += dd;
-        } else {
-            b += select(-tol1, tol1, xm > 0.0);
-        }
+        b += dd;
         let p = trim_eval(d, b, ct_target);
         fb = p.f;
         aux = p.loads;

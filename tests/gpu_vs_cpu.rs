@@ -25,7 +25,9 @@
 //! Value rule, on designs with identical status and no failure bit: CT, CP within
 //! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
 //! fixed-collective designs near zero thrust), FM within `REL_EPS` relative or absolute,
-//! collective within 0.01 deg.
+//! collective within 0.01 deg. Where `|CT| < ZERO_THRUST_CT` (zero thrust: the sign of CT
+//! is f32 noise) and only one side has an FM (defined for CT > 0), that FM is compared
+//! with 0.
 //!
 //! Tabulated polars: the same rules over random designs on the NACA 0012 table (full
 //! circle, one Mach number) and on a Mach-dependent table over -20..20 deg (extended to
@@ -53,6 +55,7 @@ const COLLECTIVE_EPS_DEG: f64 = 0.01;
 const MAX_EXCEPTION_FRACTION: f64 = 0.01;
 const MAX_ROOT_EXCEPTION_FRACTION: f64 = 0.02;
 const ROOT_SAMPLES: usize = 512;
+const ZERO_THRUST_CT: f64 = 1e-6;
 
 /// A GPU context on any adapter, or `None` (after a loud notice) when there is none.
 fn gpu() -> Option<GpuContext> {
@@ -231,6 +234,9 @@ impl Report {
             let fm = match (c.figure_of_merit, g.figure_of_merit) {
                 (Some(a), Some(b)) => (b - a).abs() / a.abs().max(1.0),
                 (None, None) => 0.0,
+                // FM exists for CT > 0 only: at zero thrust the sign of CT is f32 noise,
+                // and the FM of the side that has one is ~0.
+                (Some(a), None) | (None, Some(a)) if c.ct.abs() < ZERO_THRUST_CT => a.abs(),
                 _ => f64::INFINITY,
             };
             let bad = ct > REL_EPS || cp > REL_EPS || fm > REL_EPS || collective > COLLECTIVE_EPS_DEG;

@@ -285,16 +285,17 @@ fn brent_advance(st: ptr<function, BrentState>) -> bool {
         dd = xm;
         e = dd;
     }
+    if abs(dd) <= tol1 {
+        // The interpolated correction is below the tolerance: b is the root to within
+        // tol1 (twin of the CPU's early return).
+        return true;
+    }
     (*st).dd = dd;
     (*st).e = e;
     (*st).a = b;
     (*st).fa = fb;
     (*st).el_a = (*st).el_b;
-    if abs(dd) > tol1 {
-        (*st).b = b + dd;
-    } else {
-        (*st).b = b + select(-tol1, tol1, xm > 0.0);
-    }
+    (*st).b = b + dd;
     return false;
 }
 

@@ -151,6 +151,9 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
 fn zero_induction_phi(d: &Design, r: f64) -> f64 {
     if d.small_angle {
         d.lambda_c / r
+    } else if d.lambda_c == 0.0 {
+        // Hover: atan2(+-0, r > 0) is +-0 (skips the libm call).
+        d.lambda_c
     } else {
         d.lambda_c.atan2(r)
     }

@@ -15,7 +15,11 @@ pub struct Root<T> {
 }
 
 /// Finds a root of `f` in the bracket `[a, b]` (`fa`, `fb` of opposite signs, or one zero)
-/// to the absolute tolerance `tol`, using at most `max_iter` evaluations.
+/// to the absolute tolerance `tol`, using at most `max_iter` evaluations. Converged when
+/// the bracket is within `tol1 = 2 eps |b| + tol / 2` of `b`, or when the interpolation
+/// step from `b` is itself below `tol1`: the classic algorithm then spends one more
+/// evaluation on a step of `tol1` only to close the bracket; this one returns `b` (a
+/// tenth of the hover path's evaluations; the WGSL twins do the same).
 /// `f` returns its value and a by-product that is kept for the final point.
 #[allow(clippy::too_many_arguments)]
 pub fn brent<T: Copy>(
@@ -93,10 +97,15 @@ pub fn brent<T: Copy>(
             d = xm;
             e = d;
         }
+        if d.abs() <= tol1 {
+            // The interpolated correction is below the tolerance: b is the root to within
+            // tol1 (Brent would take a step of tol1 only to close the bracket).
+            return Root { x: b, fx: fb, aux, converged: true };
+        }
         a = b;
         fa = fb;
         aux_a = aux;
-        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
+        b += d;
         let (v, x_aux) = f(b);
         fb = v;
         aux = x_aux;
