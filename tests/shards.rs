@@ -1,5 +1,6 @@
 //! A sweep run whole, and as 3 and as 7 shards (separate processes) then merged, gives
-//! identical optimum, heatmap and points files; each shard-set fault is refused.
+//! identical optimum, heatmap and points files, on the CPU path and (3 shards) on the GPU
+//! path; each shard-set fault is refused.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -48,7 +49,7 @@ fn setup(name: &str) -> (PathBuf, PathBuf) {
     (dir, sweep)
 }
 
-fn run_shards(sweep: &Path, dir: &Path, n: usize) -> Vec<PathBuf> {
+fn run_shards(sweep: &Path, dir: &Path, n: usize, backend: &str) -> Vec<PathBuf> {
     (0..n)
         .map(|i| {
             let out = dir.join(format!("s{i}-of-{n}"));
@@ -56,7 +57,7 @@ fn run_shards(sweep: &Path, dir: &Path, n: usize) -> Vec<PathBuf> {
                 "run",
                 sweep.to_str().unwrap(),
                 "--backend",
-                "cpu",
+                backend,
                 "--quiet",
                 "--shard",
                 &format!("{i}/{n}"),
@@ -75,21 +76,22 @@ fn merge(out: &Path, shards: &[PathBuf]) -> Output {
     bin(&refs)
 }
 
-#[test]
-fn merged_shards_equal_the_whole_run() {
-    let (dir, sweep) = setup("equal");
+/// Runs the sweep whole and as each of `shard_counts` shards on `backend`, merges, and
+/// compares the files.
+fn shards_equal_whole(name: &str, backend: &str, shard_counts: &[usize]) {
+    let (dir, sweep) = setup(name);
     let whole = dir.join("whole");
     ok(bin(&[
         "run",
         sweep.to_str().unwrap(),
         "--backend",
-        "cpu",
+        backend,
         "--quiet",
         "--out",
         whole.to_str().unwrap(),
     ]));
-    for n in [3, 7] {
-        let mut shards = run_shards(&sweep, &dir, n);
+    for &n in shard_counts {
+        let mut shards = run_shards(&sweep, &dir, n, backend);
         shards.reverse();
         let merged = dir.join(format!("merged-{n}"));
         ok(merge(&merged, &shards));
@@ -101,7 +103,7 @@ fn merged_shards_equal_the_whole_run() {
         ] {
             let a = std::fs::read(whole.join(f)).unwrap();
             let b = std::fs::read(merged.join(f)).unwrap();
-            assert!(a == b, "{f} differs after merging {n} shards");
+            assert!(a == b, "{f} differs after merging {n} shards ({backend})");
         }
         let summary = |p: &Path| {
             let mut v: serde_json::Value =
@@ -116,6 +118,26 @@ fn merged_shards_equal_the_whole_run() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+#[test]
+fn merged_shards_equal_the_whole_run() {
+    shards_equal_whole("equal", "cpu", &[3, 7]);
+}
+
+#[test]
+fn merged_gpu_shards_equal_the_whole_gpu_run() {
+    let found =
+        rotorsweep::gpu::GpuContext::new(rotorsweep::gpu::AdapterPolicy::Gpu).ok().flatten().is_some();
+    if !found {
+        assert!(
+            std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() != Ok("1"),
+            "ROTORSWEEP_REQUIRE_GPU=1 but no GPU adapter was found"
+        );
+        eprintln!("*** no GPU adapter: the GPU shard test was SKIPPED ***");
+        return;
+    }
+    shards_equal_whole("equal-gpu", "gpu", &[3]);
+}
+
 fn assert_refused(o: Output, out: &Path, needle: &str) {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
@@ -127,7 +149,7 @@ fn assert_refused(o: Output, out: &Path, needle: &str) {
 #[test]
 fn faulty_shard_sets_are_refused() {
     let (dir, sweep) = setup("faults");
-    let shards = run_shards(&sweep, &dir, 3);
+    let shards = run_shards(&sweep, &dir, 3, "cpu");
     let out = dir.join("merged");
     // Missing.
     assert_refused(merge(&out, &shards[..2]), &out, "missing shard(s) 2/3");
