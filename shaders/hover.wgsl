@@ -4,48 +4,6 @@
 // point `hover_main` decodes its design from the chunk's base digits (twin of
 // `Sweep::design_params`).
 
-// ---- host-shared layout (twins in `src/gpu/layout.rs`; a unit test checks offsets) ----
-
-struct ChunkHeader {
-    count: u32,
-    row_len: u32,
-    n_axes: u32,
-    flags: u32,
-    control: u32,
-    radial_stations: u32,
-    base_digits: array<u32, MAX_AXES>,
-}
-
-struct AxisDesc {
-    param: u32,
-    len: u32,
-    offset: u32,
-}
-
-struct HoverRecord {
-    collective_deg: f32,
-    ct: f32,
-    cp: f32,
-    cp_induced: f32,
-    cp_profile: f32,
-    ct_over_sigma: f32,
-    figure_of_merit: f32,
-    kappa: f32,
-    thrust_n: f32,
-    power_kw: f32,
-    torque_nm: f32,
-    induced_velocity_mps: f32,
-    tip_mach: f32,
-    max_alpha_deg: f32,
-    stall_fraction: f32,
-    status: u32,
-    present: u32,
-}
-
-@group(0) @binding(0) var<storage, read> header: ChunkHeader;
-@group(0) @binding(1) var<storage, read> base_values: array<f32>;
-@group(0) @binding(2) var<storage, read> axes: array<AxisDesc>;
-@group(0) @binding(3) var<storage, read> axis_values: array<f32>;
 @group(0) @binding(4) var<storage, read_write> results: array<HoverRecord>;
 
 // ---- cpu/rotor.rs ----
@@ -60,25 +18,6 @@ struct RotorLoads {
     lambda_i_mean: f32,
     converged: bool,
     vortex_ring: bool,
-}
-
-// Station `i` of `radial_stations` equal annuli from the cut-out to the tip: the body of
-// the CPU's `stations` loop.
-fn station_at(d: Design, i: u32) -> Station {
-    let n = f32(d.radial_stations);
-    let r0 = d.root_cutout;
-    let dr = (1.0 - r0) / n;
-    let half_n = 0.5 * d.blades;
-    let r = r0 + (f32(i) + 0.5) * dr;
-    var tip_k = 0.0;
-    if d.tip_loss {
-        tip_k = half_n * (1.0 - r) / r;
-    }
-    var hub_k = 0.0;
-    if d.hub_loss && r0 > 0.0 {
-        hub_k = half_n * (r - r0) / r0;
-    }
-    return Station(r, dr, sigma_at(d, r), tip_k, hub_k);
 }
 
 // Solves every annulus at collective `theta_75` [rad] from scratch and integrates. The
@@ -451,28 +390,12 @@ fn evaluate_hover(d: Design) -> HoverRecord {
     );
 }
 
-// One design per invocation: index = chunk base + local index, decoded by adding the
-// local index to the base digits with carry, last axis fastest. The local index is below
-// 2^31 and every digit below 2^24, so the sums never overflow u32.
+// One design per invocation: index = chunk base + local index (`design_params`).
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn hover_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let local = gid.x + gid.y * header.row_len;
     if local >= header.count {
         return;
     }
-    var p: array<f32, N_PARAMS>;
-    for (var i = 0u; i < N_PARAMS; i++) {
-        p[i] = base_values[i];
-    }
-    var carry = local;
-    let n_axes = min(header.n_axes, MAX_AXES);
-    for (var k = n_axes; k > 0u; k--) {
-        let ax = axes[k - 1u];
-        let sum = header.base_digits[k - 1u] + carry;
-        let len = max(ax.len, 1u);
-        p[min(ax.param, N_PARAMS - 1u)] = axis_values[ax.offset + sum % len];
-        carry = sum / len;
-    }
-    let o = Options(header.flags, header.control, header.radial_stations);
-    results[local] = evaluate_hover(design_from_params(p, o));
+    results[local] = evaluate_hover(design_from_params(design_params(local), chunk_options()));
 }

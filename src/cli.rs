@@ -91,19 +91,6 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
             set_threads(threads)?;
             let s = parse::load(&sweep)?;
             crate::run::check_points_limit(&s)?;
-            // Forward flight runs on the CPU path only (the GPU path refuses it).
-            let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
-            anyhow::ensure!(
-                !(forward && backend == backend::BackendKind::Gpu),
-                "{}: mode \"forward\" runs on the CPU path only in this build: use --backend cpu or auto",
-                sweep.display()
-            );
-            let backend = if forward && backend == backend::BackendKind::Auto {
-                eprintln!("rotorsweep: mode \"forward\": using the CPU path (the GPU path evaluates hover/axial flight only in this build)");
-                backend::BackendKind::Cpu
-            } else {
-                backend
-            };
             let out = out.unwrap_or_else(|| {
                 PathBuf::from("out")
                     .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))

@@ -525,15 +525,7 @@ fn shipped_sweeps_match_the_cpu() {
     for f in &files {
         let sweep = match rotorsweep::sweep::parse::load(f) {
             Ok(s) if matches!(s.options.mode, rotorsweep::model::options::Mode::Forward(_)) => {
-                // The GPU path refuses forward flight in this build.
-                let err = ev
-                    .evaluate(&s, 0..1, &mut |_, _| Ok(()))
-                    .expect_err("the GPU path refuses forward flight");
-                assert!(err.to_string().contains("hover/axial sweeps only"), "{err}");
-                eprintln!(
-                    "skipping {} (forward flight: CPU path only, the GPU path refuses it)",
-                    f.display()
-                );
+                eprintln!("skipping {} (forward flight: compared in tests/gpu_forward.rs)", f.display());
                 continue;
             }
             Ok(s) => s,

@@ -48,6 +48,25 @@ struct Element {
     vortex_ring: bool,
 }
 
+// Station `i` of `radial_stations` equal annuli from the cut-out to the tip: the body of
+// the CPU's `stations` loop (`src/cpu/rotor.rs`).
+fn station_at(d: Design, i: u32) -> Station {
+    let n = f32(d.radial_stations);
+    let r0 = d.root_cutout;
+    let dr = (1.0 - r0) / n;
+    let half_n = 0.5 * d.blades;
+    let r = r0 + (f32(i) + 0.5) * dr;
+    var tip_k = 0.0;
+    if d.tip_loss {
+        tip_k = half_n * (1.0 - r) / r;
+    }
+    var hub_k = 0.0;
+    if d.hub_loss && r0 > 0.0 {
+        hub_k = half_n * (r - r0) / r0;
+    }
+    return Station(r, dr, sigma_at(d, r), tip_k, hub_k);
+}
+
 // Residual with its element (twin of the tuple returned by `element`).
 struct ElementEval {
     residual: f32,

@@ -1,8 +1,8 @@
 //! The device side built once per run: adapter choice, device, pipeline, bind group
 //! layout and the reusable chunk buffers.
 
-use crate::gpu::layout::{ChunkHeader, HoverRecord, WORKGROUP_SIZE};
-use crate::gpu::shader::{compose, PolarSource, HOVER_ENTRY, KERNELS};
+use crate::gpu::layout::{ChunkHeader, ForwardRecord, HoverRecord, WORKGROUP_SIZE};
+use crate::gpu::shader::{compose, Kernel, PolarSource};
 use anyhow::Context as _;
 use std::borrow::Cow;
 
@@ -19,7 +19,7 @@ pub enum AdapterPolicy {
 pub const STAGING_BUFFERS: usize = 3;
 
 /// Largest chunk a context sizes its buffers for, whatever the limits allow
-/// (bounds host memory: 2^18 records of 68 bytes = 17 MiB per buffer).
+/// (bounds host memory: 2^18 forward records of 124 bytes = 31 MiB per buffer).
 pub const MAX_CHUNK: u32 = 1 << 18;
 
 /// Whether an adapter is a software rasteriser running on the CPU.
@@ -117,25 +117,27 @@ pub fn devices_report() -> String {
     out
 }
 
-/// A compiled hover pipeline and its bind group layout.
+/// A compiled pipeline and its bind group layout.
 pub(crate) struct Pipeline {
     pub(crate) pipeline: wgpu::ComputePipeline,
     pub(crate) layout: wgpu::BindGroupLayout,
 }
 
 impl Pipeline {
-    /// Compiles the hover kernel with the section polar of `polar` (bindings 0-4, and 5
-    /// for the table).
+    /// Compiles `kernel` with the section polar of `polar` (bindings 0-4, and 5 for the
+    /// table).
     fn new(
         device: &wgpu::Device,
         info: &wgpu::AdapterInfo,
         workgroup_size: u32,
+        kernel: Kernel,
         polar: PolarSource,
     ) -> anyhow::Result<Pipeline> {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let (name, text) = kernel.source();
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("hover.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(KERNELS[0].1, polar))),
+            label: Some(name),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(text, polar))),
         });
         let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,
@@ -153,19 +155,19 @@ impl Pipeline {
             entries.push(entry(5, true));
         }
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("hover"),
+            label: Some(name),
             entries: &entries,
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("hover"),
+            label: Some(name),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("hover"),
+            label: Some(name),
             layout: Some(&pipeline_layout),
             module: &module,
-            entry_point: Some(HOVER_ENTRY),
+            entry_point: Some(kernel.entry()),
             compilation_options: wgpu::PipelineCompilationOptions {
                 constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
                 ..Default::default()
@@ -173,7 +175,7 @@ impl Pipeline {
             cache: None,
         });
         if let Some(e) = pollster::block_on(scope.pop()) {
-            anyhow::bail!("GPU pipeline creation ({polar:?} polar) failed on {}: {e}", info.name);
+            anyhow::bail!("GPU pipeline creation ({name}, {polar:?} polar) failed on {}: {e}", info.name);
         }
         Ok(Pipeline { pipeline, layout })
     }
@@ -186,8 +188,8 @@ pub struct GpuContext {
     pub(crate) queue: wgpu::Queue,
     /// The hover pipeline with the parametric polar.
     pub(crate) parametric: Pipeline,
-    /// The hover pipeline with a tabulated polar, built on the first sweep with a table.
-    pub(crate) table: Option<Pipeline>,
+    /// The other pipelines (kernel, polar), each built on the first sweep that needs it.
+    pub(crate) lazy: Vec<((Kernel, PolarSource), Pipeline)>,
     pub(crate) header: wgpu::Buffer,
     pub(crate) results: wgpu::Buffer,
     pub(crate) staging: Vec<wgpu::Buffer>,
@@ -226,12 +228,14 @@ impl GpuContext {
         .with_context(|| format!("cannot open GPU device {}", info.name))?;
 
         let workgroup_size = workgroup_size(&info);
-        let parametric = Pipeline::new(&device, &info, workgroup_size, PolarSource::Parametric)?;
+        let parametric =
+            Pipeline::new(&device, &info, workgroup_size, Kernel::Hover, PolarSource::Parametric)?;
 
         // Chunk capacity from the device's limits: the result buffer must fit one storage
         // binding and one buffer; the dispatch folds onto y past the per-dimension limit.
         let l = device.limits();
-        let record = std::mem::size_of::<HoverRecord>() as u64;
+        // Sized for the larger record: one set of buffers serves both kernels.
+        let record = std::mem::size_of::<HoverRecord>().max(std::mem::size_of::<ForwardRecord>()) as u64;
         let by_binding = l.max_storage_buffer_binding_size.min(l.max_buffer_size) / record;
         let per_dim = u64::from(l.max_compute_workgroups_per_dimension);
         let by_dispatch = per_dim * per_dim * u64::from(workgroup_size);
@@ -267,7 +271,7 @@ impl GpuContext {
             device,
             queue,
             parametric,
-            table: None,
+            lazy: Vec::new(),
             header,
             results,
             staging,
@@ -286,21 +290,24 @@ impl GpuContext {
         is_software(&self.info)
     }
 
-    /// Compiles the pipeline for `polar` unless it is there (the table one is compiled on
-    /// first use).
-    pub(crate) fn prepare(&mut self, polar: PolarSource) -> anyhow::Result<()> {
-        if polar == PolarSource::Table && self.table.is_none() {
-            self.table = Some(Pipeline::new(&self.device, &self.info, self.workgroup_size, polar)?);
+    /// Compiles the pipeline of `kernel` with `polar` unless it is there (all but the
+    /// parametric hover one are compiled on first use).
+    pub(crate) fn prepare(&mut self, kernel: Kernel, polar: PolarSource) -> anyhow::Result<()> {
+        let key = (kernel, polar);
+        if key != (Kernel::Hover, PolarSource::Parametric) && !self.lazy.iter().any(|(k, _)| *k == key) {
+            let p = Pipeline::new(&self.device, &self.info, self.workgroup_size, kernel, polar)?;
+            self.lazy.push((key, p));
         }
         Ok(())
     }
 
-    /// The pipeline for `polar` ([`GpuContext::prepare`] must have built it).
-    pub(crate) fn pipeline(&self, polar: PolarSource) -> &Pipeline {
-        match polar {
-            PolarSource::Parametric => &self.parametric,
-            PolarSource::Table => self.table.as_ref().expect("GpuContext::prepare built the table pipeline"),
+    /// The pipeline of `kernel` with `polar` ([`GpuContext::prepare`] must have built it).
+    pub(crate) fn pipeline(&self, kernel: Kernel, polar: PolarSource) -> &Pipeline {
+        if (kernel, polar) == (Kernel::Hover, PolarSource::Parametric) {
+            return &self.parametric;
         }
+        let found = self.lazy.iter().find(|(k, _)| *k == (kernel, polar));
+        &found.expect("GpuContext::prepare built the pipeline").1
     }
 
     /// Largest number of designs per chunk.

@@ -4,8 +4,11 @@
 use crate::cpu::rotor::MAX_STATIONS;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
 use crate::gpu::context::GpuContext;
-use crate::gpu::layout::{control_code, option_flags, AxisDesc, ChunkHeader, HoverRecord, MAX_AXES};
-use crate::gpu::shader::PolarSource;
+use crate::gpu::layout::{
+    control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, MAX_AXES,
+    MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT,
+};
+use crate::gpu::shader::{Kernel, PolarSource};
 use crate::gpu::table::table_buffer;
 use crate::model::options::Mode;
 use crate::model::params::N_PARAMS;
@@ -28,9 +31,18 @@ pub struct GpuEvaluator {
 struct InFlight {
     first: u64,
     count: u32,
+    kernel: Kernel,
     staging: usize,
     submission: wgpu::SubmissionIndex,
     mapped: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+}
+
+/// Bytes of one result record of `kernel`.
+fn record_size(kernel: Kernel) -> u64 {
+    match kernel {
+        Kernel::Hover => std::mem::size_of::<HoverRecord>() as u64,
+        Kernel::Forward => std::mem::size_of::<ForwardRecord>() as u64,
+    }
 }
 
 impl GpuEvaluator {
@@ -69,17 +81,40 @@ impl GpuEvaluator {
             .recv()
             .map_err(|_| anyhow::anyhow!("GPU readback was dropped"))?
             .map_err(|e| anyhow::anyhow!("GPU readback failed: {e}"))?;
-        let bytes = u64::from(p.count) * std::mem::size_of::<HoverRecord>() as u64;
+        let bytes = u64::from(p.count) * record_size(p.kernel);
+        // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
+        let mut staging_unmap = None;
         {
             let view = staging
                 .get_mapped_range(..bytes)
                 .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
             // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
-            let records: &[HoverRecord] = bytemuck::cast_slice(&view);
             self.buffer.clear();
-            self.buffer.extend(records.iter().map(HoverRecord::to_result));
+            match p.kernel {
+                Kernel::Hover => {
+                    let records: &[HoverRecord] = bytemuck::cast_slice(&view);
+                    self.buffer.extend(records.iter().map(HoverRecord::to_result));
+                }
+                Kernel::Forward => {
+                    let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
+                    if let Some(i) = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0) {
+                        staging_unmap = Some(i);
+                    } else {
+                        self.buffer.extend(records.iter().map(ForwardRecord::to_result));
+                    }
+                }
+            }
         }
         staging.unmap();
+        if let Some(i) = staging_unmap {
+            anyhow::bail!(
+                "GPU adapter {}: the driver ended the forward-flight kernel's loops early at design {} \
+                 (llvmpipe caps an invocation at 65535 loop iterations in all; forward flight takes \
+                 more for all but the smallest discretizations): use --backend cpu",
+                self.ctx.info.name,
+                p.first + i as u64
+            );
+        }
         sink(p.first, &self.buffer)
     }
 
@@ -106,10 +141,18 @@ impl Evaluator for GpuEvaluator {
     }
 
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
-        anyhow::ensure!(
-            sweep.options.mode == Mode::Hover,
-            "the GPU path evaluates hover/axial sweeps only: run mode \"forward\" with --backend cpu (or auto)"
-        );
+        let (kernel, azimuth_stations, inflow) = match sweep.options.mode {
+            Mode::Hover => (Kernel::Hover, 0, 0),
+            Mode::Forward(f) => {
+                anyhow::ensure!(
+                    sweep.options.radial_stations as usize <= MAX_FORWARD_STATIONS,
+                    "mode \"forward\" on the GPU path takes at most {MAX_FORWARD_STATIONS} radial stations \
+                     (this sweep has {}): use --backend cpu",
+                    sweep.options.radial_stations
+                );
+                (Kernel::Forward, f.azimuth_stations, inflow_code(f.inflow))
+            }
+        };
         anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
         anyhow::ensure!(
             sweep.options.radial_stations as usize <= MAX_STATIONS,
@@ -128,7 +171,7 @@ impl Evaluator for GpuEvaluator {
             Some(t) => Some(table_buffer(t).map_err(|e| anyhow::anyhow!("{}: {e}", t.file.display()))?),
             None => None,
         };
-        self.ctx.prepare(polar)?;
+        self.ctx.prepare(kernel, polar)?;
         let ctx = &self.ctx;
         // Per-sweep inputs: base values, axis descriptors and values (f32).
         let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
@@ -176,8 +219,8 @@ impl Evaluator for GpuEvaluator {
             entries.push(wgpu::BindGroupEntry { binding: 5, resource: b.as_entire_binding() });
         }
         let bind = ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("hover"),
-            layout: &ctx.pipeline(polar).layout,
+            label: Some("sweep"),
+            layout: &ctx.pipeline(kernel, polar).layout,
             entries: &entries,
         });
         let mut header = ChunkHeader {
@@ -187,6 +230,8 @@ impl Evaluator for GpuEvaluator {
             flags: option_flags(&sweep.options),
             control: control_code(sweep.options.control),
             radial_stations: sweep.options.radial_stations,
+            azimuth_stations,
+            inflow,
             base_digits: [0; MAX_AXES],
         };
         let max_x = ctx.device.limits().max_compute_workgroups_per_dimension;
@@ -220,15 +265,15 @@ impl Evaluator for GpuEvaluator {
                 ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("chunk") });
             {
                 let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some("hover"),
+                    label: Some("sweep"),
                     timestamp_writes: None,
                 });
-                pass.set_pipeline(&ctx.pipeline(polar).pipeline);
+                pass.set_pipeline(&ctx.pipeline(kernel, polar).pipeline);
                 pass.set_bind_group(0, &bind, &[]);
                 pass.dispatch_workgroups(gx, gy, 1);
             }
             let staging = k % ctx.staging.len();
-            let bytes = u64::from(count) * std::mem::size_of::<HoverRecord>() as u64;
+            let bytes = u64::from(count) * record_size(kernel);
             encoder.copy_buffer_to_buffer(&ctx.results, 0, &ctx.staging[staging], 0, bytes);
             let submission = ctx.queue.submit([encoder.finish()]);
             // Map right after submit: the callback fires once the copy is done.
@@ -236,7 +281,7 @@ impl Evaluator for GpuEvaluator {
             ctx.staging[staging].map_async(wgpu::MapMode::Read, ..bytes, move |r| {
                 let _ = tx.send(r);
             });
-            pending.push_back(InFlight { first, count, staging, submission, mapped: rx });
+            pending.push_back(InFlight { first, count, kernel, staging, submission, mapped: rx });
             first += u64::from(count);
             k += 1;
         }

@@ -6,13 +6,17 @@
 //! agree, so the two cannot drift apart silently.
 
 use crate::cpu::rotor::MAX_STATIONS;
-use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
+use crate::model::options::{AtmosphereSource, Control, ForwardInflow, Mode, Options, TwistKind};
 use crate::model::params::{Param, N_PARAMS};
 use bytemuck::{Pod, Zeroable};
 
 /// Largest number of axes of a sweep the kernels decode (each parameter is at most one axis).
 pub const MAX_AXES: usize = 32;
 const _: () = assert!(N_PARAMS <= MAX_AXES);
+
+/// Most radial stations of a forward-flight sweep on the GPU path (the size of the
+/// kernel's private inflow arrays; see `shaders/forward.wgsl`).
+pub const MAX_FORWARD_STATIONS: usize = 128;
 
 /// Default invocations per workgroup of every kernel (`@workgroup_size(WORKGROUP_SIZE)`,
 /// a pipeline-overridable constant; see [`crate::gpu::context::workgroup_size`]).
@@ -32,6 +36,15 @@ pub const OPT_COMPRESSIBILITY: u32 = 16;
 pub const OPT_SMALL_ANGLE: u32 = 32;
 /// Option bit: explicit `density_kgm3` / `sound_speed_mps` instead of the ISA atmosphere.
 pub const OPT_EXPLICIT_ATMOSPHERE: u32 = 64;
+/// Option bit: forward flight with propulsive trim (`flat_plate_area_m2`).
+pub const OPT_PROPULSIVE: u32 = 128;
+
+/// `ChunkHeader::inflow` of `inflow = "bemt"` (and of hover sweeps).
+pub const INFLOW_BEMT: u32 = 0;
+/// `ChunkHeader::inflow` of `inflow = "glauert"`.
+pub const INFLOW_GLAUERT: u32 = 1;
+/// `ChunkHeader::inflow` of `inflow = "uniform"`.
+pub const INFLOW_UNIFORM: u32 = 2;
 
 /// Control: fixed `collective_deg`, no trim.
 pub const CONTROL_FIXED_COLLECTIVE: u32 = 0;
@@ -46,11 +59,17 @@ pub const CONTROL_TRIM_DISK_LOADING_NM2: u32 = 3;
 pub const PRESENT_FIGURE_OF_MERIT: u32 = 1;
 /// `HoverRecord::present` bit: `kappa` holds a value.
 pub const PRESENT_KAPPA: u32 = 2;
+/// `HoverRecord::present` bit: `ForwardRecord::l_over_de` holds a value.
+pub const PRESENT_L_OVER_DE: u32 = 4;
+/// `HoverRecord::present` bit: the driver ended the kernel's loops early (llvmpipe's cap
+/// of 65535 loop iterations per invocation); the record is not a result.
+pub const PRESENT_LOOPS_CUT: u32 = 8;
 
 /// Every generated `u32` constant with its WGSL name, in prelude order.
 const U32_CONSTANTS: &[(&str, u32)] = &[
     ("MAX_AXES", MAX_AXES as u32),
     ("MAX_STATIONS", MAX_STATIONS as u32),
+    ("MAX_FORWARD_STATIONS", MAX_FORWARD_STATIONS as u32),
     ("OPT_IDEAL_TWIST", OPT_IDEAL_TWIST),
     ("OPT_TIP_LOSS", OPT_TIP_LOSS),
     ("OPT_HUB_LOSS", OPT_HUB_LOSS),
@@ -58,12 +77,18 @@ const U32_CONSTANTS: &[(&str, u32)] = &[
     ("OPT_COMPRESSIBILITY", OPT_COMPRESSIBILITY),
     ("OPT_SMALL_ANGLE", OPT_SMALL_ANGLE),
     ("OPT_EXPLICIT_ATMOSPHERE", OPT_EXPLICIT_ATMOSPHERE),
+    ("OPT_PROPULSIVE", OPT_PROPULSIVE),
+    ("INFLOW_BEMT", INFLOW_BEMT),
+    ("INFLOW_GLAUERT", INFLOW_GLAUERT),
+    ("INFLOW_UNIFORM", INFLOW_UNIFORM),
     ("CONTROL_FIXED_COLLECTIVE", CONTROL_FIXED_COLLECTIVE),
     ("CONTROL_TRIM_THRUST_COEFFICIENT", CONTROL_TRIM_THRUST_COEFFICIENT),
     ("CONTROL_TRIM_WEIGHT_N", CONTROL_TRIM_WEIGHT_N),
     ("CONTROL_TRIM_DISK_LOADING_NM2", CONTROL_TRIM_DISK_LOADING_NM2),
     ("PRESENT_FIGURE_OF_MERIT", PRESENT_FIGURE_OF_MERIT),
     ("PRESENT_KAPPA", PRESENT_KAPPA),
+    ("PRESENT_L_OVER_DE", PRESENT_L_OVER_DE),
+    ("PRESENT_LOOPS_CUT", PRESENT_LOOPS_CUT),
 ];
 
 /// WGSL declarations of the constants above and of the overridable `WORKGROUP_SIZE`
@@ -86,6 +111,7 @@ pub fn option_flags(o: &Options) -> u32 {
         (o.compressibility, OPT_COMPRESSIBILITY),
         (o.small_angle, OPT_SMALL_ANGLE),
         (o.atmosphere == AtmosphereSource::Explicit, OPT_EXPLICIT_ATMOSPHERE),
+        (matches!(o.mode, Mode::Forward(f) if f.propulsive), OPT_PROPULSIVE),
     ] {
         if on {
             flags |= bit;
@@ -105,7 +131,16 @@ pub fn control_code(c: Control) -> u32 {
     }
 }
 
-/// Per-dispatch header. WGSL twin: `struct ChunkHeader` in `shaders/hover.wgsl`.
+/// The `INFLOW_*` code of an inflow model.
+pub fn inflow_code(i: ForwardInflow) -> u32 {
+    match i {
+        ForwardInflow::Bemt => INFLOW_BEMT,
+        ForwardInflow::Glauert => INFLOW_GLAUERT,
+        ForwardInflow::Uniform => INFLOW_UNIFORM,
+    }
+}
+
+/// Per-dispatch header. WGSL twin: `struct ChunkHeader` in `shaders/common/layout.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct ChunkHeader {
@@ -121,6 +156,10 @@ pub struct ChunkHeader {
     pub control: u32,
     /// Radial stations per blade.
     pub radial_stations: u32,
+    /// Azimuth stations (forward flight; 0 in hover).
+    pub azimuth_stations: u32,
+    /// `INFLOW_*` code (forward flight; `INFLOW_BEMT` in hover).
+    pub inflow: u32,
     /// Mixed-radix digits of the chunk's first design (`Sweep::digits`), per axis.
     pub base_digits: [u32; MAX_AXES],
 }
@@ -140,7 +179,7 @@ pub struct TableHeader {
     pub bin_scale: f32,
 }
 
-/// One axis. WGSL twin: `struct AxisDesc` in `shaders/hover.wgsl`.
+/// One axis. WGSL twin: `struct AxisDesc` in `shaders/common/layout.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 pub struct AxisDesc {
@@ -154,7 +193,7 @@ pub struct AxisDesc {
 
 /// One evaluated design as the kernel writes it (f32 twin of
 /// [`crate::model::result::HoverResult`]). WGSL twin: `struct HoverRecord` in
-/// `shaders/hover.wgsl`.
+/// `shaders/common/layout.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct HoverRecord {
@@ -220,6 +259,68 @@ impl HoverRecord {
     }
 }
 
+/// One evaluated forward-flight design as `shaders/forward.wgsl` writes it: the hover
+/// outputs and the f32 twin of [`crate::model::result::ForwardResult`]. WGSL twin:
+/// `struct ForwardRecord` in `shaders/forward.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct ForwardRecord {
+    /// The outputs shared with hover (`figure_of_merit` never present).
+    pub hover: HoverRecord,
+    /// Lateral cyclic [deg].
+    pub theta_1c_deg: f32,
+    /// Longitudinal cyclic [deg].
+    pub theta_1s_deg: f32,
+    /// Coning [deg].
+    pub beta0_deg: f32,
+    /// Flapping beta1c [deg].
+    pub beta1c_deg: f32,
+    /// Flapping beta1s [deg].
+    pub beta1s_deg: f32,
+    /// Reference-plane angle [deg].
+    pub disk_angle_deg: f32,
+    /// Parasite (propulsive) power coefficient.
+    pub cp_parasite: f32,
+    /// Climb power coefficient.
+    pub cp_climb: f32,
+    /// H-force coefficient.
+    pub ch: f32,
+    /// Effective lift-to-drag ratio (valid where `hover.present & PRESENT_L_OVER_DE`).
+    pub l_over_de: f32,
+    /// Advancing-tip Mach number.
+    pub advancing_tip_mach: f32,
+    /// Reverse-flow disk fraction.
+    pub reverse_flow_fraction: f32,
+    /// Mean inflow ratio.
+    pub inflow_ratio: f32,
+    /// Newton iterations of the trim.
+    pub trim_iterations: u32,
+}
+
+impl ForwardRecord {
+    /// The f64 result.
+    pub fn to_result(&self) -> crate::model::result::HoverResult {
+        let mut r = self.hover.to_result();
+        r.forward = Some(crate::model::result::ForwardResult {
+            theta_1c_deg: self.theta_1c_deg.into(),
+            theta_1s_deg: self.theta_1s_deg.into(),
+            beta0_deg: self.beta0_deg.into(),
+            beta1c_deg: self.beta1c_deg.into(),
+            beta1s_deg: self.beta1s_deg.into(),
+            disk_angle_deg: self.disk_angle_deg.into(),
+            cp_parasite: self.cp_parasite.into(),
+            cp_climb: self.cp_climb.into(),
+            ch: self.ch.into(),
+            l_over_de: (self.hover.present & PRESENT_L_OVER_DE != 0).then_some(f64::from(self.l_over_de)),
+            advancing_tip_mach: self.advancing_tip_mach.into(),
+            reverse_flow_fraction: self.reverse_flow_fraction.into(),
+            inflow_ratio: self.inflow_ratio.into(),
+            trim_iterations: self.trim_iterations,
+        });
+        r
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -256,7 +357,17 @@ mod tests {
         assert_layout!(&module, TableHeader { n_alpha, n_mach, n_bins, bin_scale });
         assert_layout!(
             &module,
-            ChunkHeader { count, row_len, n_axes, flags, control, radial_stations, base_digits }
+            ChunkHeader {
+                count,
+                row_len,
+                n_axes,
+                flags,
+                control,
+                radial_stations,
+                azimuth_stations,
+                inflow,
+                base_digits
+            }
         );
         assert_layout!(&module, AxisDesc { param, len, offset });
         assert_layout!(
@@ -279,6 +390,28 @@ mod tests {
                 stall_fraction,
                 status,
                 present,
+            }
+        );
+        let src = compose(KERNELS[1].1, PolarSource::Table);
+        let module = naga::front::wgsl::parse_str(&src).expect("composed forward WGSL parses");
+        assert_layout!(
+            &module,
+            ForwardRecord {
+                hover,
+                theta_1c_deg,
+                theta_1s_deg,
+                beta0_deg,
+                beta1c_deg,
+                beta1s_deg,
+                disk_angle_deg,
+                cp_parasite,
+                cp_climb,
+                ch,
+                l_over_de,
+                advancing_tip_mach,
+                reverse_flow_fraction,
+                inflow_ratio,
+                trim_iterations,
             }
         );
     }

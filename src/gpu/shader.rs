@@ -1,7 +1,7 @@
 //! Composition of the WGSL kernels: generated prelude, shared snippets, kernel.
 //!
 //! The final source of a kernel is the fixed concatenation
-//! `prelude + common/polar + common/inflow + common/design + common/annulus + section +
+//! `prelude + common/layout + common/polar + common/inflow + common/design + common/annulus + section +
 //! kernel`, where `section` is `common/section_parametric` or `common/section_table`
 //! ([`PolarSource`]: each pipeline compiles one polar only). WGSL resolves module-scope
 //! names in any order, so the order only keeps the text readable. The prelude is generated from Rust, the one source of truth for indices
@@ -14,6 +14,7 @@ use crate::model::{params::Param, status};
 
 /// The shared snippets, in concatenation order, with their file names.
 pub const COMMON: &[(&str, &str)] = &[
+    ("common/layout.wgsl", include_str!("../../shaders/common/layout.wgsl")),
     ("common/polar.wgsl", include_str!("../../shaders/common/polar.wgsl")),
     ("common/inflow.wgsl", include_str!("../../shaders/common/inflow.wgsl")),
     ("common/design.wgsl", include_str!("../../shaders/common/design.wgsl")),
@@ -44,11 +45,40 @@ impl PolarSource {
     }
 }
 
-/// Every kernel: file name and text.
-pub const KERNELS: &[(&str, &str)] = &[("hover.wgsl", include_str!("../../shaders/hover.wgsl"))];
+/// Which kernel a pipeline runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kernel {
+    /// Axial flight (`hover.wgsl`, [`HOVER_ENTRY`]).
+    Hover,
+    /// Forward flight (`forward.wgsl`, [`FORWARD_ENTRY`]).
+    Forward,
+}
+
+impl Kernel {
+    /// File name and text of the kernel.
+    pub fn source(self) -> (&'static str, &'static str) {
+        KERNELS[self as usize]
+    }
+
+    /// Entry point of the kernel.
+    pub fn entry(self) -> &'static str {
+        match self {
+            Kernel::Hover => HOVER_ENTRY,
+            Kernel::Forward => FORWARD_ENTRY,
+        }
+    }
+}
+
+/// Every kernel: file name and text (indexed by [`Kernel`]).
+pub const KERNELS: &[(&str, &str)] = &[
+    ("hover.wgsl", include_str!("../../shaders/hover.wgsl")),
+    ("forward.wgsl", include_str!("../../shaders/forward.wgsl")),
+];
 
 /// Entry point of the hover kernel.
 pub const HOVER_ENTRY: &str = "hover_main";
+/// Entry point of the forward-flight kernel.
+pub const FORWARD_ENTRY: &str = "forward_main";
 
 /// The generated prelude.
 pub fn prelude() -> String {

@@ -1,0 +1,72 @@
+// Host-shared layout of every kernel (twins in `src/gpu/layout.rs`; a unit test checks
+// sizes and offsets), the inputs at bindings 0-3 and the decoding of a design's parameter
+// values from its index (twin of `Sweep::design_params`). Each kernel declares its own
+// `results` at binding 4.
+
+struct ChunkHeader {
+    count: u32,
+    row_len: u32,
+    n_axes: u32,
+    flags: u32,
+    control: u32,
+    radial_stations: u32,
+    azimuth_stations: u32,
+    inflow: u32,
+    base_digits: array<u32, MAX_AXES>,
+}
+
+struct AxisDesc {
+    param: u32,
+    len: u32,
+    offset: u32,
+}
+
+struct HoverRecord {
+    collective_deg: f32,
+    ct: f32,
+    cp: f32,
+    cp_induced: f32,
+    cp_profile: f32,
+    ct_over_sigma: f32,
+    figure_of_merit: f32,
+    kappa: f32,
+    thrust_n: f32,
+    power_kw: f32,
+    torque_nm: f32,
+    induced_velocity_mps: f32,
+    tip_mach: f32,
+    max_alpha_deg: f32,
+    stall_fraction: f32,
+    status: u32,
+    present: u32,
+}
+
+@group(0) @binding(0) var<storage, read> header: ChunkHeader;
+@group(0) @binding(1) var<storage, read> base_values: array<f32>;
+@group(0) @binding(2) var<storage, read> axes: array<AxisDesc>;
+@group(0) @binding(3) var<storage, read> axis_values: array<f32>;
+
+// The parameter values of the chunk's design `local`: the chunk's base digits plus the
+// local index with carry, last axis fastest. The local index is below 2^31 and every
+// digit below 2^24, so the sums never overflow u32.
+fn design_params(local: u32) -> array<f32, N_PARAMS> {
+    var p: array<f32, N_PARAMS>;
+    for (var i = 0u; i < N_PARAMS; i++) {
+        p[i] = base_values[i];
+    }
+    var carry = local;
+    let n_axes = min(header.n_axes, MAX_AXES);
+    for (var k = n_axes; k > 0u; k--) {
+        let ax = axes[k - 1u];
+        let sum = header.base_digits[k - 1u] + carry;
+        let len = max(ax.len, 1u);
+        p[min(ax.param, N_PARAMS - 1u)] = axis_values[ax.offset + sum % len];
+        carry = sum / len;
+    }
+    return p;
+}
+
+// The sweep's options of the chunk header.
+fn chunk_options() -> Options {
+    return Options(header.flags, header.control, header.radial_stations);
+}
