@@ -169,8 +169,8 @@ struct FwdElement {
 // The inflow field: the trim's current one (`field_*`) and the one of the evaluation in
 // progress (`work_*`, where `loads` solves). Private memory: WGSL has no closures and
 // the CPU's `InflowField` clones become copies between the two. Sized MAX_FORWARD_STATIONS
-// (128), not MAX_STATIONS (1024): llvmpipe lowers dynamically indexed private arrays to
-// compare-and-select chains, and two arrays of 1024 took ~40 s to compile (128: ~1 s).
+// (128), not MAX_STATIONS (1024): llvmpipe compiles dynamically indexed private arrays
+// slowly (two arrays of 1024 took ~40 s, of 128 ~1 s).
 var<private> field_li: array<f32, MAX_FORWARD_STATIONS>;
 var<private> field_kx: f32;
 var<private> field_ky: f32;
@@ -970,12 +970,14 @@ const STALL_FLAG_FRACTION: f32 = 0.01;
 fn flight_case(p: array<f32, N_PARAMS>) -> FlightCase {
     let radius = p[P_RADIUS_M];
     let area = PI * radius * radius;
+    let propulsive = has_flag(chunk_options(), OPT_PROPULSIVE);
+    // Only the given one of the two is read (the other has no value).
     return FlightCase(
         p[P_ADVANCE_RATIO],
         p[P_LOCK_NUMBER],
-        has_flag(chunk_options(), OPT_PROPULSIVE),
-        p[P_FLAT_PLATE_AREA_M2] / max(area, 1e-30),
-        p[P_DISK_ANGLE_DEG] * DEG_TO_RAD,
+        propulsive,
+        select(0.0, p[P_FLAT_PLATE_AREA_M2] / max(area, 1e-30), propulsive),
+        select(p[P_DISK_ANGLE_DEG] * DEG_TO_RAD, 0.0, propulsive),
         header.inflow,
         header.azimuth_stations,
     );

@@ -26,7 +26,8 @@ points = false
 "#;
 
 /// The forward-flight grid: the UH-60-like rotor in level flight (7,000 kg, f = 2.2 m^2),
-/// five twists x mu 0..0.4, 40 radial x 36 azimuth stations (CPU path only).
+/// five twists x mu 0..0.4, 40 radial x 36 azimuth stations (`{DISK}` stands for the
+/// numerics: see [`builtin`]).
 const FORWARD: &str = r#"name = "UH-60-like, level flight, twist x mu 0..0.4"
 mode = "forward"
 [rotor]
@@ -41,13 +42,19 @@ weight_n = 68646.55
 flat_plate_area_m2 = 2.2
 advance_ratio = { from = 0.0, to = 0.4, steps = 21 }
 [numerics]
-radial_stations = 40
-azimuth_stations = 36
+{DISK}
 [output]
 points = false
 "#;
 
-/// Built-in grids: fixed-collective hover, trimmed hover, and forward flight (CPU only).
+/// The forward grid's disk.
+const FINE_DISK: &str = "radial_stations = 40\nazimuth_stations = 36";
+/// A coarse disk for the forward grid: within llvmpipe's cap of 65535 loop iterations per
+/// invocation (the finer disk is refused there; see `shaders/forward.wgsl`).
+const COARSE_DISK: &str = "radial_stations = 6\nazimuth_stations = 8";
+
+/// Built-in grids: fixed-collective hover, trimmed hover, and forward flight on the fine
+/// disk and on a coarse one (the one software adapters run).
 fn builtin() -> Vec<(String, Sweep)> {
     let fixed = format!(
         "name = \"UH-60-like, fixed collective 0..16 deg\"\n{ROTOR}[operating]\ncollective_deg = {{ from = 0.0, to = 16.0, steps = 65 }}\n"
@@ -58,7 +65,8 @@ fn builtin() -> Vec<(String, Sweep)> {
     [
         ("fixed collective", fixed),
         ("trimmed", trimmed),
-        ("forward flight, CPU path only", FORWARD.to_string()),
+        ("forward flight, 40 x 36 disk", FORWARD.replace("{DISK}", FINE_DISK)),
+        ("forward flight, 6 x 8 disk", FORWARD.replace("{DISK}", COARSE_DISK)),
     ]
     .into_iter()
     .map(|(label, text)| {
@@ -100,7 +108,8 @@ fn compare(a: &[HoverResult], b: &[HoverResult]) -> Diff {
             d.status_mismatch += 1;
             continue;
         }
-        if x.status != 0 {
+        // Forward designs flagged only for the advancing-tip Mach number are compared.
+        if x.status & !crate::model::status::ADVANCING_TIP_MACH != 0 {
             continue;
         }
         d.ct = d.ct.max(rel(x.ct, y.ct, 1e-4));
@@ -136,21 +145,22 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             "  cpu: {cpu_rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
             rayon::current_num_threads()
         );
-        if matches!(s.options.mode, crate::model::options::Mode::Forward(_)) {
-            if gpu.is_some() {
-                println!("  gpu: skipped (the GPU path does not do forward flight in this build)");
-            }
-            continue;
-        }
+        let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
         if let Some(g) = gpu.as_mut() {
             // Warm-up (pipeline caches, first allocation), then the timed run.
-            timed(g.as_mut(), s, n.min(1024))?;
+            let warm = timed(g.as_mut(), s, n.min(if forward { 4 } else { 1024 }));
+            if let (true, Err(e)) = (forward, &warm) {
+                // A software adapter refuses forward designs beyond its loop cap.
+                println!("  gpu: refused: {e}");
+                continue;
+            }
+            warm?;
             let (res, rate) = timed(g.as_mut(), s, n)?;
             println!("  gpu: {rate:>14.0} designs/s ({n} designs)");
             let d = compare(&cres, &res[..cres.len()]);
             println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);
             println!(
-                "  worst differences over {} designs (status ok on both): CT {:.2e} rel (floor 1e-4), CP {:.2e} rel (floor 1e-5), FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
+                "  worst differences over {} designs (status ok or advancing_tip_mach on both): CT {:.2e} rel (floor 1e-4), CP {:.2e} rel (floor 1e-5), FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
                 cres.len(),
                 d.ct,
                 d.cp,

@@ -17,10 +17,15 @@ pub fn report(s: &Sweep) -> String {
     let mode = match s.options.mode {
         Mode::Hover => "mode hover".to_string(),
         Mode::Forward(f) => format!(
-            "mode forward, inflow {}, {} azimuth stations, {}; CPU path only",
+            "mode forward, inflow {}, {} azimuth stations, {}{}",
             f.inflow.name(),
             f.azimuth_stations,
-            if f.propulsive { "propulsive trim" } else { "disk angle given" }
+            if f.propulsive { "propulsive trim" } else { "disk angle given" },
+            if s.options.radial_stations as usize > crate::gpu::layout::MAX_FORWARD_STATIONS {
+                "; CPU path only (the GPU path takes at most 128 radial stations in forward flight)"
+            } else {
+                ""
+            }
         ),
     };
     let _ = writeln!(t, "{}: \"{}\" ({mode}), valid", s.path.display(), s.name);

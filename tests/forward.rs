@@ -332,8 +332,6 @@ fn run_shipped(name: &str, backend: &str) -> (std::path::PathBuf, std::process::
 fn power_curve_outputs_report_both_optima_and_draw_the_curve() {
     let (dir, o) = run_shipped("forward_power_curve.toml", "auto");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert!(stderr.contains("mode \"forward\": using the CPU path"), "{stderr}");
     // Best endurance and best range from points.csv, recomputed here.
     let mut rd = csv::Reader::from_path(dir.join("points.csv")).unwrap();
     let h = rd.headers().unwrap().clone();
@@ -369,16 +367,25 @@ fn power_curve_outputs_report_both_optima_and_draw_the_curve() {
 }
 
 #[test]
-fn design_map_writes_its_heatmap_and_the_gpu_backend_refuses_forward_flight() {
+fn design_map_writes_its_heatmap_and_the_gpu_backend_runs_it_or_refuses_it_clearly() {
+    let heatmap = "heatmap_power_kw_twist_deg_tip_speed_mps.png";
     let (dir, o) = run_shipped("forward_design_map.toml", "cpu");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(dir.join("heatmap_power_kw_twist_deg_tip_speed_mps.png").is_file());
+    assert!(dir.join(heatmap).is_file());
     std::fs::remove_dir_all(&dir).unwrap();
     let (dir, o) = run_shipped("forward_design_map.toml", "gpu");
-    assert!(!o.status.success());
     let stderr = String::from_utf8_lossy(&o.stderr);
-    assert!(stderr.contains("CPU path only") && stderr.lines().count() == 1, "{stderr}");
-    assert!(!dir.exists());
+    if o.status.success() {
+        // An adapter without llvmpipe's loop cap runs the 40 x 36 disk.
+        assert!(dir.join(heatmap).is_file());
+        std::fs::remove_dir_all(&dir).unwrap();
+    } else {
+        // No adapter, or llvmpipe's loop cap (see shaders/forward.wgsl): the error names
+        // the CPU path, and nothing is written.
+        let last = stderr.lines().last().unwrap_or_default();
+        assert!(last.contains("--backend cpu"), "{stderr}");
+        assert!(!dir.exists());
+    }
 }
 
 #[test]

@@ -5,7 +5,7 @@
 pub enum Mode {
     /// Axial flight: hover, climb and descent.
     Hover,
-    /// Forward flight (CPU path only): blade elements over azimuth and radius.
+    /// Forward flight: blade elements over azimuth and radius.
     Forward(ForwardSettings),
 }
 

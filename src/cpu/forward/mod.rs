@@ -1,6 +1,6 @@
 //! Forward flight on the CPU path (physics.md, "Forward flight"): the disk of blade
 //! elements ([`disk`]), the inflow models ([`inflow`]), the trim ([`trim`]), and the
-//! outputs of one design ([`evaluate_forward`]). The GPU path has no twin yet.
+//! outputs of one design ([`evaluate_forward`]). The GPU twin is `shaders/forward.wgsl`.
 //!
 //! Power breakdown (coefficients; each documented in `output::columns`):
 //! - `cp_induced = integral (lambda_i + lambda_c) dCT` (induced plus climb, as in hover);
