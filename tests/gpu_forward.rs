@@ -69,6 +69,7 @@ fn rel(g: f64, c: f64, floor: f64) -> f64 {
 struct Report {
     compared: usize,
     refused: usize,
+    failed: usize,
     exceptions: Vec<String>,
     mismatches: Vec<String>,
     worst: Vec<(&'static str, f64, String)>,
@@ -117,6 +118,7 @@ impl Report {
             return;
         }
         if c.status & FAILED != 0 {
+            self.failed += 1;
             return;
         }
         let cp = rel(g.cp, c.cp, CP_FLOOR);
@@ -138,9 +140,10 @@ impl Report {
 
     fn check(&self, total: usize) {
         eprintln!(
-            "forward GPU vs CPU: {} compared, {} refused (loops cut by the driver), {} near-boundary \
-             status exceptions, {} mismatches",
+            "forward GPU vs CPU: {} compared ({} with the same failure bits, values not compared), {} \
+             refused (loops cut by the driver), {} near-boundary status exceptions, {} mismatches",
             self.compared,
+            self.failed,
             self.refused,
             self.exceptions.len(),
             self.mismatches.len()
@@ -296,4 +299,28 @@ fn shipped_forward_sweeps_match_the_cpu() {
         }
     }
     report.check(total);
+}
+
+#[test]
+fn designs_beyond_the_gpu_limits_are_refused_not_truncated() {
+    let Some(ctx) = gpu() else { return };
+    let software = ctx.is_software();
+    let mut ev = GpuEvaluator::new(ctx);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let mut sweep = rotorsweep::sweep::parse::load(&dir.join("forward_power_curve.toml")).expect("parses");
+    // The shipped 40 x 36 disk: beyond llvmpipe's loop cap, within a hardware GPU's means.
+    match (one(&mut ev, &sweep, 10), software) {
+        (Err(e), true) => assert!(e.to_string().contains("loops early"), "{e}"),
+        (Ok(g), false) => {
+            let c = one(&mut CpuEvaluator::default(), &sweep, 10).expect("CPU path");
+            let mut report = Report::default();
+            report.compare("forward_power_curve.toml design 10", &c, &g);
+            report.check(1);
+        }
+        (r, _) => panic!("software adapter {software}: {:?}", r.map(|g| g.cp)),
+    }
+    // More radial stations than the kernel's inflow arrays hold.
+    sweep.options.radial_stations = 200;
+    let e = one(&mut ev, &sweep, 0).expect_err("200 radial stations");
+    assert!(e.to_string().contains("at most 128 radial stations"), "{e}");
 }
