@@ -37,6 +37,11 @@ struct InFlight {
     mapped: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
 }
 
+/// Most designs per forward-flight chunk: a forward design on the 40 x 36 disk costs some
+/// 250 trimmed hover ones (`bench`, CPU path), and smaller chunks keep each dispatch
+/// short (driver watchdogs, progress).
+pub const FORWARD_MAX_CHUNK: u32 = 1 << 14;
+
 /// Bytes of one result record of `kernel`.
 fn record_size(kernel: Kernel) -> u64 {
     match kernel {
@@ -249,7 +254,9 @@ impl Evaluator for GpuEvaluator {
                 }
             }
             let ctx = &self.ctx;
-            let count = (range.end - first).min(u64::from(self.chunk)) as u32;
+            let chunk =
+                if kernel == Kernel::Forward { self.chunk.min(FORWARD_MAX_CHUNK) } else { self.chunk };
+            let count = (range.end - first).min(u64::from(chunk)) as u32;
             sweep.digits(first, &mut digits);
             for (slot, &d) in header.base_digits.iter_mut().zip(&digits) {
                 *slot = d as u32;
