@@ -330,14 +330,8 @@ struct RootSolve {
     guess: f32,
     f0: f32,
     dir: f32,
-    a: f32,
-    fa: f32,
-    b: f32,
-    fb: f32,
-    c: f32,
-    fc: f32,
-    dd: f32,
-    e: f32,
+    // The walk's last two points are br.a and br.b; then Brent's state.
+    br: Brent,
     step: f32,
     steps: u32,
     it: u32,
@@ -347,110 +341,26 @@ struct RootSolve {
 
 // A root solve from `guess`: first evaluates f(0).
 fn root_begin(guess: f32) -> RootSolve {
-    return RootSolve(RT_ZERO, 0.0, guess, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0u, 0u, false, false);
+    return RootSolve(RT_ZERO, 0.0, guess, 0.0, 1.0, Brent(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 0.0, 0u, 0u, false, false);
 }
 
-// The top of one Brent iteration (`cpu::brent::brent`): true when b has converged; else
-// b moves to the next point to evaluate.
-fn root_brent_step(rs: ptr<function, RootSolve>) -> bool {
-    if ((*rs).fb > 0.0) == ((*rs).fc > 0.0) && (*rs).fb != 0.0 {
-        (*rs).c = (*rs).a;
-        (*rs).fc = (*rs).fa;
-        (*rs).dd = (*rs).b - (*rs).a;
-        (*rs).e = (*rs).dd;
-    }
-    if abs((*rs).fc) < abs((*rs).fb) {
-        (*rs).a = (*rs).b;
-        (*rs).fa = (*rs).fb;
-        (*rs).b = (*rs).c;
-        (*rs).fb = (*rs).fc;
-        (*rs).c = (*rs).a;
-        (*rs).fc = (*rs).fa;
-    }
-    let a = (*rs).a;
-    let b = (*rs).b;
-    let c = (*rs).c;
-    let fa = (*rs).fa;
-    let fb = (*rs).fb;
-    let fc = (*rs).fc;
-    let tol1 = 2.0 * F32_EPSILON * abs(b) + 0.5 * LAMBDA_TOL;
-    let xm = 0.5 * (c - b);
-    if abs(xm) <= tol1 || fb == 0.0 {
-        return true;
-    }
-    // fa != 0 (|fa| > |fb| >= 0) and fc != 0 (|fc| >= |fb| > 0) in the divisions;
-    // q == 0 makes `2 p < min(min1, min2)` false, so `p / q` is never taken then.
-    var dd = (*rs).dd;
-    var e = (*rs).e;
-    if abs(e) >= tol1 && abs(fa) > abs(fb) {
-        let sr = fb / fa;
-        var p: f32;
-        var q: f32;
-        if a == c {
-            p = 2.0 * xm * sr;
-            q = 1.0 - sr;
-        } else {
-            let qq = fa / fc;
-            let rr = fb / fc;
-            p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
-            q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
-        }
-        if p > 0.0 {
-            q = -q;
-        }
-        p = abs(p);
-        let min1 = 3.0 * xm * q - abs(tol1 * q);
-        let min2 = abs(e * q);
-        if 2.0 * p < min(min1, min2) {
-            e = dd;
-            dd = p / q;
-        } else {
-            dd = xm;
-            e = dd;
-        }
-    } else {
-        dd = xm;
-        e = dd;
-    }
-    (*rs).dd = dd;
-    (*rs).e = e;
-    (*rs).a = b;
-    (*rs).fa = fb;
-    if abs(dd) > tol1 {
-        (*rs).b = b + dd;
-    } else {
-        // The classic closing step of tol1. (The CPU's `brent` returns here instead;
-        // this root solve keeps the step: in f32 the residual's rounding near tol1 makes
-        // the interpolated step a poor error estimate, and without the step a stalled,
-        // non-converging free-flapping design converged on the GPU alone.)
-        (*rs).b = b + select(-tol1, tol1, xm > 0.0);
-    }
-    return false;
-}
-
-// Starts Brent on the bracket [a, b] (b the better end) and takes its first step.
+// Starts Brent on the walk's bracket [br.a, br.b] and takes its first step. This root
+// solve keeps Brent's closing step of tol1 (`brent_step`'s `closing_step`; the CPU's
+// `brent` returns without it): in f32 the residual's rounding near tol1 makes the
+// interpolated step a poor error estimate here, and without the step a stalled,
+// non-converging free-flapping design converged on the GPU alone.
 fn root_brent_start(rs: ptr<function, RootSolve>) {
-    if abs((*rs).fa) < abs((*rs).fb) {
-        let a = (*rs).a;
-        let fa = (*rs).fa;
-        (*rs).a = (*rs).b;
-        (*rs).fa = (*rs).fb;
-        (*rs).b = a;
-        (*rs).fb = fa;
-    }
-    (*rs).c = (*rs).a;
-    (*rs).fc = (*rs).fa;
-    (*rs).dd = (*rs).b - (*rs).a;
-    (*rs).e = (*rs).dd;
+    (*rs).br = brent_begin((*rs).br.a, (*rs).br.fa, (*rs).br.b, (*rs).br.fb);
     (*rs).phase = RT_BRENT;
     (*rs).it = 0u;
-    if root_brent_step(rs) {
-        (*rs).x = (*rs).b;
+    // Through a local: naga's SPIR-V writer cannot pass `&(*rs).br` on.
+    var br = (*rs).br;
+    if (brent_step(&br, LAMBDA_TOL, true) & BRENT_CONVERGED) != 0u {
         (*rs).done = true;
         (*rs).ok = true;
-    } else {
-        (*rs).x = (*rs).b;
     }
+    (*rs).br = br;
+    (*rs).x = br.b;
 }
 
 // Takes f(x) of the point just evaluated: the walk from the zero-induction point 0
@@ -471,43 +381,47 @@ fn root_advance(rs: ptr<function, RootSolve>, f: f32) {
             if g * (*rs).dir > 0.0 {
                 b = 1.02 * g;
             }
-            (*rs).a = 0.0;
-            (*rs).fa = f;
-            (*rs).b = b;
+            (*rs).br.a = 0.0;
+            (*rs).br.fa = f;
+            (*rs).br.b = b;
             (*rs).step = abs(b);
             (*rs).steps = 0u;
             (*rs).x = b;
             (*rs).phase = RT_WALK;
         }
     } else if (*rs).phase == RT_WALK {
-        (*rs).fb = f;
+        (*rs).br.fb = f;
         if ((f > 0.0) == ((*rs).f0 > 0.0)) && f != 0.0 {
             if (*rs).steps == MAX_INFLOW_BRACKET {
-                (*rs).x = (*rs).b;
+                (*rs).x = (*rs).br.b;
                 (*rs).done = true;
                 (*rs).ok = false;
             } else {
-                (*rs).a = (*rs).b;
-                (*rs).fa = f;
+                (*rs).br.a = (*rs).br.b;
+                (*rs).br.fa = f;
                 (*rs).step *= 2.0;
-                (*rs).b += (*rs).dir * (*rs).step;
-                (*rs).x = (*rs).b;
+                (*rs).br.b += (*rs).dir * (*rs).step;
+                (*rs).x = (*rs).br.b;
                 (*rs).steps += 1u;
             }
         } else {
             root_brent_start(rs);
         }
     } else {
-        (*rs).fb = f;
+        (*rs).br.fb = f;
         (*rs).it += 1u;
         if (*rs).it >= MAX_INFLOW_ITER {
             (*rs).done = true;
             (*rs).ok = false;
-        } else if root_brent_step(rs) {
-            (*rs).done = true;
-            (*rs).ok = true;
+        } else {
+            var br = (*rs).br;
+            if (brent_step(&br, LAMBDA_TOL, true) & BRENT_CONVERGED) != 0u {
+                (*rs).done = true;
+                (*rs).ok = true;
+            }
+            (*rs).br = br;
         }
-        (*rs).x = (*rs).b;
+        (*rs).x = (*rs).br.b;
     }
 }
 

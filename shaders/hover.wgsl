@@ -232,95 +232,37 @@ struct ThetaRoot {
     converged: bool,
 }
 
-// `cpu::brent::brent` with the trim's `eval` as the function, tol = THETA_TOL and 100
-// iterations (the loop of `brent_phi` in annulus.wgsl, for the trim); `aux` (loads)
-// belongs to b, `aux_a` to a, `aux_c` to c.
+// `cpu::brent::brent` on the trim residual with tol = THETA_TOL and at most 100
+// iterations (the shared `common/brent.wgsl`); `aux` (the loads) follows the point b,
+// `aux_a` and `aux_c` the points a and c.
 fn brent_theta(d: Design, ct_target: f32, lo: TrimPoint, hi: TrimPoint) -> ThetaRoot {
-    var a = lo.theta;
-    var fa = lo.f;
+    var br = brent_begin(lo.theta, lo.f, hi.theta, hi.f);
     var aux_a = lo.loads;
-    var b = hi.theta;
-    var fb = hi.f;
     var aux = hi.loads;
-    if abs(fa) < abs(fb) {
-        let ta = a; a = b; b = ta;
-        let tf = fa; fa = fb; fb = tf;
-        let tl = aux; aux = aux_a; aux_a = tl;
+    if brent_swaps(lo.f, hi.f) {
+        aux_a = hi.loads;
+        aux = lo.loads;
     }
-    var c = a;
-    var fc = fa;
     var aux_c = aux_a;
-    var dd = b - a;
-    var e = dd;
     for (var it = 0u; it < 100u; it++) {
-        if (fb > 0.0) == (fc > 0.0) && fb != 0.0 {
-            c = a;
-            fc = fa;
+        let moves = brent_step(&br, THETA_TOL, false);
+        if (moves & BRENT_C_FROM_A) != 0u {
             aux_c = aux_a;
-            dd = b - a;
-            e = dd;
         }
-        if abs(fc) < abs(fb) {
-            a = b;
-            fa = fb;
+        if (moves & BRENT_ROTATE) != 0u {
             aux_a = aux;
-            b = c;
-            fb = fc;
             aux = aux_c;
-            c = a;
-            fc = fa;
             aux_c = aux_a;
         }
-        let tol1 = 2.0 * F32_EPSILON * abs(b) + 0.5 * THETA_TOL;
-        let xm = 0.5 * (c - b);
-        if abs(xm) <= tol1 || fb == 0.0 {
-            return ThetaRoot(b, fb, aux, true);
+        if (moves & BRENT_CONVERGED) != 0u {
+            return ThetaRoot(br.b, br.fb, aux, true);
         }
-        // Divisions guarded as in `brent_phi`.
-        if abs(e) >= tol1 && abs(fa) > abs(fb) {
-            let sr = fb / fa;
-            var p: f32;
-            var q: f32;
-            if a == c {
-                p = 2.0 * xm * sr;
-                q = 1.0 - sr;
-            } else {
-                let qq = fa / fc;
-                let rr = fb / fc;
-                p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
-                q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = abs(p);
-            let min1 = 3.0 * xm * q - abs(tol1 * q);
-            let min2 = abs(e * q);
-            if 2.0 * p < min(min1, min2) {
-                e = dd;
-                dd = p / q;
-            } else {
-                dd = xm;
-                e = dd;
-            }
-        } else {
-            dd = xm;
-            e = dd;
-        }
-        if abs(dd) <= tol1 {
-            // The interpolated correction is below the tolerance (twin of the CPU's
-            // early return).
-            return ThetaRoot(b, fb, aux, true);
-        }
-        a = b;
-        fa = fb;
         aux_a = aux;
-        b += dd;
-        let p = trim_eval(d, b, ct_target);
-        fb = p.f;
+        let p = trim_eval(d, br.b, ct_target);
+        br.fb = p.f;
         aux = p.loads;
     }
-    return ThetaRoot(b, fb, aux, false);
+    return ThetaRoot(br.b, br.fb, aux, false);
 }
 
 // ---- cpu/hover.rs ----

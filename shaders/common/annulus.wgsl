@@ -2,8 +2,9 @@
 // angle. Twin of `src/cpu/annulus.rs` (see there for the residual and the physical-root
 // rule: the natural bracket [phi_c, phi_z] between the zero-induction and zero-lift
 // angles, else a walk outward from phi_c), with the Brent loop of `src/cpu/brent.rs`
-// written out (`brent_start`, `brent_advance`), since WGSL cannot pass the residual as a
-// function. `solve_annulus` visits the CPU's points in the CPU's order, as one loop.
+// shared as `common/brent.wgsl` (driven by `brent_start`, `brent_advance`), since WGSL
+// cannot pass the residual as a function. `solve_annulus` visits the CPU's points in the
+// CPU's order, as one loop.
 
 // Absolute tolerance of the inflow angle [rad]: f32 resolves phi to ~1e-7, the CPU's
 // 1e-13 is out of reach.
@@ -213,108 +214,45 @@ const PH_ZERO_LIFT: u32 = 4u;
 const PH_WALK: u32 = 5u;
 const PH_BRENT: u32 = 6u;
 
-// State of the Brent loop of `cpu::brent::brent` (tol = PHI_TOL): `el_b` belongs to b,
-// `el_a` to a, `el_cc` to c; the CPU's step `d` is `dd` here (`d` is the design).
+// The Brent solve of an annulus (`cpu::brent::brent` with tol = PHI_TOL, the shared
+// `common/brent.wgsl`) with the elements of its points: `el_a`, `el_b`, `el_cc` belong to
+// a, b, c.
 struct BrentState {
-    a: f32,
-    fa: f32,
+    core: Brent,
     el_a: Element,
-    b: f32,
-    fb: f32,
     el_b: Element,
-    c: f32,
-    fc: f32,
     el_cc: Element,
-    dd: f32,
-    e: f32,
     it: u32,
 }
 
-// The start of `brent`: orders the bracket so that b is the better end.
+// The start of `brent` on [a, b] with the elements of both ends.
 fn brent_start(a: f32, fa: f32, el_a: Element, b: f32, fb: f32, el_b: Element) -> BrentState {
-    if abs(fa) < abs(fb) {
-        return BrentState(b, fb, el_b, a, fa, el_a, b, fb, el_b, a - b, a - b, 0u);
+    let core = brent_begin(a, fa, b, fb);
+    if brent_swaps(fa, fb) {
+        return BrentState(core, el_b, el_a, el_b, 0u);
     }
-    return BrentState(a, fa, el_a, b, fb, el_b, a, fa, el_a, b - a, b - a, 0u);
+    return BrentState(core, el_a, el_b, el_a, 0u);
 }
 
-// One Brent iteration up to its evaluation: true when b has converged; else b moves to
-// the next point to evaluate.
+// One Brent iteration up to its evaluation, the elements following their points: true
+// when b has converged; else b moved on to the next point to evaluate.
 fn brent_advance(st: ptr<function, BrentState>) -> bool {
-    if ((*st).fb > 0.0) == ((*st).fc > 0.0) && (*st).fb != 0.0 {
-        (*st).c = (*st).a;
-        (*st).fc = (*st).fa;
+    // Through a local: naga's SPIR-V writer cannot pass `&(*st).core` on.
+    var core = (*st).core;
+    let moves = brent_step(&core, PHI_TOL, false);
+    (*st).core = core;
+    if (moves & BRENT_C_FROM_A) != 0u {
         (*st).el_cc = (*st).el_a;
-        (*st).dd = (*st).b - (*st).a;
-        (*st).e = (*st).dd;
     }
-    if abs((*st).fc) < abs((*st).fb) {
-        (*st).a = (*st).b;
-        (*st).fa = (*st).fb;
+    if (moves & BRENT_ROTATE) != 0u {
         (*st).el_a = (*st).el_b;
-        (*st).b = (*st).c;
-        (*st).fb = (*st).fc;
         (*st).el_b = (*st).el_cc;
-        (*st).c = (*st).a;
-        (*st).fc = (*st).fa;
         (*st).el_cc = (*st).el_a;
     }
-    let a = (*st).a;
-    let b = (*st).b;
-    let c = (*st).c;
-    let fa = (*st).fa;
-    let fb = (*st).fb;
-    let fc = (*st).fc;
-    let tol1 = 2.0 * F32_EPSILON * abs(b) + 0.5 * PHI_TOL;
-    let xm = 0.5 * (c - b);
-    if abs(xm) <= tol1 || fb == 0.0 {
+    if (moves & BRENT_CONVERGED) != 0u {
         return true;
     }
-    // fa != 0 (|fa| > |fb| >= 0) and fc != 0 (|fc| >= |fb| > 0) in the divisions;
-    // q == 0 makes `2 p < min(min1, min2)` false, so `p / q` is never taken then.
-    var dd = (*st).dd;
-    var e = (*st).e;
-    if abs(e) >= tol1 && abs(fa) > abs(fb) {
-        let sr = fb / fa;
-        var p: f32;
-        var q: f32;
-        if a == c {
-            p = 2.0 * xm * sr;
-            q = 1.0 - sr;
-        } else {
-            let qq = fa / fc;
-            let rr = fb / fc;
-            p = sr * (2.0 * xm * qq * (qq - rr) - (b - a) * (rr - 1.0));
-            q = (qq - 1.0) * (rr - 1.0) * (sr - 1.0);
-        }
-        if p > 0.0 {
-            q = -q;
-        }
-        p = abs(p);
-        let min1 = 3.0 * xm * q - abs(tol1 * q);
-        let min2 = abs(e * q);
-        if 2.0 * p < min(min1, min2) {
-            e = dd;
-            dd = p / q;
-        } else {
-            dd = xm;
-            e = dd;
-        }
-    } else {
-        dd = xm;
-        e = dd;
-    }
-    if abs(dd) <= tol1 {
-        // The interpolated correction is below the tolerance: b is the root to within
-        // tol1 (twin of the CPU's early return).
-        return true;
-    }
-    (*st).dd = dd;
-    (*st).e = e;
-    (*st).a = b;
-    (*st).fa = fb;
     (*st).el_a = (*st).el_b;
-    (*st).b = b + dd;
     return false;
 }
 
@@ -358,7 +296,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
             if brent_advance(&br) {
                 return AnnulusSolution(br.el_b, true);
             }
-            x = br.b;
+            x = br.core.b;
             phase = PH_BRENT;
         }
         if !reuse {
@@ -477,7 +415,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
             }
             default: {
                 // PH_BRENT: the point b of the Brent loop.
-                br.fb = f;
+                br.core.fb = f;
                 br.el_b = ev.el;
                 br.it += 1u;
                 if br.it >= MAX_BRENT_ITER {

@@ -1,7 +1,7 @@
 //! Composition of the WGSL kernels: generated prelude, shared snippets, kernel.
 //!
 //! The final source of a kernel is the fixed concatenation
-//! `prelude + common/layout + common/polar + common/inflow + common/design + common/annulus + section +
+//! `prelude + common/layout + common/polar + common/inflow + common/design + common/brent + common/annulus + section +
 //! kernel`, where `section` is `common/section_parametric` or `common/section_table`
 //! ([`PolarSource`]: each pipeline compiles one polar only). WGSL resolves module-scope
 //! names in any order, so the order only keeps the text readable. The prelude is generated from Rust, the one source of truth for indices
@@ -18,6 +18,7 @@ pub const COMMON: &[(&str, &str)] = &[
     ("common/polar.wgsl", include_str!("../../shaders/common/polar.wgsl")),
     ("common/inflow.wgsl", include_str!("../../shaders/common/inflow.wgsl")),
     ("common/design.wgsl", include_str!("../../shaders/common/design.wgsl")),
+    ("common/brent.wgsl", include_str!("../../shaders/common/brent.wgsl")),
     ("common/annulus.wgsl", include_str!("../../shaders/common/annulus.wgsl")),
 ];
 
@@ -107,19 +108,30 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_kernel_parses_and_validates() {
+    fn every_kernel_parses_validates_and_writes_spirv() {
         for ((name, text), polar) in
             KERNELS.iter().flat_map(|k| [PolarSource::Parametric, PolarSource::Table].map(|p| (k, p)))
         {
             let src = compose(text, polar);
             let module = naga::front::wgsl::parse_str(&src)
                 .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
-            naga::valid::Validator::new(
+            let info = naga::valid::Validator::new(
                 naga::valid::ValidationFlags::all(),
                 naga::valid::Capabilities::default(),
             )
             .validate(&module)
             .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
+            // Also through naga's SPIR-V writer, which the Vulkan backend uses: it has
+            // rejected (by a panic) WGSL that the validator accepts.
+            let (module, info) = naga::back::pipeline_constants::process_overrides(
+                &module,
+                &info,
+                None,
+                &naga::back::PipelineConstants::default(),
+            )
+            .unwrap_or_else(|e| panic!("{name} ({polar:?}): overrides: {e}"));
+            naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
+                .unwrap_or_else(|e| panic!("{name} ({polar:?}): SPIR-V: {e}"));
         }
     }
 }
