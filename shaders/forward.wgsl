@@ -11,24 +11,6 @@
 
 @group(0) @binding(4) var<storage, read_write> results: array<ForwardRecord>;
 
-struct ForwardRecord {
-    hover: HoverRecord,
-    theta_1c_deg: f32,
-    theta_1s_deg: f32,
-    beta0_deg: f32,
-    beta1c_deg: f32,
-    beta1s_deg: f32,
-    disk_angle_deg: f32,
-    cp_parasite: f32,
-    cp_climb: f32,
-    ch: f32,
-    l_over_de: f32,
-    advancing_tip_mach: f32,
-    reverse_flow_fraction: f32,
-    inflow_ratio: f32,
-    trim_iterations: u32,
-}
-
 // ---- cpu/forward/inflow.rs ----
 
 // Glauert's induced power factor kappa_f of `inflow = "glauert"` and `"uniform"`.

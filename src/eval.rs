@@ -2,6 +2,7 @@
 //! in design-index order, in chunks of bounded size.
 
 use crate::model::result::HoverResult;
+use crate::reduce::Reducers;
 use crate::sweep::Sweep;
 use std::ops::Range;
 
@@ -28,6 +29,9 @@ pub struct BackendInfo {
 /// Receives consecutive results: `first` is the design index of `results[0]`.
 pub type Sink<'a> = dyn FnMut(u64, &[HoverResult]) -> anyhow::Result<()> + 'a;
 
+/// Told after each chunk how many designs it held; an error (an interrupt) stops the run.
+pub type Progress<'a> = dyn FnMut(u64) -> anyhow::Result<()> + 'a;
+
 /// An evaluation path.
 pub trait Evaluator {
     /// Describes the path.
@@ -37,4 +41,38 @@ pub trait Evaluator {
     /// chunk by chunk (no chunk is larger than the path's chunk size; memory stays
     /// bounded whatever the range). Stops early when `sink` fails.
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()>;
+
+    /// Evaluates designs `range` of `sweep` into `reducers`, handing every result to
+    /// `rows` as well when given (`points.csv`), and telling `progress` after each chunk.
+    /// The default reduces on the host; the GPU path reduces on the device.
+    fn evaluate_reduced(
+        &mut self,
+        sweep: &Sweep,
+        range: Range<u64>,
+        reducers: &mut Reducers,
+        rows: Option<&mut Sink>,
+        progress: &mut Progress,
+    ) -> anyhow::Result<()> {
+        reduce_on_host(self, sweep, range, reducers, rows, progress)
+    }
+}
+
+/// [`Evaluator::evaluate_reduced`] with every result reduced on the host.
+pub fn reduce_on_host<E: Evaluator + ?Sized>(
+    evaluator: &mut E,
+    sweep: &Sweep,
+    range: Range<u64>,
+    reducers: &mut Reducers,
+    mut rows: Option<&mut Sink>,
+    progress: &mut Progress,
+) -> anyhow::Result<()> {
+    evaluator.evaluate(sweep, range, &mut |first, results| {
+        for (k, r) in results.iter().enumerate() {
+            reducers.add(sweep, first + k as u64, r);
+        }
+        if let Some(rows) = rows.as_mut() {
+            rows(first, results)?;
+        }
+        progress(results.len() as u64)
+    })
 }

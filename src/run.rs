@@ -3,7 +3,8 @@
 //! folder instead (`crate::shard`); `merge` turns shard folders into the same outputs
 //! through [`write_outputs`].
 
-use crate::eval::{BackendInfo, Evaluator};
+use crate::eval::{BackendInfo, Evaluator, Sink};
+use crate::model::result::HoverResult;
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{stem, write_heatmap};
 use crate::output::power_curve::write_power_curves;
@@ -12,7 +13,7 @@ use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::HeatmapAccumulator;
 use crate::reduce::power_curve::PowerCurves;
-use crate::reduce::topk::TopK;
+use crate::reduce::Reducers;
 use crate::shard::{self, ShardSpec};
 use crate::sweep::Sweep;
 use anyhow::{bail, Context};
@@ -117,34 +118,26 @@ pub fn run(
     } else {
         None
     };
-    let mut counts = Counts::default();
-    let mut topk = TopK::new(&sweep.output);
-    let mut maps: Vec<HeatmapAccumulator> =
-        sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(sweep, h)).collect();
-    let mut curves = if shard.is_none() { PowerCurves::new(sweep, MAX_CURVES) } else { None };
+    let mut reducers = Reducers::new(sweep, shard.is_none(), MAX_CURVES);
     let bar = progress_bar(designs, progress);
+    let mut progress = |n: u64| {
+        if interrupt.load(Ordering::Relaxed) {
+            bail!("interrupted: no output written");
+        }
+        bar.inc(n);
+        Ok(())
+    };
     for range in ranges {
-        evaluator.evaluate(sweep, range, &mut |first, results| {
-            if interrupt.load(Ordering::Relaxed) {
-                bail!("interrupted: no output written");
-            }
-            for (k, r) in results.iter().enumerate() {
-                let index = first + k as u64;
-                counts.add(r);
-                topk.add(sweep, index, r);
-                for m in &mut maps {
-                    m.add(sweep, index, r);
-                }
-                if let Some(c) = &mut curves {
-                    c.add(sweep, index, r);
-                }
-                if let Some(p) = &mut points {
-                    p.write(sweep, index, r)?;
+        let mut write_rows = |first: u64, results: &[HoverResult]| -> anyhow::Result<()> {
+            if let Some(p) = &mut points {
+                for (k, r) in results.iter().enumerate() {
+                    p.write(sweep, first + k as u64, r)?;
                 }
             }
-            bar.inc(results.len() as u64);
             Ok(())
-        })?;
+        };
+        let rows: Option<&mut Sink> = if sweep.output.points { Some(&mut write_rows) } else { None };
+        evaluator.evaluate_reduced(sweep, range, &mut reducers, rows, &mut progress)?;
     }
     bar.finish_and_clear();
     let points_written = match points {
@@ -154,6 +147,7 @@ pub fn run(
         }
         None => false,
     };
+    let Reducers { counts, topk, maps, curves } = reducers;
     let candidates = topk
         .ranked()
         .iter()

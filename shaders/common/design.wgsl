@@ -55,6 +55,11 @@ fn isa(altitude_m: f32) -> Atmosphere {
     return Atmosphere(p / (R_AIR * t), sqrt(GAMMA_AIR * R_AIR * t));
 }
 
+// The sweep's options of the chunk header.
+fn chunk_options() -> Options {
+    return Options(header.flags, header.control, header.radial_stations);
+}
+
 fn has_flag(o: Options, bit: u32) -> bool {
     return (o.flags & bit) != 0u;
 }

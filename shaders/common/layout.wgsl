@@ -1,7 +1,7 @@
 // Host-shared layout of every kernel (twins in `src/gpu/layout.rs`; a unit test checks
-// sizes and offsets), the inputs at bindings 0-3 and the decoding of a design's parameter
-// values from its index (twin of `Sweep::design_params`). Each kernel declares its own
-// `results` at binding 4.
+// sizes and offsets), the inputs at bindings 0-3 and the decoding of a design's digits and
+// parameter values from its index (twins of `Sweep::digits`, `Sweep::design_params`).
+// Each kernel declares its own `results` at binding 4.
 
 struct ChunkHeader {
     count: u32,
@@ -41,32 +41,57 @@ struct HoverRecord {
     present: u32,
 }
 
+struct ForwardRecord {
+    hover: HoverRecord,
+    theta_1c_deg: f32,
+    theta_1s_deg: f32,
+    beta0_deg: f32,
+    beta1c_deg: f32,
+    beta1s_deg: f32,
+    disk_angle_deg: f32,
+    cp_parasite: f32,
+    cp_climb: f32,
+    ch: f32,
+    l_over_de: f32,
+    advancing_tip_mach: f32,
+    reverse_flow_fraction: f32,
+    inflow_ratio: f32,
+    trim_iterations: u32,
+}
+
 @group(0) @binding(0) var<storage, read> header: ChunkHeader;
 @group(0) @binding(1) var<storage, read> base_values: array<f32>;
 @group(0) @binding(2) var<storage, read> axes: array<AxisDesc>;
 @group(0) @binding(3) var<storage, read> axis_values: array<f32>;
 
-// The parameter values of the chunk's design `local`: the chunk's base digits plus the
+// The mixed-radix digits of the chunk's design `local`: the chunk's base digits plus the
 // local index with carry, last axis fastest. The local index is below 2^31 and every
 // digit below 2^24, so the sums never overflow u32.
+fn design_digits(local: u32) -> array<u32, MAX_AXES> {
+    var digits: array<u32, MAX_AXES>;
+    var carry = local;
+    let n_axes = min(header.n_axes, MAX_AXES);
+    for (var k = n_axes; k > 0u; k--) {
+        let sum = header.base_digits[k - 1u] + carry;
+        let len = max(axes[k - 1u].len, 1u);
+        digits[k - 1u] = sum % len;
+        carry = sum / len;
+    }
+    return digits;
+}
+
+// The parameter values of the chunk's design `local` (its digits' axis values over the
+// base values).
 fn design_params(local: u32) -> array<f32, N_PARAMS> {
     var p: array<f32, N_PARAMS>;
     for (var i = 0u; i < N_PARAMS; i++) {
         p[i] = base_values[i];
     }
-    var carry = local;
+    let digits = design_digits(local);
     let n_axes = min(header.n_axes, MAX_AXES);
-    for (var k = n_axes; k > 0u; k--) {
-        let ax = axes[k - 1u];
-        let sum = header.base_digits[k - 1u] + carry;
-        let len = max(ax.len, 1u);
-        p[min(ax.param, N_PARAMS - 1u)] = axis_values[ax.offset + sum % len];
-        carry = sum / len;
+    for (var k = 0u; k < n_axes; k++) {
+        let ax = axes[k];
+        p[min(ax.param, N_PARAMS - 1u)] = axis_values[ax.offset + digits[k]];
     }
     return p;
-}
-
-// The sweep's options of the chunk header.
-fn chunk_options() -> Options {
-    return Options(header.flags, header.control, header.radial_stations);
 }

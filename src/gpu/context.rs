@@ -2,6 +2,7 @@
 //! layout and the reusable chunk buffers.
 
 use crate::gpu::layout::{ChunkHeader, ForwardRecord, HoverRecord, WORKGROUP_SIZE};
+use crate::gpu::reduce::ReducePipelines;
 use crate::gpu::shader::{compose, Kernel, PolarSource};
 use anyhow::Context as _;
 use std::borrow::Cow;
@@ -190,6 +191,8 @@ pub struct GpuContext {
     pub(crate) parametric: Pipeline,
     /// The other pipelines (kernel, polar), each built on the first sweep that needs it.
     pub(crate) lazy: Vec<((Kernel, PolarSource), Pipeline)>,
+    /// The reduction passes over each kernel's records, built on first use.
+    pub(crate) reduce: Vec<(Kernel, ReducePipelines)>,
     pub(crate) header: wgpu::Buffer,
     pub(crate) results: wgpu::Buffer,
     pub(crate) staging: Vec<wgpu::Buffer>,
@@ -272,6 +275,7 @@ impl GpuContext {
             queue,
             parametric,
             lazy: Vec::new(),
+            reduce: Vec::new(),
             header,
             results,
             staging,
@@ -308,6 +312,21 @@ impl GpuContext {
         }
         let found = self.lazy.iter().find(|(k, _)| *k == (kernel, polar));
         &found.expect("GpuContext::prepare built the pipeline").1
+    }
+
+    /// Compiles the reduction passes over `kernel`'s records unless they are there.
+    pub(crate) fn prepare_reduce(&mut self, kernel: Kernel) -> anyhow::Result<()> {
+        if !self.reduce.iter().any(|(k, _)| *k == kernel) {
+            let p = ReducePipelines::new(&self.device, &self.info, self.workgroup_size, kernel)?;
+            self.reduce.push((kernel, p));
+        }
+        Ok(())
+    }
+
+    /// The reduction passes over `kernel`'s records ([`GpuContext::prepare_reduce`] must
+    /// have built them).
+    pub(crate) fn reduce_pipelines(&self, kernel: Kernel) -> &ReducePipelines {
+        &self.reduce.iter().find(|(k, _)| *k == kernel).expect("GpuContext::prepare_reduce built them").1
     }
 
     /// Largest number of designs per chunk.

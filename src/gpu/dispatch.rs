@@ -2,17 +2,19 @@
 //! through rotating staging buffers and handed to the sink in index order.
 
 use crate::cpu::rotor::MAX_STATIONS;
-use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
+use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, Sink};
 use crate::gpu::context::GpuContext;
 use crate::gpu::layout::{
-    control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, MAX_AXES,
-    MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT,
+    control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, ReduceHeader,
+    ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT,
 };
+use crate::gpu::reduce::{record_size, DeviceReduction, SELECT_ROUNDS};
 use crate::gpu::shader::{Kernel, PolarSource};
 use crate::gpu::table::table_buffer;
 use crate::model::options::Mode;
 use crate::model::params::N_PARAMS;
 use crate::model::result::HoverResult;
+use crate::reduce::Reducers;
 use crate::sweep::Sweep;
 use std::collections::VecDeque;
 use std::ops::Range;
@@ -27,14 +29,28 @@ pub struct GpuEvaluator {
     buffer: Vec<HoverResult>,
 }
 
-/// A submitted chunk not yet handed to the sink.
+/// A submitted chunk not yet handed on.
 struct InFlight {
     first: u64,
     count: u32,
     kernel: Kernel,
     staging: usize,
     submission: wgpu::SubmissionIndex,
-    mapped: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+    /// Mapping of the chunk's records (when read back).
+    records: Option<mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>>,
+    /// Mapping of the chunk's reduced data (device reductions).
+    reduced: Option<mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>>,
+}
+
+/// The device side of a run's reductions: the plan, the reducers it merges into, and its
+/// buffers (header, totals, candidates, one staging buffer per slot).
+struct DeviceSide<'a> {
+    plan: DeviceReduction,
+    reducers: &'a mut Reducers,
+    header: wgpu::Buffer,
+    totals: wgpu::Buffer,
+    candidates: wgpu::Buffer,
+    staging: Vec<wgpu::Buffer>,
 }
 
 /// Most designs per forward-flight chunk: a forward design on the 40 x 36 disk costs some
@@ -42,12 +58,29 @@ struct InFlight {
 /// short (driver watchdogs, progress).
 pub const FORWARD_MAX_CHUNK: u32 = 1 << 14;
 
-/// Bytes of one result record of `kernel`.
-fn record_size(kernel: Kernel) -> u64 {
-    match kernel {
-        Kernel::Hover => std::mem::size_of::<HoverRecord>() as u64,
-        Kernel::Forward => std::mem::size_of::<ForwardRecord>() as u64,
-    }
+/// Maps `buffer`'s first `bytes` for reading; the receiver hears when it is done.
+fn map_read(buffer: &wgpu::Buffer, bytes: u64) -> mpsc::Receiver<Result<(), wgpu::BufferAsyncError>> {
+    let (tx, rx) = mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, ..bytes, move |r| {
+        let _ = tx.send(r);
+    });
+    rx
+}
+
+/// Waits for a mapping.
+fn mapped(rx: &mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>) -> anyhow::Result<()> {
+    rx.recv()
+        .map_err(|_| anyhow::anyhow!("GPU readback was dropped"))?
+        .map_err(|e| anyhow::anyhow!("GPU readback failed: {e}"))
+}
+
+/// The error of a chunk whose forward-flight records the driver cut short.
+fn loops_cut_error(adapter: &str, design: u64) -> anyhow::Error {
+    anyhow::anyhow!(
+        "GPU adapter {adapter}: the driver ended the forward-flight kernel's loops early at design {design} \
+         (llvmpipe caps an invocation at 65535 loop iterations in all; forward flight takes \
+         more for all but the smallest discretizations): use --backend cpu"
+    )
 }
 
 impl GpuEvaluator {
@@ -74,80 +107,109 @@ impl GpuEvaluator {
         &self.ctx
     }
 
-    /// Waits for chunk `p`, converts it and hands it to `sink`; the staging buffer is
-    /// unmapped whatever happens.
-    fn finish(&mut self, p: InFlight, sink: &mut Sink) -> anyhow::Result<()> {
-        let ctx = &self.ctx;
-        ctx.device
+    /// Waits for chunk `p`, hands its records to `rows` and merges its reduced data; the
+    /// staging buffers are unmapped whatever happens.
+    fn finish(
+        &mut self,
+        p: InFlight,
+        sweep: &Sweep,
+        device: &mut Option<DeviceSide>,
+        rows: &mut Option<&mut Sink>,
+        progress: &mut Progress,
+    ) -> anyhow::Result<()> {
+        self.ctx
+            .device
             .poll(wgpu::PollType::Wait { submission_index: Some(p.submission), timeout: None })
             .map_err(|e| anyhow::anyhow!("GPU poll failed: {e}"))?;
-        let staging = &ctx.staging[p.staging];
-        p.mapped
-            .recv()
-            .map_err(|_| anyhow::anyhow!("GPU readback was dropped"))?
-            .map_err(|e| anyhow::anyhow!("GPU readback failed: {e}"))?;
-        let bytes = u64::from(p.count) * record_size(p.kernel);
-        // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
-        let mut staging_unmap = None;
-        {
-            let view = staging
-                .get_mapped_range(..bytes)
-                .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
-            // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
-            self.buffer.clear();
-            match p.kernel {
-                Kernel::Hover => {
-                    let records: &[HoverRecord] = bytemuck::cast_slice(&view);
-                    self.buffer.extend(records.iter().map(HoverRecord::to_result));
+        let adapter = &self.ctx.info.name;
+        if let (Some(rx), Some(side)) = (&p.reduced, device.as_mut()) {
+            mapped(rx)?;
+            let staging = &side.staging[p.staging];
+            let merged = (|| {
+                let bytes = side.plan.totals_bytes() + side.plan.candidates_bytes();
+                let view = staging
+                    .get_mapped_range(..bytes)
+                    .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
+                let totals: ReduceTotals =
+                    bytemuck::pod_read_unaligned(&view[..std::mem::size_of::<ReduceTotals>()]);
+                if totals.loops_cut != 0 {
+                    return Err(loops_cut_error(adapter, p.first + u64::from(!totals.loops_cut)));
                 }
-                Kernel::Forward => {
-                    let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
-                    if let Some(i) = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0) {
-                        staging_unmap = Some(i);
-                    } else {
-                        self.buffer.extend(records.iter().map(ForwardRecord::to_result));
+                side.plan.merge(sweep, p.first, p.count, &view, side.reducers);
+                Ok(())
+            })();
+            staging.unmap();
+            merged?;
+        }
+        if let Some(rx) = &p.records {
+            mapped(rx)?;
+            let staging = &self.ctx.staging[p.staging];
+            let bytes = u64::from(p.count) * record_size(p.kernel);
+            // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
+            let mut cut = None;
+            {
+                let view = staging
+                    .get_mapped_range(..bytes)
+                    .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
+                // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
+                self.buffer.clear();
+                match p.kernel {
+                    Kernel::Hover => {
+                        let records: &[HoverRecord] = bytemuck::cast_slice(&view);
+                        self.buffer.extend(records.iter().map(HoverRecord::to_result));
+                    }
+                    Kernel::Forward => {
+                        let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
+                        cut = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0);
+                        if cut.is_none() {
+                            self.buffer.extend(records.iter().map(ForwardRecord::to_result));
+                        }
                     }
                 }
             }
+            staging.unmap();
+            if let Some(i) = cut {
+                return Err(loops_cut_error(adapter, p.first + i as u64));
+            }
+            if let Some(rows) = rows.as_mut() {
+                rows(p.first, &self.buffer)?;
+            }
         }
-        staging.unmap();
-        if let Some(i) = staging_unmap {
-            anyhow::bail!(
-                "GPU adapter {}: the driver ended the forward-flight kernel's loops early at design {} \
-                 (llvmpipe caps an invocation at 65535 loop iterations in all; forward flight takes \
-                 more for all but the smallest discretizations): use --backend cpu",
-                self.ctx.info.name,
-                p.first + i as u64
-            );
-        }
-        sink(p.first, &self.buffer)
+        progress(u64::from(p.count))
     }
 
-    /// Waits for every chunk in flight and unmaps its staging buffer without using it
+    /// Waits for every chunk in flight and unmaps its staging buffers without using them
     /// (after an error), so that the buffers can be reused.
-    fn drain(&self, pending: &mut VecDeque<InFlight>) {
+    fn drain(&self, pending: &mut VecDeque<InFlight>, device: &Option<DeviceSide>) {
         let _ = self.ctx.device.poll(wgpu::PollType::wait_indefinitely());
         for p in pending.drain(..) {
-            if matches!(p.mapped.recv(), Ok(Ok(()))) {
-                self.ctx.staging[p.staging].unmap();
+            if let Some(rx) = &p.records {
+                if matches!(rx.recv(), Ok(Ok(()))) {
+                    self.ctx.staging[p.staging].unmap();
+                }
+            }
+            if let (Some(rx), Some(side)) = (&p.reduced, device) {
+                if matches!(rx.recv(), Ok(Ok(()))) {
+                    side.staging[p.staging].unmap();
+                }
             }
         }
     }
-}
 
-impl Evaluator for GpuEvaluator {
-    fn info(&self) -> BackendInfo {
-        let info = &self.ctx.info;
-        BackendInfo {
-            backend: "gpu".into(),
-            adapter: format!("{} ({:?}, {} {})", info.name, info.backend, info.driver, info.driver_info),
-            precision: Precision::F32,
-        }
-    }
-
-    fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
-        let (kernel, azimuth_stations, inflow) = match sweep.options.mode {
-            Mode::Hover => (Kernel::Hover, 0, 0),
+    /// Runs designs `range` chunk by chunk: each chunk's records go to `rows` when given,
+    /// its reductions run on the device when `plan` is given (and merge into its
+    /// reducers), and `progress` hears of it.
+    fn run_chunks(
+        &mut self,
+        sweep: &Sweep,
+        range: Range<u64>,
+        plan: Option<(DeviceReduction, &mut Reducers)>,
+        mut rows: Option<&mut Sink>,
+        progress: &mut Progress,
+    ) -> anyhow::Result<()> {
+        let kernel = kernel_of(sweep);
+        let (azimuth_stations, inflow) = match sweep.options.mode {
+            Mode::Hover => (0, 0),
             Mode::Forward(f) => {
                 anyhow::ensure!(
                     sweep.options.radial_stations as usize <= MAX_FORWARD_STATIONS,
@@ -155,7 +217,7 @@ impl Evaluator for GpuEvaluator {
                      (this sweep has {}): use --backend cpu",
                     sweep.options.radial_stations
                 );
-                (Kernel::Forward, f.azimuth_stations, inflow_code(f.inflow))
+                (f.azimuth_stations, inflow_code(f.inflow))
             }
         };
         anyhow::ensure!(sweep.axes.len() <= MAX_AXES, "more than {MAX_AXES} axes");
@@ -177,6 +239,9 @@ impl Evaluator for GpuEvaluator {
             None => None,
         };
         self.ctx.prepare(kernel, polar)?;
+        if plan.is_some() {
+            self.ctx.prepare_reduce(kernel)?;
+        }
         let ctx = &self.ctx;
         // Per-sweep inputs: base values, axis descriptors and values (f32).
         let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
@@ -228,6 +293,49 @@ impl Evaluator for GpuEvaluator {
             layout: &ctx.pipeline(kernel, polar).layout,
             entries: &entries,
         });
+        let mut device = plan.map(|(plan, reducers)| {
+            let buffer = |label, size, usage| {
+                ctx.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(label),
+                    size,
+                    usage,
+                    mapped_at_creation: false,
+                })
+            };
+            use wgpu::BufferUsages as U;
+            let reduced = plan.totals_bytes() + plan.candidates_bytes();
+            DeviceSide {
+                header: buffer(
+                    "reduce header",
+                    std::mem::size_of::<ReduceHeader>() as u64,
+                    U::UNIFORM | U::COPY_DST,
+                ),
+                totals: buffer("reduce totals", plan.totals_bytes(), U::STORAGE | U::COPY_SRC | U::COPY_DST),
+                candidates: buffer("candidates", plan.candidates_bytes(), U::STORAGE | U::COPY_SRC),
+                staging: (0..ctx.staging.len())
+                    .map(|_| buffer("reduced staging", reduced, U::MAP_READ | U::COPY_DST))
+                    .collect(),
+                plan,
+                reducers,
+            }
+        });
+        let reduce_bind = device.as_ref().map(|side| {
+            let entries = [
+                wgpu::BindGroupEntry { binding: 0, resource: ctx.header.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: base_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: axes_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: values_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 4, resource: ctx.results.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 5, resource: side.header.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 6, resource: side.totals.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 7, resource: side.candidates.as_entire_binding() },
+            ];
+            ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("reduce"),
+                layout: &ctx.reduce_pipelines(kernel).layout,
+                entries: &entries,
+            })
+        });
         let mut header = ChunkHeader {
             count: 0,
             row_len: 0,
@@ -248,8 +356,8 @@ impl Evaluator for GpuEvaluator {
             // The staging buffer about to be reused must have been read back.
             if pending.len() == self.ctx.staging.len() {
                 let p = pending.pop_front().expect("pending is not empty");
-                if let Err(e) = self.finish(p, sink) {
-                    self.drain(&mut pending);
+                if let Err(e) = self.finish(p, sweep, &mut device, &mut rows, progress) {
+                    self.drain(&mut pending, &device);
                     return Err(e);
                 }
             }
@@ -268,6 +376,10 @@ impl Evaluator for GpuEvaluator {
             header.count = count;
             header.row_len = gx * wg;
             ctx.queue.write_buffer(&ctx.header, 0, bytemuck::bytes_of(&header));
+            if let Some(side) = &device {
+                let h = side.plan.header(first, side.reducers);
+                ctx.queue.write_buffer(&side.header, 0, bytemuck::bytes_of(&h));
+            }
             let mut encoder =
                 ctx.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("chunk") });
             {
@@ -280,24 +392,116 @@ impl Evaluator for GpuEvaluator {
                 pass.dispatch_workgroups(gx, gy, 1);
             }
             let staging = k % ctx.staging.len();
+            let mut reduced = None;
+            if let (Some(side), Some(bind)) = (&device, &reduce_bind) {
+                encoder.clear_buffer(&side.totals, 0, None);
+                {
+                    let passes = &ctx.reduce_pipelines(kernel).passes;
+                    let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                        label: Some("reduce"),
+                        timestamp_writes: None,
+                    });
+                    pass.set_bind_group(0, bind, &[]);
+                    let mut run = |entry: usize, whole_chunk: bool| {
+                        pass.set_pipeline(&passes[entry]);
+                        if whole_chunk {
+                            pass.dispatch_workgroups(gx, gy, 1);
+                        } else {
+                            pass.dispatch_workgroups(1, 1, 1);
+                        }
+                    };
+                    run(0, true);
+                    if side.plan.has_extremum_maps() {
+                        run(1, true);
+                    }
+                    if side.plan.top_k() > 0 {
+                        run(2, false);
+                        for _ in 0..SELECT_ROUNDS {
+                            run(3, true);
+                            run(4, false);
+                        }
+                        run(5, true);
+                    }
+                }
+                let totals = side.plan.totals_bytes();
+                encoder.copy_buffer_to_buffer(&side.totals, 0, &side.staging[staging], 0, totals);
+                encoder.copy_buffer_to_buffer(
+                    &side.candidates,
+                    0,
+                    &side.staging[staging],
+                    totals,
+                    side.plan.candidates_bytes(),
+                );
+            }
             let bytes = u64::from(count) * record_size(kernel);
-            encoder.copy_buffer_to_buffer(&ctx.results, 0, &ctx.staging[staging], 0, bytes);
+            if rows.is_some() {
+                encoder.copy_buffer_to_buffer(&ctx.results, 0, &ctx.staging[staging], 0, bytes);
+            }
             let submission = ctx.queue.submit([encoder.finish()]);
-            // Map right after submit: the callback fires once the copy is done.
-            let (tx, rx) = mpsc::channel();
-            ctx.staging[staging].map_async(wgpu::MapMode::Read, ..bytes, move |r| {
-                let _ = tx.send(r);
-            });
-            pending.push_back(InFlight { first, count, kernel, staging, submission, mapped: rx });
+            // Map right after submit: the callbacks fire once the copies are done.
+            if let Some(side) = &device {
+                let n = side.plan.totals_bytes() + side.plan.candidates_bytes();
+                reduced = Some(map_read(&side.staging[staging], n));
+            }
+            let records = rows.is_some().then(|| map_read(&ctx.staging[staging], bytes));
+            pending.push_back(InFlight { first, count, kernel, staging, submission, records, reduced });
             first += u64::from(count);
             k += 1;
         }
         while let Some(p) = pending.pop_front() {
-            if let Err(e) = self.finish(p, sink) {
-                self.drain(&mut pending);
+            if let Err(e) = self.finish(p, sweep, &mut device, &mut rows, progress) {
+                self.drain(&mut pending, &device);
                 return Err(e);
             }
         }
         Ok(())
+    }
+}
+
+/// The kernel that evaluates `sweep`'s designs.
+fn kernel_of(sweep: &Sweep) -> Kernel {
+    match sweep.options.mode {
+        Mode::Hover => Kernel::Hover,
+        Mode::Forward(_) => Kernel::Forward,
+    }
+}
+
+impl Evaluator for GpuEvaluator {
+    fn info(&self) -> BackendInfo {
+        let info = &self.ctx.info;
+        BackendInfo {
+            backend: "gpu".into(),
+            adapter: format!("{} ({:?}, {} {})", info.name, info.backend, info.driver, info.driver_info),
+            precision: Precision::F32,
+        }
+    }
+
+    fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
+        self.run_chunks(sweep, range, None, Some(sink), &mut |_| Ok(()))
+    }
+
+    /// Reduces on the device (only the reduced data is read back, and the records only
+    /// when `rows` wants them), except power curves and reductions beyond what the kernel
+    /// holds (`DeviceReduction::plan`), which the host reduces.
+    fn evaluate_reduced(
+        &mut self,
+        sweep: &Sweep,
+        range: Range<u64>,
+        reducers: &mut Reducers,
+        rows: Option<&mut Sink>,
+        progress: &mut Progress,
+    ) -> anyhow::Result<()> {
+        let limits = self.ctx.device.limits();
+        let binding = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+        let max_cells =
+            binding.saturating_sub(std::mem::size_of::<ReduceTotals>() as u64) / (u64::from(CELL_WORDS) * 4);
+        let plan =
+            DeviceReduction::plan(sweep, kernel_of(sweep), max_cells.min(u64::from(u32::MAX / CELL_WORDS)));
+        match plan {
+            Some(plan) if reducers.curves.is_none() => {
+                self.run_chunks(sweep, range, Some((plan, reducers)), rows, progress)
+            }
+            _ => reduce_on_host(self, sweep, range, reducers, rows, progress),
+        }
     }
 }

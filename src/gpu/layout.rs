@@ -321,6 +321,140 @@ impl ForwardRecord {
     }
 }
 
+/// Most constraints a device reduction takes (more: the host reduces).
+pub const MAX_CONSTRAINTS: usize = 8;
+/// Most heatmaps a device reduction takes (more: the host reduces).
+pub const MAX_MAPS: usize = 8;
+/// Status-flag counters of [`ReduceTotals`] (at least `status::FLAGS.len()`).
+pub const MAX_FLAGS: usize = 8;
+const _: () = assert!(crate::model::status::FLAGS.len() <= MAX_FLAGS);
+/// Output columns the reductions know (`columns::all_columns`), each with a `COL_*` code.
+pub const N_COLUMNS: usize =
+    crate::output::columns::HOVER_COLUMNS.len() + crate::output::columns::FORWARD_COLUMNS.len();
+/// Value code of an input parameter: `VALUE_INPUT + Param::index()` (a column's is its
+/// position in `columns::all_columns`).
+pub const VALUE_INPUT: u32 = 0x1_0000;
+/// `MapDesc::reduce` of `reduce = "max"`.
+pub const REDUCE_MAX: u32 = 0;
+/// `MapDesc::reduce` of `reduce = "min"`.
+pub const REDUCE_MIN: u32 = 1;
+/// `MapDesc::reduce` of `reduce = "mean"`.
+pub const REDUCE_MEAN: u32 = 2;
+/// Words of one heatmap cell in `ReduceTotals::cells`: best value key, complement of the
+/// design's local index, count, unused, then the 128-bit mean sum (least significant first).
+pub const CELL_WORDS: u32 = 8;
+
+/// One constraint of a device reduction. WGSL twin: `struct ConstraintDesc` in
+/// `shaders/reduce.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct ConstraintDesc {
+    /// Value code (`VALUE_INPUT` + parameter, or column).
+    pub value: u32,
+    /// 1: the value must not exceed `bound`; 0: not fall below it.
+    pub is_max: u32,
+    /// The bound, rounded toward the feasible side so that the f32 test equals the f64 one.
+    pub bound: f32,
+    /// Unused (16-byte uniform array stride).
+    pub pad: u32,
+}
+
+/// One heatmap of a device reduction. WGSL twin: `struct MapDesc` in `shaders/reduce.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct MapDesc {
+    /// Value code.
+    pub value: u32,
+    /// `REDUCE_*`.
+    pub reduce: u32,
+    /// Position of the x axis among the sweep's axes.
+    pub x_axis: u32,
+    /// Position of the y axis.
+    pub y_axis: u32,
+    /// Number of x values.
+    pub nx: u32,
+    /// Word offset of the map's first cell in `ReduceTotals::cells`.
+    pub cells: u32,
+    /// Unused.
+    pub pad0: u32,
+    /// Unused.
+    pub pad1: u32,
+}
+
+/// Per-chunk settings of the reductions (a uniform buffer). WGSL twin: `struct
+/// ReduceHeader` in `shaders/reduce.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ReduceHeader {
+    /// Global index of the chunk's first design, low word.
+    pub first_lo: u32,
+    /// High word.
+    pub first_hi: u32,
+    /// Designs ranked (`output.top`).
+    pub top_k: u32,
+    /// 1: maximise the objective.
+    pub maximize: u32,
+    /// Value code of the objective.
+    pub objective: u32,
+    /// 1: only designs ranking before the threshold design are eligible.
+    pub has_threshold: u32,
+    /// Objective key of the threshold design (the k-th best so far).
+    pub threshold_key: u32,
+    /// Its global index, low word.
+    pub threshold_lo: u32,
+    /// High word.
+    pub threshold_hi: u32,
+    /// Constraints in use.
+    pub n_constraints: u32,
+    /// Heatmaps in use.
+    pub n_maps: u32,
+    /// Unused.
+    pub pad: u32,
+    /// The constraints.
+    pub constraints: [ConstraintDesc; MAX_CONSTRAINTS],
+    /// The heatmaps.
+    pub maps: [MapDesc; MAX_MAPS],
+}
+
+/// What the reductions of one chunk leave on the device, before the heatmap cells (a
+/// runtime-sized array of `u32` after it). WGSL twin: `struct ReduceTotals` in
+/// `shaders/reduce.wgsl`; the buffer is cleared before every chunk.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ReduceTotals {
+    /// Designs eligible for the top-k (feasible, before the threshold).
+    pub eligible: u32,
+    /// Candidates written (at most `top_k`).
+    pub written: u32,
+    /// Designs with status 0.
+    pub ok: u32,
+    /// Designs with a failure flag.
+    pub failed: u32,
+    /// Radix-select state: rounds done.
+    pub round: u32,
+    /// Radix-select state: 1 once the selection is known.
+    pub done: u32,
+    /// Radix-select state: designs still to take within the prefix.
+    pub need: u32,
+    /// Radix-select state: key prefix, high word.
+    pub prefix_hi: u32,
+    /// Radix-select state: key prefix, low word.
+    pub prefix_lo: u32,
+    /// Complement of the lowest local index whose record the driver cut short
+    /// (`PRESENT_LOOPS_CUT`); 0: none.
+    pub loops_cut: u32,
+    /// Unused.
+    pub pad1: u32,
+    /// Unused.
+    pub pad2: u32,
+    /// Designs per flag, in `status::FLAGS` order.
+    pub flags: [u32; MAX_FLAGS],
+    /// Radix-select histogram.
+    pub hist: [u32; 256],
+    /// Per column: the largest value's key, then the complement of the smallest's.
+    pub ranges: [u32; 2 * N_COLUMNS],
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -392,6 +526,53 @@ mod tests {
                 present,
             }
         );
+        let src = crate::gpu::reduce::compose_reduce(crate::gpu::shader::Kernel::Forward);
+        let module = naga::front::wgsl::parse_str(&src).expect("composed reduce WGSL parses");
+        assert_layout!(&module, ConstraintDesc { value, is_max, bound, pad });
+        assert_layout!(&module, MapDesc { value, reduce, x_axis, y_axis, nx, cells, pad0, pad1 });
+        assert_layout!(
+            &module,
+            ReduceHeader {
+                first_lo,
+                first_hi,
+                top_k,
+                maximize,
+                objective,
+                has_threshold,
+                threshold_key,
+                threshold_lo,
+                threshold_hi,
+                n_constraints,
+                n_maps,
+                pad,
+                constraints,
+                maps
+            }
+        );
+        // The cells follow the fixed part as a runtime-sized array.
+        let (_, members) = wgsl_struct(&module, "ReduceTotals");
+        let rust = [
+            ("eligible", offset_of!(ReduceTotals, eligible)),
+            ("written", offset_of!(ReduceTotals, written)),
+            ("ok", offset_of!(ReduceTotals, ok)),
+            ("failed", offset_of!(ReduceTotals, failed)),
+            ("round", offset_of!(ReduceTotals, round)),
+            ("done", offset_of!(ReduceTotals, done)),
+            ("need", offset_of!(ReduceTotals, need)),
+            ("prefix_hi", offset_of!(ReduceTotals, prefix_hi)),
+            ("prefix_lo", offset_of!(ReduceTotals, prefix_lo)),
+            ("loops_cut", offset_of!(ReduceTotals, loops_cut)),
+            ("pad1", offset_of!(ReduceTotals, pad1)),
+            ("pad2", offset_of!(ReduceTotals, pad2)),
+            ("flags", offset_of!(ReduceTotals, flags)),
+            ("hist", offset_of!(ReduceTotals, hist)),
+            ("ranges", offset_of!(ReduceTotals, ranges)),
+            ("cells", size_of::<ReduceTotals>()),
+        ];
+        let rust: Vec<(String, u32)> = rust.iter().map(|(n, o)| (n.to_string(), *o as u32)).collect();
+        assert_eq!(members, rust, "members and offsets of ReduceTotals");
+        let (span, _) = wgsl_struct(&module, "Candidate");
+        assert_eq!(span as usize, 8 + size_of::<ForwardRecord>(), "size of Candidate");
         let src = compose(KERNELS[1].1, PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed forward WGSL parses");
         assert_layout!(

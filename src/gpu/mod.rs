@@ -5,6 +5,8 @@
 //!   once (device, pipeline, bind group layout, chunk buffers).
 //! - [`dispatch`]: [`GpuEvaluator`], the [`crate::eval::Evaluator`] of this path.
 //! - [`layout`]: the buffer structs shared with WGSL and the generated option constants.
+//! - [`reduce`]: the reductions on the device (`shaders/reduce.wgsl`) and the merge of
+//!   each chunk's reduced data into the host's reducers.
 //! - [`shader`]: composition of a kernel's source (generated prelude + `shaders/common` +
 //!   kernel), with the parametric or the tabulated section polar.
 //! - [`table`]: a tabulated polar as the table pipeline's storage buffer.
@@ -20,6 +22,7 @@
 pub mod context;
 pub mod dispatch;
 pub mod layout;
+pub mod reduce;
 pub mod shader;
 pub mod table;
 

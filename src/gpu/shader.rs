@@ -103,6 +103,30 @@ pub fn compose(kernel: &str, polar: PolarSource) -> String {
     s
 }
 
+/// Parses and validates composed WGSL with naga and writes it to SPIR-V (what the
+/// Vulkan backend does), panicking with `what` and the error: naga's SPIR-V writer has
+/// rejected (by a panic) WGSL that the validator accepts.
+#[cfg(test)]
+pub(crate) fn assert_valid_spirv(src: &str, what: &str) {
+    let module =
+        naga::front::wgsl::parse_str(src).unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(src)));
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(src)));
+    let (module, info) = naga::back::pipeline_constants::process_overrides(
+        &module,
+        &info,
+        None,
+        &naga::back::PipelineConstants::default(),
+    )
+    .unwrap_or_else(|e| panic!("{what}: overrides: {e}"));
+    naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
+        .unwrap_or_else(|e| panic!("{what}: SPIR-V: {e}"));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -112,26 +136,7 @@ mod tests {
         for ((name, text), polar) in
             KERNELS.iter().flat_map(|k| [PolarSource::Parametric, PolarSource::Table].map(|p| (k, p)))
         {
-            let src = compose(text, polar);
-            let module = naga::front::wgsl::parse_str(&src)
-                .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
-            let info = naga::valid::Validator::new(
-                naga::valid::ValidationFlags::all(),
-                naga::valid::Capabilities::default(),
-            )
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{name} ({polar:?}): {}", e.emit_to_string(&src)));
-            // Also through naga's SPIR-V writer, which the Vulkan backend uses: it has
-            // rejected (by a panic) WGSL that the validator accepts.
-            let (module, info) = naga::back::pipeline_constants::process_overrides(
-                &module,
-                &info,
-                None,
-                &naga::back::PipelineConstants::default(),
-            )
-            .unwrap_or_else(|e| panic!("{name} ({polar:?}): overrides: {e}"));
-            naga::back::spv::write_vec(&module, &info, &naga::back::spv::Options::default(), None)
-                .unwrap_or_else(|e| panic!("{name} ({polar:?}): SPIR-V: {e}"));
+            assert_valid_spirv(&compose(text, polar), &format!("{name} ({polar:?})"));
         }
     }
 }

@@ -9,7 +9,10 @@ use crate::sweep::{HeatmapSpec, Reduce, Sweep};
 /// Scale of the fixed-point sum behind `mean` cells: 2^56, resolution 1.4e-17, room for
 /// 2^30 designs of magnitude up to 2^41 in an i128. A fixed-point sum is exact and so
 /// independent of the order of summation: a sharded run merges to the same means.
-pub const MEAN_SCALE: f64 = (1u64 << 56) as f64;
+pub const MEAN_SCALE: f64 = (1u64 << MEAN_SCALE_BITS) as f64;
+
+/// Binary digits of [`MEAN_SCALE`] (the WGSL twin is `MEAN_SCALE_BITS`).
+pub const MEAN_SCALE_BITS: u32 = 56;
 
 /// One cell of the envelope.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

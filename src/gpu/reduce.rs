@@ -1,0 +1,412 @@
+//! Reductions on the device (`shaders/reduce.wgsl`): the plan of a sweep's reductions,
+//! the pipelines, and the merge of each chunk's reduced data (counts, ranges, heatmap
+//! cells, at most `top` candidate records) into the host's [`Reducers`]. The merged
+//! result equals what the host reducers make of the same records (a test checks it).
+
+use crate::gpu::layout::{
+    ConstraintDesc, ForwardRecord, HoverRecord, MapDesc, ReduceHeader, ReduceTotals, CELL_WORDS,
+    MAX_CONSTRAINTS, MAX_FLAGS, MAX_MAPS, N_COLUMNS, REDUCE_MAX, REDUCE_MEAN, REDUCE_MIN, VALUE_INPUT,
+};
+use crate::gpu::shader::{prelude, Kernel};
+use crate::model::params::Param;
+use crate::model::status::{FAILED, FLAGS};
+use crate::output::columns::all_columns;
+use crate::reduce::counts::Counts;
+use crate::reduce::heatmap::{Cell, MEAN_SCALE_BITS};
+use crate::reduce::Reducers;
+use crate::sweep::{Reduce, Sweep};
+use std::borrow::Cow;
+
+/// Entry points of the reduction passes, in `ReducePipelines` order.
+pub const REDUCE_ENTRIES: [&str; 6] = [
+    "reduce_main",
+    "reduce_cells_index",
+    "select_begin",
+    "select_histogram",
+    "select_digit",
+    "select_compact",
+];
+
+/// Rounds of the radix select (8 bits of the 64-bit key each).
+pub const SELECT_ROUNDS: usize = 8;
+
+/// Order-preserving key of a finite f32 (twin of `order_key` in `shaders/reduce.wgsl`).
+pub fn order_key(x: f32) -> u32 {
+    let b = if x == 0.0 { 0 } else { x.to_bits() };
+    if b & 0x8000_0000 != 0 {
+        !b
+    } else {
+        b | 0x8000_0000
+    }
+}
+
+/// The f32 of an [`order_key`].
+pub fn from_order_key(k: u32) -> f32 {
+    f32::from_bits(if k & 0x8000_0000 != 0 { k & 0x7fff_ffff } else { !k })
+}
+
+/// The reduction constants of the prelude: column codes (`COL_*`, positions in
+/// `columns::all_columns`), flag bits in `FLAGS` order, sizes and codes.
+fn wgsl_constants() -> String {
+    let mut s = String::new();
+    for (i, c) in all_columns().enumerate() {
+        s.push_str(&format!("const COL_{}: u32 = {i}u;\n", c.name.to_uppercase()));
+    }
+    let bits: Vec<String> = FLAGS.iter().map(|(b, _)| format!("{b}u")).collect();
+    for (name, v) in [
+        ("N_COLUMNS", N_COLUMNS as u32),
+        ("RANGE_WORDS", 2 * N_COLUMNS as u32),
+        ("N_FLAGS", FLAGS.len() as u32),
+        ("MAX_FLAGS", MAX_FLAGS as u32),
+        ("MAX_CONSTRAINTS", MAX_CONSTRAINTS as u32),
+        ("MAX_MAPS", MAX_MAPS as u32),
+        ("STATUS_FAILED", FAILED),
+        ("VALUE_INPUT", VALUE_INPUT),
+        ("REDUCE_MAX", REDUCE_MAX),
+        ("REDUCE_MIN", REDUCE_MIN),
+        ("REDUCE_MEAN", REDUCE_MEAN),
+        ("CELL_WORDS", CELL_WORDS),
+        ("MEAN_SCALE_BITS", MEAN_SCALE_BITS),
+    ] {
+        s.push_str(&format!("const {name}: u32 = {v}u;\n"));
+    }
+    s.push_str(&format!("const FLAG_BITS = array<u32, {}>({});\n", FLAGS.len(), bits.join(", ")));
+    s
+}
+
+/// File name and text of the record accessor of `kernel`'s results.
+fn record_snippet(kernel: Kernel) -> (&'static str, &'static str) {
+    match kernel {
+        Kernel::Hover => ("common/record_hover.wgsl", include_str!("../../shaders/common/record_hover.wgsl")),
+        Kernel::Forward => {
+            ("common/record_forward.wgsl", include_str!("../../shaders/common/record_forward.wgsl"))
+        }
+    }
+}
+
+/// The full WGSL source of the reductions over `kernel`'s records: prelude, reduction
+/// constants, `common/layout`, the record accessor, `reduce.wgsl`.
+pub fn compose_reduce(kernel: Kernel) -> String {
+    let mut s = prelude();
+    s.push_str(&wgsl_constants());
+    for (name, text) in [
+        ("common/layout.wgsl", include_str!("../../shaders/common/layout.wgsl")),
+        record_snippet(kernel),
+        ("reduce.wgsl", include_str!("../../shaders/reduce.wgsl")),
+    ] {
+        s.push_str(&format!("\n// ---- {name} ----\n"));
+        s.push_str(text);
+    }
+    s
+}
+
+/// Bytes of one result record of `kernel`.
+pub fn record_size(kernel: Kernel) -> u64 {
+    match kernel {
+        Kernel::Hover => std::mem::size_of::<HoverRecord>() as u64,
+        Kernel::Forward => std::mem::size_of::<ForwardRecord>() as u64,
+    }
+}
+
+/// Bytes of one `Candidate` (local index, key, record).
+pub fn candidate_size(kernel: Kernel) -> u64 {
+    8 + record_size(kernel)
+}
+
+/// The compiled reduction passes of one record kind and their bind group layout
+/// (bindings 0-3 the sweep inputs, 4 the results, 5 the header, 6 the totals, 7 the
+/// candidates).
+pub(crate) struct ReducePipelines {
+    pub(crate) layout: wgpu::BindGroupLayout,
+    /// One per [`REDUCE_ENTRIES`].
+    pub(crate) passes: Vec<wgpu::ComputePipeline>,
+}
+
+impl ReducePipelines {
+    /// Compiles the passes over `kernel`'s records.
+    pub(crate) fn new(
+        device: &wgpu::Device,
+        info: &wgpu::AdapterInfo,
+        workgroup_size: u32,
+        kernel: Kernel,
+    ) -> anyhow::Result<ReducePipelines> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("reduce.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose_reduce(kernel))),
+        });
+        let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer { ty, has_dynamic_offset: false, min_binding_size: None },
+            count: None,
+        };
+        let read = wgpu::BufferBindingType::Storage { read_only: true };
+        let write = wgpu::BufferBindingType::Storage { read_only: false };
+        let entries = [
+            entry(0, read),
+            entry(1, read),
+            entry(2, read),
+            entry(3, read),
+            entry(4, read),
+            entry(5, wgpu::BufferBindingType::Uniform),
+            entry(6, write),
+            entry(7, write),
+        ];
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("reduce"),
+            entries: &entries,
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("reduce"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let passes = REDUCE_ENTRIES
+            .iter()
+            .map(|entry| {
+                device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(entry),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some(entry),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
+                        ..Default::default()
+                    },
+                    cache: None,
+                })
+            })
+            .collect();
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            anyhow::bail!(
+                "GPU pipeline creation (reduce.wgsl, {kernel:?} records) failed on {}: {e}",
+                info.name
+            );
+        }
+        Ok(ReducePipelines { layout, passes })
+    }
+}
+
+/// The value code of a column or parameter name (validated when the sweep was parsed).
+fn value_code(name: &str) -> u32 {
+    if let Some(i) = all_columns().position(|c| c.name == name) {
+        return i as u32;
+    }
+    let p = Param::ALL.iter().find(|p| p.key() == name);
+    VALUE_INPUT + p.unwrap_or_else(|| panic!("value {name} was validated at parse time")).index() as u32
+}
+
+/// The f32 bound whose f32 test equals the f64 test `v <= bound` (`is_max`) or
+/// `v >= bound` for every f32 `v`: rounded toward the feasible side's inside.
+fn f32_bound(bound: f64, is_max: bool) -> f32 {
+    let b = bound as f32;
+    match (is_max, f64::from(b).partial_cmp(&bound)) {
+        (true, Some(std::cmp::Ordering::Greater)) => b.next_down(),
+        (false, Some(std::cmp::Ordering::Less)) => b.next_up(),
+        _ => b,
+    }
+}
+
+/// How a sweep's reductions run on the device.
+pub struct DeviceReduction {
+    kernel: Kernel,
+    header: ReduceHeader,
+    /// `Reduce` of each map, in `sweep.output.heatmaps` order.
+    reduces: Vec<Reduce>,
+    /// Heatmap cells in all.
+    cells: u64,
+}
+
+impl DeviceReduction {
+    /// The device plan of `sweep`'s reductions over `kernel`'s records, or `None` when the
+    /// kernel cannot hold them (too many constraints or maps, or more cells than
+    /// `max_cells`): the host then reduces.
+    pub fn plan(sweep: &Sweep, kernel: Kernel, max_cells: u64) -> Option<DeviceReduction> {
+        let out = &sweep.output;
+        if out.constraints.len() > MAX_CONSTRAINTS || out.heatmaps.len() > MAX_MAPS {
+            return None;
+        }
+        let mut header: ReduceHeader = bytemuck::Zeroable::zeroed();
+        header.top_k = u32::try_from(out.top).ok()?;
+        header.maximize = u32::from(out.maximize);
+        header.objective = value_code(&out.objective);
+        header.n_constraints = out.constraints.len() as u32;
+        for (slot, c) in header.constraints.iter_mut().zip(&out.constraints) {
+            *slot = ConstraintDesc {
+                value: value_code(&c.column),
+                is_max: u32::from(c.is_max),
+                bound: f32_bound(c.bound, c.is_max),
+                pad: 0,
+            };
+        }
+        header.n_maps = out.heatmaps.len() as u32;
+        let mut cells = 0u64;
+        for (slot, h) in header.maps.iter_mut().zip(&out.heatmaps) {
+            let (x_axis, x) = sweep.axis(h.x)?;
+            let (y_axis, y) = sweep.axis(h.y)?;
+            *slot = MapDesc {
+                value: value_code(&h.value),
+                reduce: match h.reduce {
+                    Reduce::Max => REDUCE_MAX,
+                    Reduce::Min => REDUCE_MIN,
+                    Reduce::Mean => REDUCE_MEAN,
+                },
+                x_axis: x_axis as u32,
+                y_axis: y_axis as u32,
+                nx: x.values.len() as u32,
+                cells: u32::try_from(cells * u64::from(CELL_WORDS)).ok()?,
+                pad0: 0,
+                pad1: 0,
+            };
+            cells += (x.values.len() * y.values.len()) as u64;
+        }
+        if cells > max_cells {
+            return None;
+        }
+        let reduces = out.heatmaps.iter().map(|h| h.reduce).collect();
+        Some(DeviceReduction { kernel, header, reduces, cells })
+    }
+
+    /// Bytes of the totals buffer (fixed part and cells).
+    pub fn totals_bytes(&self) -> u64 {
+        std::mem::size_of::<ReduceTotals>() as u64 + self.cells * u64::from(CELL_WORDS) * 4
+    }
+
+    /// Bytes of the candidates buffer (at least one candidate: bindings may not be empty).
+    pub fn candidates_bytes(&self) -> u64 {
+        u64::from(self.header.top_k.max(1)) * candidate_size(self.kernel)
+    }
+
+    /// Designs ranked.
+    pub fn top_k(&self) -> u32 {
+        self.header.top_k
+    }
+
+    /// Whether any map needs the index pass (max or min).
+    pub fn has_extremum_maps(&self) -> bool {
+        self.reduces.iter().any(|r| *r != Reduce::Mean)
+    }
+
+    /// The header of the chunk starting at design `first`, with the threshold of the
+    /// ranking `reducers` hold so far (the k-th best, once there are k).
+    pub fn header(&self, first: u64, reducers: &Reducers) -> ReduceHeader {
+        let mut h = self.header;
+        h.first_lo = first as u32;
+        h.first_hi = (first >> 32) as u32;
+        let ranked = reducers.topk.ranked();
+        if h.top_k > 0 && ranked.len() == h.top_k as usize {
+            let last = &ranked[ranked.len() - 1];
+            let key = order_key(last.objective as f32);
+            h.has_threshold = 1;
+            h.threshold_key = if h.maximize == 1 { key } else { !key };
+            h.threshold_lo = last.index as u32;
+            h.threshold_hi = (last.index >> 32) as u32;
+        }
+        h
+    }
+
+    /// Merges one chunk's reduced data (`bytes`: the totals, then the candidates) of the
+    /// `count` designs from `first` into `reducers`.
+    pub fn merge(&self, sweep: &Sweep, first: u64, count: u32, bytes: &[u8], reducers: &mut Reducers) {
+        let fixed = std::mem::size_of::<ReduceTotals>();
+        let totals: ReduceTotals = bytemuck::pod_read_unaligned(&bytes[..fixed]);
+        let cell_bytes = (self.cells * u64::from(CELL_WORDS) * 4) as usize;
+        let cells: Vec<u32> = bytes[fixed..fixed + cell_bytes]
+            .chunks_exact(4)
+            .map(|w| u32::from_le_bytes(w.try_into().expect("4 bytes")))
+            .collect();
+        reducers.counts.merge(&counts_of(&totals, count));
+        for ((m, map), acc) in self.header.maps.iter().enumerate().zip(&mut reducers.maps) {
+            let reduce = self.reduces[m];
+            let words = &cells[map.cells as usize..];
+            for (c, cell) in acc.cells_mut().iter_mut().enumerate() {
+                let w = &words[c * CELL_WORDS as usize..(c + 1) * CELL_WORDS as usize];
+                if w[2] == 0 {
+                    continue;
+                }
+                let sum = w[4..8].iter().rev().fold(0u128, |acc, &x| (acc << 32) | u128::from(x)) as i128;
+                let value = match reduce {
+                    Reduce::Max => f64::from(from_order_key(w[0])),
+                    Reduce::Min => f64::from(from_order_key(!w[0])),
+                    Reduce::Mean => 0.0,
+                };
+                let index = first + u64::from(!w[1]);
+                cell.merge(&Cell { value, sum, index, count: u64::from(w[2]) }, reduce);
+            }
+        }
+        let written = totals.written.min(self.header.top_k) as usize;
+        let size = candidate_size(self.kernel) as usize;
+        let candidates = &bytes[fixed + cell_bytes..];
+        for c in candidates.chunks_exact(size).take(written) {
+            let local = u32::from_le_bytes(c[..4].try_into().expect("4 bytes"));
+            let result = match self.kernel {
+                Kernel::Hover => bytemuck::pod_read_unaligned::<HoverRecord>(&c[8..]).to_result(),
+                Kernel::Forward => bytemuck::pod_read_unaligned::<ForwardRecord>(&c[8..]).to_result(),
+            };
+            reducers.topk.add(sweep, first + u64::from(local), &result);
+        }
+    }
+}
+
+/// The counts and ranges of a chunk of `count` designs from its totals.
+fn counts_of(t: &ReduceTotals, count: u32) -> Counts {
+    let mut c = Counts {
+        total: u64::from(count),
+        ok: u64::from(t.ok),
+        failed: u64::from(t.failed),
+        ..Counts::default()
+    };
+    for (n, &f) in c.per_flag.iter_mut().zip(&t.flags) {
+        *n = u64::from(f);
+    }
+    for (r, w) in c.ranges.iter_mut().zip(t.ranges.chunks_exact(2)) {
+        if w[0] != 0 {
+            *r = Some((f64::from(from_order_key(!w[1])), f64::from(from_order_key(w[0]))));
+        }
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn order_keys_keep_the_order_of_finite_floats() {
+        let xs = [-3.0e38f32, -1.5, -1e-30, -0.0, 0.0, 1e-40, 1e-30, 2.5, 3.0e38];
+        for w in xs.windows(2) {
+            let (a, b) = (order_key(w[0]), order_key(w[1]));
+            assert!(a <= b, "{} {}", w[0], w[1]);
+            assert_eq!(a == b, w[0] == w[1]);
+            assert_ne!(a, 0);
+            assert_ne!(!a, 0);
+        }
+        for x in xs {
+            assert_eq!(from_order_key(order_key(x)), x);
+        }
+    }
+
+    #[test]
+    fn f32_bounds_test_as_the_f64_bound_does() {
+        for bound in [0.1f64, -0.1, 0.12, 1.0, 1e-9, 900.0] {
+            for is_max in [true, false] {
+                let b = f32_bound(bound, is_max);
+                let around =
+                    [b.next_down().next_down(), b.next_down(), b, b.next_up(), b.next_up().next_up()];
+                for v in around {
+                    let f64_ok = if is_max { f64::from(v) <= bound } else { f64::from(v) >= bound };
+                    let f32_ok = if is_max { v <= b } else { v >= b };
+                    assert_eq!(f64_ok, f32_ok, "bound {bound} is_max {is_max} v {v}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn reduce_kernels_parse_validate_and_write_spirv() {
+        for kernel in [Kernel::Hover, Kernel::Forward] {
+            crate::gpu::shader::assert_valid_spirv(&compose_reduce(kernel), &format!("reduce ({kernel:?})"));
+        }
+    }
+}

@@ -1,0 +1,294 @@
+//! Reductions on the device (`shaders/reduce.wgsl`) against the host reducers, over grids
+//! of many chunks: counts, ranges, top-k and heatmap cells of the device equal what the
+//! host reducers make of the same GPU records, bit for bit (the mean's fixed-point sum is
+//! exact, the keys order f32 exactly); and against the CPU path, the same top-k designs
+//! in the same order and every envelope cell within the GPU tolerance.
+//!
+//! Adapter policy as in `gpu_vs_cpu.rs`: any adapter (lavapipe in CI); skipped loudly
+//! without one unless `ROTORSWEEP_REQUIRE_GPU=1`.
+
+mod common;
+use common::sweep;
+use rotorsweep::cpu::evaluator::CpuEvaluator;
+use rotorsweep::eval::{reduce_on_host, Evaluator};
+use rotorsweep::gpu::reduce::DeviceReduction;
+use rotorsweep::gpu::shader::Kernel;
+use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+use rotorsweep::model::result::HoverResult;
+use rotorsweep::reduce::Reducers;
+use rotorsweep::sweep::{Reduce, Sweep};
+
+/// Relative tolerance of GPU against CPU values (`gpu_vs_cpu.rs`: 1e-3, with floors).
+const REL_EPS: f64 = 1e-3;
+
+fn gpu(chunk: u32) -> Option<GpuEvaluator> {
+    let ctx = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context");
+    if ctx.is_none() {
+        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
+            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
+        }
+        eprintln!("\n*** device-reduction comparisons SKIPPED: no wgpu adapter ***\n");
+    }
+    ctx.map(|c| GpuEvaluator::with_chunk_size(c, chunk))
+}
+
+/// Reduced on the device (records never read back).
+fn on_device(ev: &mut GpuEvaluator, s: &Sweep) -> Reducers {
+    let kernel = if s.options.mode == rotorsweep::model::options::Mode::Hover {
+        Kernel::Hover
+    } else {
+        Kernel::Forward
+    };
+    assert!(DeviceReduction::plan(s, kernel, u64::MAX).is_some(), "the device takes these reductions");
+    let mut r = Reducers::new(s, false, 0);
+    let mut chunks = 0;
+    ev.evaluate_reduced(s, 0..s.len(), &mut r, None, &mut |_| {
+        chunks += 1;
+        Ok(())
+    })
+    .unwrap();
+    assert!(chunks >= 4, "several chunks ({chunks})");
+    r
+}
+
+/// Reduced on the host from every record of `ev`.
+fn on_host(ev: &mut dyn Evaluator, s: &Sweep) -> Reducers {
+    let mut r = Reducers::new(s, false, 0);
+    reduce_on_host(ev, s, 0..s.len(), &mut r, None, &mut |_| Ok(())).unwrap();
+    r
+}
+
+/// Device and host reductions of the same records are identical.
+fn assert_identical(device: &Reducers, host: &Reducers, what: &str) {
+    assert_eq!(device.counts, host.counts, "{what}: counts and ranges");
+    assert_eq!(device.topk.ranked(), host.topk.ranked(), "{what}: top-k");
+    for (m, (d, h)) in device.maps.iter().zip(&host.maps).enumerate() {
+        assert_eq!(d.cells(), h.cells(), "{what}: cells of heatmap {m}");
+    }
+}
+
+fn close(a: f64, b: f64, floor: f64) -> bool {
+    (a - b).abs() <= REL_EPS * a.abs().max(b.abs()).max(floor)
+}
+
+/// Device reductions against the CPU path: the same ranking (designs and order) and every
+/// cell's count, value (within `REL_EPS` of max(|value|, `floor`)) and, for max/min, the
+/// design achieving it.
+fn assert_like_cpu(device: &Reducers, cpu: &Reducers, floor: f64, what: &str) {
+    let d: Vec<u64> = device.topk.ranked().iter().map(|r| r.index).collect();
+    let c: Vec<u64> = cpu.topk.ranked().iter().map(|r| r.index).collect();
+    assert_eq!(d, c, "{what}: top-k designs, in order");
+    for (a, b) in device.topk.ranked().iter().zip(cpu.topk.ranked()) {
+        assert!(
+            close(a.objective, b.objective, floor),
+            "{what}: objective {} vs {}",
+            a.objective,
+            b.objective
+        );
+    }
+    assert_eq!(device.counts.per_flag, cpu.counts.per_flag, "{what}: status counts");
+    for (m, (d, c)) in device.maps.iter().zip(&cpu.maps).enumerate() {
+        for iy in 0..d.ny {
+            for ix in 0..d.nx {
+                let (dc, cc) = (d.cells()[iy * d.nx + ix], c.cells()[iy * c.nx + ix]);
+                assert_eq!(dc.count, cc.count, "{what}: map {m} cell ({ix}, {iy}) count");
+                match (d.value(ix, iy), c.value(ix, iy)) {
+                    (Some(a), Some(b)) => {
+                        assert!(close(a, b, floor), "{what}: map {m} ({ix}, {iy}): {a} vs {b}")
+                    }
+                    (a, b) => assert_eq!(a.is_some(), b.is_some(), "{what}: map {m} ({ix}, {iy})"),
+                }
+                if d.spec.reduce != Reduce::Mean {
+                    assert_eq!(dc.index, cc.index, "{what}: map {m} ({ix}, {iy}) design");
+                }
+            }
+        }
+    }
+}
+
+fn cpu_reduced(s: &Sweep) -> Reducers {
+    on_host(&mut CpuEvaluator::default(), s)
+}
+
+/// A trimmed hover grid: power ranked under a blade-loading bound, with max, min and mean
+/// envelopes (a column and an input value), 378 designs in chunks of 37.
+const TRIMMED: &str = r#"
+[rotor]
+radius_m = 7.0
+blades = 4
+root_cutout = 0.12
+twist_deg = { from = -20.0, to = 0.0, steps = 9 }
+solidity = { from = 0.05, to = 0.11, steps = 7 }
+taper = [0.6, 1.0]
+tip_speed_mps = 215.0
+[operating]
+thrust_coefficient = [0.005, 0.007, 0.012]
+[output]
+top = 15
+objective = "min:power_kw"
+constraints = { ct_over_sigma_max = 0.13, figure_of_merit_min = 0.5 }
+[[output.heatmap]]
+x = "twist_deg"
+y = "solidity"
+value = "figure_of_merit"
+reduce = "max"
+[[output.heatmap]]
+x = "solidity"
+y = "taper"
+value = "power_kw"
+reduce = "mean"
+[[output.heatmap]]
+x = "thrust_coefficient"
+y = "twist_deg"
+value = "collective_deg"
+reduce = "min"
+"#;
+
+#[test]
+fn trimmed_grid_device_equals_host_and_cpu() {
+    let Some(mut ev) = gpu(37) else { return };
+    let s = sweep(TRIMMED);
+    let device = on_device(&mut ev, &s);
+    assert_identical(&device, &on_host(&mut ev, &s), "trimmed");
+    assert_eq!(device.topk.ranked().len(), 15);
+    assert_like_cpu(&device, &cpu_reduced(&s), 1e-5, "trimmed vs CPU");
+}
+
+/// Fixed collective through stall and negative thrust (failed designs absent, FM empty
+/// where CT <= 0): FM ranked, 2,400 designs in chunks of 101.
+const FIXED: &str = r#"
+[rotor]
+radius_m = 8.18
+blades = 4
+root_cutout = 0.15
+twist_deg = { from = -24.0, to = 0.0, steps = 12 }
+solidity = { from = 0.05, to = 0.12, steps = 10 }
+tip_speed_mps = 221.0
+[operating]
+collective_deg = { from = -4.0, to = 22.0, steps = 20 }
+climb_speed_mps = 0.0
+[output]
+top = 40
+objective = "max:figure_of_merit"
+[[output.heatmap]]
+x = "twist_deg"
+y = "solidity"
+value = "cp"
+reduce = "min"
+[[output.heatmap]]
+x = "collective_deg"
+y = "solidity"
+value = "cp_profile"
+reduce = "mean"
+[[output.heatmap]]
+x = "collective_deg"
+y = "twist_deg"
+value = "figure_of_merit"
+reduce = "max"
+"#;
+
+#[test]
+fn fixed_collective_grid_device_equals_host_and_cpu() {
+    let Some(mut ev) = gpu(101) else { return };
+    let s = sweep(FIXED);
+    let device = on_device(&mut ev, &s);
+    assert_identical(&device, &on_host(&mut ev, &s), "fixed");
+    assert_eq!(device.topk.ranked().len(), 40);
+    assert_like_cpu(&device, &cpu_reduced(&s), 1e-4, "fixed vs CPU");
+}
+
+#[test]
+fn ties_go_to_the_lower_design_index() {
+    // The objective is an input: every design of the highest tip speed ties, so the
+    // selection runs into the index digits of its key (and the last chunk of the grid
+    // holds fewer eligible designs than `top`: taken whole).
+    let Some(mut ev) = gpu(64) else { return };
+    let text = FIXED.replace("tip_speed_mps = 221.0", "tip_speed_mps = [200.0, 221.0, 180.0]").replace(
+        "top = 40\nobjective = \"max:figure_of_merit\"",
+        "top = 25\nobjective = \"max:tip_speed_mps\"\nconstraints = { figure_of_merit_min = 0.3 }",
+    );
+    let s = sweep(&text);
+    let device = on_device(&mut ev, &s);
+    let host = on_host(&mut ev, &s);
+    assert_identical(&device, &host, "ties");
+    let ranked = device.topk.ranked();
+    assert_eq!(ranked.len(), 25);
+    assert!(ranked.iter().all(|r| r.objective == 221.0));
+    assert!(ranked.windows(2).all(|w| w[0].index < w[1].index), "ties in index order");
+}
+
+#[test]
+fn more_places_than_feasible_designs_keeps_every_feasible_one() {
+    let Some(mut ev) = gpu(50) else { return };
+    let s = sweep(&TRIMMED.replace("top = 15", "top = 1000"));
+    let device = on_device(&mut ev, &s);
+    let host = on_host(&mut ev, &s);
+    assert_identical(&device, &host, "top 1000");
+    assert!(device.topk.ranked().len() < 378 && !device.topk.ranked().is_empty());
+}
+
+#[test]
+fn records_read_back_for_points_do_not_change_the_reductions() {
+    let Some(mut ev) = gpu(37) else { return };
+    let s = sweep(TRIMMED);
+    let device = on_device(&mut ev, &s);
+    let mut with_rows = Reducers::new(&s, false, 0);
+    let mut rows: Vec<HoverResult> = Vec::new();
+    ev.evaluate_reduced(
+        &s,
+        0..s.len(),
+        &mut with_rows,
+        Some(&mut |_, r: &[HoverResult]| {
+            rows.extend_from_slice(r);
+            Ok(())
+        }),
+        &mut |_| Ok(()),
+    )
+    .unwrap();
+    assert_eq!(rows.len() as u64, s.len());
+    assert_identical(&with_rows, &device, "with rows");
+}
+
+/// Forward flight on a coarse disk with Glauert inflow at a given disk angle (lavapipe cuts
+/// longer kernels), the forward columns ranked and mapped.
+const FORWARD: &str = r#"
+mode = "forward"
+[rotor]
+radius_m = 8.18
+blades = 4
+root_cutout = 0.15
+twist_deg = [-16.0, -8.0]
+solidity = [0.07, 0.09]
+tip_speed_mps = 221.0
+[operating]
+thrust_coefficient = 0.007
+advance_ratio = [0.1, 0.2, 0.3]
+disk_angle_deg = -4.0
+inflow = "glauert"
+[numerics]
+radial_stations = 8
+azimuth_stations = 12
+[output]
+top = 4
+objective = "max:l_over_de"
+[[output.heatmap]]
+x = "advance_ratio"
+y = "solidity"
+value = "theta_1s_deg"
+reduce = "max"
+[[output.heatmap]]
+x = "advance_ratio"
+y = "twist_deg"
+value = "cp_parasite"
+reduce = "mean"
+"#;
+
+#[test]
+fn forward_grid_device_equals_host() {
+    let Some(mut ev) = gpu(3) else { return };
+    let s = sweep(FORWARD);
+    let device = on_device(&mut ev, &s);
+    assert_identical(&device, &on_host(&mut ev, &s), "forward");
+    assert_eq!(device.topk.ranked().len(), 4);
+    assert!(device.counts.ranges.iter().filter(|r| r.is_some()).count() > 20, "forward columns ranged");
+}
