@@ -53,7 +53,7 @@ struct ReduceHeader {
     threshold_hi: u32,
     n_constraints: u32,
     n_maps: u32,
-    pad: u32,
+    row_len: u32,
     constraints: array<ConstraintDesc, MAX_CONSTRAINTS>,
     maps: array<MapDesc, MAX_MAPS>,
 }
@@ -249,40 +249,50 @@ fn cell_word(map: MapDesc, digits: array<u32, MAX_AXES>) -> u32 {
     return map.cells + CELL_WORDS * (digits[map.y_axis] * map.nx + digits[map.x_axis]);
 }
 
+// The design of an invocation of a whole-chunk pass (these passes have their own
+// dispatch grid: their workgroup size is `WORKGROUP_SIZE` on every adapter).
 fn local_index(gid: vec3<u32>) -> u32 {
-    return gid.x + gid.y * header.row_len;
+    return gid.x + gid.y * reduce_header.row_len;
 }
 
-@compute @workgroup_size(WORKGROUP_SIZE)
-fn reduce_main(@builtin(global_invocation_id) gid: vec3<u32>) {
-    let local = local_index(gid);
-    if local >= header.count {
-        return;
-    }
+// Per-workgroup copies of the chunk's counters and ranges: each invocation updates these,
+// and the workgroup adds them to `totals` once, so that the global words every design
+// touches see one atomic per workgroup rather than one per design.
+const WG_OK: u32 = 0u;
+const WG_FAILED: u32 = 1u;
+const WG_ELIGIBLE: u32 = 2u;
+const WG_LOOPS_CUT: u32 = 3u;
+const WG_FLAGS: u32 = 4u;
+const WG_COUNT_WORDS: u32 = WG_FLAGS + MAX_FLAGS;
+var<workgroup> wg_counts: array<atomic<u32>, WG_COUNT_WORDS>;
+var<workgroup> wg_ranges: array<atomic<u32>, RANGE_WORDS>;
+
+// The reductions of one design (`reduce_main`).
+fn reduce_design(local: u32) {
     let r = results[local];
     if (record_hover(r).present & PRESENT_LOOPS_CUT) != 0u {
-        atomicMax(&totals.loops_cut, ~local);
+        atomicMax(&wg_counts[WG_LOOPS_CUT], ~local);
     }
     let status = record_hover(r).status;
     if status == 0u {
-        atomicAdd(&totals.ok, 1u);
+        atomicAdd(&wg_counts[WG_OK], 1u);
     }
     var flag_bits = FLAG_BITS;
     for (var j = 0u; j < N_FLAGS; j++) {
         if (status & flag_bits[j]) != 0u {
-            atomicAdd(&totals.flags[j], 1u);
+            atomicAdd(&wg_counts[WG_FLAGS + j], 1u);
         }
     }
     if (status & STATUS_FAILED) != 0u {
-        atomicAdd(&totals.failed, 1u);
+        atomicAdd(&wg_counts[WG_FAILED], 1u);
         return;
     }
     for (var c = 0u; c < N_COLUMNS; c++) {
         let v = record_column(r, c);
         if usable(v) {
             let k = order_key(v.v);
-            atomicMax(&totals.ranges[2u * c], k);
-            atomicMax(&totals.ranges[2u * c + 1u], ~k);
+            atomicMax(&wg_ranges[2u * c], k);
+            atomicMax(&wg_ranges[2u * c + 1u], ~k);
         }
     }
     let digits = design_digits(local);
@@ -304,7 +314,38 @@ fn reduce_main(@builtin(global_invocation_id) gid: vec3<u32>) {
         }
     }
     if eligible(r, local).yes {
-        atomicAdd(&totals.eligible, 1u);
+        atomicAdd(&wg_counts[WG_ELIGIBLE], 1u);
+    }
+}
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn reduce_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) li: u32) {
+    for (var i = li; i < WG_COUNT_WORDS; i += WORKGROUP_SIZE) {
+        atomicStore(&wg_counts[i], 0u);
+    }
+    for (var i = li; i < RANGE_WORDS; i += WORKGROUP_SIZE) {
+        atomicStore(&wg_ranges[i], 0u);
+    }
+    workgroupBarrier();
+    let local = local_index(gid);
+    if local < header.count {
+        reduce_design(local);
+    }
+    workgroupBarrier();
+    for (var i = li; i < RANGE_WORDS; i += WORKGROUP_SIZE) {
+        let k = atomicLoad(&wg_ranges[i]);
+        if k != 0u {
+            atomicMax(&totals.ranges[i], k);
+        }
+    }
+    if li == 0u {
+        atomicAdd(&totals.ok, atomicLoad(&wg_counts[WG_OK]));
+        atomicAdd(&totals.failed, atomicLoad(&wg_counts[WG_FAILED]));
+        atomicAdd(&totals.eligible, atomicLoad(&wg_counts[WG_ELIGIBLE]));
+        atomicMax(&totals.loops_cut, atomicLoad(&wg_counts[WG_LOOPS_CUT]));
+        for (var j = 0u; j < N_FLAGS; j++) {
+            atomicAdd(&totals.flags[j], atomicLoad(&wg_counts[WG_FLAGS + j]));
+        }
     }
 }
 
@@ -368,19 +409,35 @@ fn key_digit(hi: u32, lo: u32, round: u32) -> u32 {
     return (lo >> (56u - 8u * round)) & 0xffu;
 }
 
+// The workgroup's share of the round's histogram, and the round's `done` as a uniform value.
+var<workgroup> wg_hist: array<atomic<u32>, 256>;
+var<workgroup> wg_done: u32;
+
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn select_histogram(@builtin(global_invocation_id) gid: vec3<u32>) {
-    if totals.done != 0u {
+fn select_histogram(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) li: u32) {
+    if li == 0u {
+        wg_done = totals.done;
+    }
+    for (var b = li; b < 256u; b += WORKGROUP_SIZE) {
+        atomicStore(&wg_hist[b], 0u);
+    }
+    if workgroupUniformLoad(&wg_done) != 0u {
         return;
     }
     let local = local_index(gid);
-    if local >= header.count {
-        return;
+    if local < header.count {
+        let e = eligible(results[local], local);
+        let round = totals.round;
+        if e.yes && prefix_matches(e.key, ~local, round) {
+            atomicAdd(&wg_hist[key_digit(e.key, ~local, round)], 1u);
+        }
     }
-    let e = eligible(results[local], local);
-    let round = totals.round;
-    if e.yes && prefix_matches(e.key, ~local, round) {
-        atomicAdd(&totals.hist[key_digit(e.key, ~local, round)], 1u);
+    workgroupBarrier();
+    for (var b = li; b < 256u; b += WORKGROUP_SIZE) {
+        let n = atomicLoad(&wg_hist[b]);
+        if n != 0u {
+            atomicAdd(&totals.hist[b], n);
+        }
     }
 }
 

@@ -203,10 +203,16 @@ fn ties_go_to_the_lower_design_index() {
     // selection runs into the index digits of its key (and the last chunk of the grid
     // holds fewer eligible designs than `top`: taken whole).
     let Some(mut ev) = gpu(64) else { return };
-    let text = FIXED.replace("tip_speed_mps = 221.0", "tip_speed_mps = [200.0, 221.0, 180.0]").replace(
-        "top = 40\nobjective = \"max:figure_of_merit\"",
-        "top = 25\nobjective = \"max:tip_speed_mps\"\nconstraints = { figure_of_merit_min = 0.3 }",
-    );
+    // Maps of an input tie in every cell too: the lowest index achieving it must win.
+    let tied_maps = "[[output.heatmap]]\nx = \"twist_deg\"\ny = \"solidity\"\nvalue = \"tip_speed_mps\"\n\
+                     reduce = \"max\"\n[[output.heatmap]]\nx = \"collective_deg\"\ny = \"twist_deg\"\n\
+                     value = \"tip_speed_mps\"\nreduce = \"min\"\n";
+    let text = format!("{FIXED}{tied_maps}")
+        .replace("tip_speed_mps = 221.0", "tip_speed_mps = [200.0, 221.0, 180.0]")
+        .replace(
+            "top = 40\nobjective = \"max:figure_of_merit\"",
+            "top = 25\nobjective = \"max:tip_speed_mps\"\nconstraints = { figure_of_merit_min = 0.3 }",
+        );
     let s = sweep(&text);
     let device = on_device(&mut ev, &s);
     let host = on_host(&mut ev, &s);
@@ -215,6 +221,10 @@ fn ties_go_to_the_lower_design_index() {
     assert_eq!(ranked.len(), 25);
     assert!(ranked.iter().all(|r| r.objective == 221.0));
     assert!(ranked.windows(2).all(|w| w[0].index < w[1].index), "ties in index order");
+    let cpu = cpu_reduced(&s);
+    for m in [3, 4] {
+        assert_eq!(device.maps[m].cells(), cpu.maps[m].cells(), "tied map {m} against the CPU path");
+    }
 }
 
 #[test]

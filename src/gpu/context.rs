@@ -317,7 +317,7 @@ impl GpuContext {
     /// Compiles the reduction passes over `kernel`'s records unless they are there.
     pub(crate) fn prepare_reduce(&mut self, kernel: Kernel) -> anyhow::Result<()> {
         if !self.reduce.iter().any(|(k, _)| *k == kernel) {
-            let p = ReducePipelines::new(&self.device, &self.info, self.workgroup_size, kernel)?;
+            let p = ReducePipelines::new(&self.device, &self.info, kernel)?;
             self.reduce.push((kernel, p));
         }
         Ok(())

@@ -6,7 +6,7 @@ use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, S
 use crate::gpu::context::GpuContext;
 use crate::gpu::layout::{
     control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, ReduceHeader,
-    ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT,
+    ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT, WORKGROUP_SIZE,
 };
 use crate::gpu::reduce::{record_size, DeviceReduction, SELECT_ROUNDS};
 use crate::gpu::shader::{Kernel, PolarSource};
@@ -376,8 +376,11 @@ impl GpuEvaluator {
             header.count = count;
             header.row_len = gx * wg;
             ctx.queue.write_buffer(&ctx.header, 0, bytemuck::bytes_of(&header));
+            // The reduction passes' grid (`WORKGROUP_SIZE` invocations per workgroup).
+            let reduce_groups = count.div_ceil(WORKGROUP_SIZE);
+            let (rgx, rgy) = (reduce_groups.min(max_x), reduce_groups.div_ceil(reduce_groups.min(max_x)));
             if let Some(side) = &device {
-                let h = side.plan.header(first, side.reducers);
+                let h = side.plan.header(first, rgx * WORKGROUP_SIZE, side.reducers);
                 ctx.queue.write_buffer(&side.header, 0, bytemuck::bytes_of(&h));
             }
             let mut encoder =
@@ -405,7 +408,7 @@ impl GpuEvaluator {
                     let mut run = |entry: usize, whole_chunk: bool| {
                         pass.set_pipeline(&passes[entry]);
                         if whole_chunk {
-                            pass.dispatch_workgroups(gx, gy, 1);
+                            pass.dispatch_workgroups(rgx, rgy, 1);
                         } else {
                             pass.dispatch_workgroups(1, 1, 1);
                         }

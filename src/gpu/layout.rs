@@ -408,8 +408,8 @@ pub struct ReduceHeader {
     pub n_constraints: u32,
     /// Heatmaps in use.
     pub n_maps: u32,
-    /// Unused.
-    pub pad: u32,
+    /// Invocations per row of the whole-chunk passes' dispatch grid.
+    pub row_len: u32,
     /// The constraints.
     pub constraints: [ConstraintDesc; MAX_CONSTRAINTS],
     /// The heatmaps.
@@ -544,7 +544,7 @@ mod tests {
                 threshold_hi,
                 n_constraints,
                 n_maps,
-                pad,
+                row_len,
                 constraints,
                 maps
             }

@@ -123,11 +123,13 @@ pub(crate) struct ReducePipelines {
 }
 
 impl ReducePipelines {
-    /// Compiles the passes over `kernel`'s records.
+    /// Compiles the passes over `kernel`'s records, with `WORKGROUP_SIZE` invocations per
+    /// workgroup on every adapter (unlike the evaluation kernels, which run one per
+    /// workgroup on software adapters: these passes have no divergent loops, and so the
+    /// tests on lavapipe run their workgroup-shared code as a GPU does).
     pub(crate) fn new(
         device: &wgpu::Device,
         info: &wgpu::AdapterInfo,
-        workgroup_size: u32,
         kernel: Kernel,
     ) -> anyhow::Result<ReducePipelines> {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -170,10 +172,7 @@ impl ReducePipelines {
                     layout: Some(&pipeline_layout),
                     module: &module,
                     entry_point: Some(entry),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants: &[("WORKGROUP_SIZE", f64::from(workgroup_size))],
-                        ..Default::default()
-                    },
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
                     cache: None,
                 })
             })
@@ -288,10 +287,12 @@ impl DeviceReduction {
         self.reduces.iter().any(|r| *r != Reduce::Mean)
     }
 
-    /// The header of the chunk starting at design `first`, with the threshold of the
-    /// ranking `reducers` hold so far (the k-th best, once there are k).
-    pub fn header(&self, first: u64, reducers: &Reducers) -> ReduceHeader {
+    /// The header of the chunk starting at design `first`, whose whole-chunk passes run
+    /// `row_len` invocations per row, with the threshold of the ranking `reducers` hold so
+    /// far (the k-th best, once there are k).
+    pub fn header(&self, first: u64, row_len: u32, reducers: &Reducers) -> ReduceHeader {
         let mut h = self.header;
+        h.row_len = row_len;
         h.first_lo = first as u32;
         h.first_hi = (first >> 32) as u32;
         let ranked = reducers.topk.ranked();
