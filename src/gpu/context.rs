@@ -195,6 +195,8 @@ pub struct GpuContext {
     pub(crate) reduce: Vec<(Kernel, ReducePipelines)>,
     pub(crate) header: wgpu::Buffer,
     pub(crate) results: wgpu::Buffer,
+    /// Record staging buffers ([`STAGING_BUFFERS`], made on the first run that reads
+    /// records back: a run reduced on the device never needs them).
     pub(crate) staging: Vec<wgpu::Buffer>,
     /// Designs the chunk buffers hold.
     pub(crate) chunk_capacity: u32,
@@ -253,16 +255,6 @@ impl GpuContext {
             usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
-        let staging = (0..STAGING_BUFFERS)
-            .map(|_| {
-                device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("staging"),
-                    size,
-                    usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                })
-            })
-            .collect();
         let header = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("header"),
             size: std::mem::size_of::<ChunkHeader>() as u64,
@@ -278,7 +270,7 @@ impl GpuContext {
             reduce: Vec::new(),
             header,
             results,
-            staging,
+            staging: Vec::new(),
             chunk_capacity,
             workgroup_size,
         })
@@ -312,6 +304,23 @@ impl GpuContext {
         }
         let found = self.lazy.iter().find(|(k, _)| *k == (kernel, polar));
         &found.expect("GpuContext::prepare built the pipeline").1
+    }
+
+    /// Makes the record staging buffers unless they are there.
+    pub(crate) fn prepare_staging(&mut self) {
+        if self.staging.is_empty() {
+            let size = self.results.size();
+            self.staging = (0..STAGING_BUFFERS)
+                .map(|_| {
+                    self.device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("staging"),
+                        size,
+                        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    })
+                })
+                .collect();
+        }
     }
 
     /// Compiles the reduction passes over `kernel`'s records unless they are there.

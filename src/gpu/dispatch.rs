@@ -3,7 +3,7 @@
 
 use crate::cpu::rotor::MAX_STATIONS;
 use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, Sink};
-use crate::gpu::context::GpuContext;
+use crate::gpu::context::{GpuContext, STAGING_BUFFERS};
 use crate::gpu::layout::{
     control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, ReduceHeader,
     ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT, WORKGROUP_SIZE,
@@ -242,6 +242,9 @@ impl GpuEvaluator {
         if plan.is_some() {
             self.ctx.prepare_reduce(kernel)?;
         }
+        if rows.is_some() {
+            self.ctx.prepare_staging();
+        }
         let ctx = &self.ctx;
         // Per-sweep inputs: base values, axis descriptors and values (f32).
         let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
@@ -312,7 +315,7 @@ impl GpuEvaluator {
                 ),
                 totals: buffer("reduce totals", plan.totals_bytes(), U::STORAGE | U::COPY_SRC | U::COPY_DST),
                 candidates: buffer("candidates", plan.candidates_bytes(), U::STORAGE | U::COPY_SRC),
-                staging: (0..ctx.staging.len())
+                staging: (0..STAGING_BUFFERS)
                     .map(|_| buffer("reduced staging", reduced, U::MAP_READ | U::COPY_DST))
                     .collect(),
                 plan,
@@ -354,7 +357,7 @@ impl GpuEvaluator {
         let mut k = 0usize;
         while first < range.end {
             // The staging buffer about to be reused must have been read back.
-            if pending.len() == self.ctx.staging.len() {
+            if pending.len() == STAGING_BUFFERS {
                 let p = pending.pop_front().expect("pending is not empty");
                 if let Err(e) = self.finish(p, sweep, &mut device, &mut rows, progress) {
                     self.drain(&mut pending, &device);
@@ -394,7 +397,7 @@ impl GpuEvaluator {
                 pass.set_bind_group(0, &bind, &[]);
                 pass.dispatch_workgroups(gx, gy, 1);
             }
-            let staging = k % ctx.staging.len();
+            let staging = k % STAGING_BUFFERS;
             let mut reduced = None;
             if let (Some(side), Some(bind)) = (&device, &reduce_bind) {
                 encoder.clear_buffer(&side.totals, 0, None);
