@@ -1,10 +1,12 @@
-//! `rotorsweep bench`: the same grid through both paths in one run — designs/s of each,
-//! their ratio, and the worst CPU-vs-GPU differences.
+//! `rotorsweep bench`: the same grid through both paths in one run — designs/s of each
+//! (the GPU path with every record read back, and reduced on the device as `run` does
+//! with `points = false`), their ratio, and the worst CPU-vs-GPU differences.
 
 use crate::backend::{self, BackendKind};
 use crate::cpu::evaluator::CpuEvaluator;
 use crate::eval::Evaluator;
 use crate::model::result::HoverResult;
+use crate::reduce::Reducers;
 use crate::sweep::{parse, Sweep};
 use std::path::Path;
 use std::time::Instant;
@@ -88,6 +90,15 @@ fn timed(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<(Vec<HoverR
     Ok((all, rate))
 }
 
+/// Evaluates every design of `s` into fresh reducers (what `run` does with
+/// `points = false`: on the GPU path, reduced on the device); returns designs/s.
+fn timed_reduced(e: &mut dyn Evaluator, s: &Sweep) -> anyhow::Result<f64> {
+    let mut reducers = Reducers::new(s, false, 0);
+    let started = Instant::now();
+    e.evaluate_reduced(s, 0..s.len(), &mut reducers, None, &mut |_| Ok(()))?;
+    Ok(s.len() as f64 / started.elapsed().as_secs_f64().max(1e-12))
+}
+
 /// Worst differences between two result sets of the same designs.
 struct Diff {
     status_mismatch: usize,
@@ -156,7 +167,9 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             }
             warm?;
             let (res, rate) = timed(g.as_mut(), s, n)?;
-            println!("  gpu: {rate:>14.0} designs/s ({n} designs)");
+            println!("  gpu: {rate:>14.0} designs/s ({n} designs, every record read back)");
+            let reduced = timed_reduced(g.as_mut(), s)?;
+            println!("  gpu: {reduced:>14.0} designs/s ({n} designs, reduced on the device)");
             let d = compare(&cres, &res[..cres.len()]);
             println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);
             println!(

@@ -503,8 +503,8 @@ fn draw_legend(canvas: &mut Canvas, pic: &HeatmapPicture, labels: &Labels) {
         let nx = pic.x_values.len();
         let at = format!("{} = {}, {} = {}", pic.x_label, labels.x[ix], pic.y_label, labels.y[iy]);
         let text = match finite(pic.cells[iy * nx + ix]) {
-            Some(v) => format!("optimum: {} at {at}", format_number(v, 0.0)),
-            None => format!("optimum at {at}"),
+            Some(v) => format!("optimum (objective, constraints) at {at}; cell value {}", format_number(v, 0.0)),
+            None => format!("optimum (objective, constraints) at {at}"),
         };
         entries.push((LegendKey::Star, text));
     }
