@@ -14,9 +14,16 @@ const SAMPLE: u64 = 64;
 pub fn report(s: &Sweep) -> String {
     let mut t = String::new();
     let n = s.len();
-    let mode = match s.options.mode {
-        Mode::Hover => "mode hover".to_string(),
-        Mode::Forward(f) => format!(
+    let mode = match (s.options.mode, &s.mission) {
+        (Mode::Hover, Some(m)) => format!(
+            "mode mission: hover and {} cruise point(s) at mu {}, inflow {}, {} azimuth stations, propulsive trim; CPU path only",
+            m.cruise.len(),
+            m.cruise.iter().map(|c| c.advance_ratio.to_string()).collect::<Vec<_>>().join(", "),
+            m.forward.inflow.name(),
+            m.forward.azimuth_stations
+        ),
+        (Mode::Hover, None) => "mode hover".to_string(),
+        (Mode::Forward(f), _) => format!(
             "mode forward, inflow {}, {} azimuth stations, {}{}",
             f.inflow.name(),
             f.azimuth_stations,
@@ -46,7 +53,7 @@ pub fn report(s: &Sweep) -> String {
         );
     }
     let control = match s.options.control {
-        Control::Trim(p) if s.options.mode != Mode::Hover => {
+        Control::Trim(p) if s.options.mode != Mode::Hover || s.mission.is_some() => {
             format!("trim collective and cyclic to {}", p.key())
         }
         Control::Trim(p) => format!("trim collective to {}", p.key()),
@@ -82,9 +89,16 @@ pub fn report(s: &Sweep) -> String {
     let _ = writeln!(
         t,
         "estimated work: {} per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
-        match s.options.mode {
-            Mode::Hover => format!("{} annulus solves", s.options.radial_stations),
-            Mode::Forward(f) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
+        match (s.options.mode, &s.mission) {
+            (Mode::Hover, Some(m)) => format!(
+                "{} annulus solves (hover) and {} x {} x {} blade elements (cruise)",
+                s.options.radial_stations,
+                m.cruise.len(),
+                s.options.radial_stations,
+                m.forward.azimuth_stations
+            ),
+            (Mode::Hover, None) => format!("{} annulus solves", s.options.radial_stations),
+            (Mode::Forward(f), _) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
         },
         per_design * 1e6,
         per_design * n as f64 / threads as f64

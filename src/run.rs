@@ -6,11 +6,13 @@
 use crate::eval::{BackendInfo, Evaluator};
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{stem, write_heatmap};
+use crate::output::pareto::{format_front, write_pareto, FrontRow};
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::HeatmapAccumulator;
+use crate::reduce::pareto::{ParetoFront, ParetoReducer};
 use crate::reduce::power_curve::PowerCurves;
 use crate::reduce::topk::TopK;
 use crate::shard::{self, ShardSpec};
@@ -62,6 +64,8 @@ pub struct Reduced {
     /// Best endurance and best range along the `advance_ratio` axis (forward sweeps,
     /// unsharded runs only).
     pub curves: Option<PowerCurves>,
+    /// The Pareto front of hover figure of merit against cruise power (mission sweeps).
+    pub pareto: Option<ParetoFront<FrontRow>>,
 }
 
 /// Refuses a sweep whose `points.csv` would exceed `max_points` (before any work).
@@ -122,6 +126,7 @@ pub fn run(
     let mut maps: Vec<HeatmapAccumulator> =
         sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(sweep, h)).collect();
     let mut curves = if shard.is_none() { PowerCurves::new(sweep, MAX_CURVES) } else { None };
+    let mut pareto = ParetoReducer::new(sweep);
     let bar = progress_bar(designs, progress);
     for range in ranges {
         evaluator.evaluate(sweep, range, &mut |first, results| {
@@ -137,6 +142,9 @@ pub fn run(
                 }
                 if let Some(c) = &mut curves {
                     c.add(sweep, index, r);
+                }
+                if let Some(p) = &mut pareto {
+                    p.add(sweep, index, r);
                 }
                 if let Some(p) = &mut points {
                     p.write(sweep, index, r)?;
@@ -168,7 +176,8 @@ pub fn run(
             }
         })
         .collect();
-    let reduced = Reduced { counts, candidates, maps, curves };
+    let pareto = pareto.map(|p| format_front(sweep, p.front(), info.precision));
+    let reduced = Reduced { counts, candidates, maps, curves, pareto };
     let wall_time_s = started.elapsed().as_secs_f64();
     match shard {
         Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
@@ -217,6 +226,15 @@ pub fn write_outputs(
         }
         None => None,
     };
+    let pareto = match &reduced.pareto {
+        Some(front) => {
+            let (written, json) =
+                write_pareto(&folder.file(""), sweep, front, best.map(|b| b.index), info.precision)?;
+            files.extend(written);
+            Some(json)
+        }
+        None => None,
+    };
     files.push("summary.json".into());
     let json = summary_json(&RunReport {
         sweep,
@@ -226,6 +244,7 @@ pub fn write_outputs(
         wall_time_s,
         files: &files,
         power_curve: power_curve.as_ref(),
+        pareto: pareto.as_ref(),
     });
     std::fs::write(folder.file("summary.json"), json)?;
     Ok(())

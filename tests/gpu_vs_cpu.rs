@@ -534,6 +534,10 @@ fn shipped_sweeps_match_the_cpu() {
                 eprintln!("skipping {} (forward flight: compared in tests/gpu_forward.rs)", f.display());
                 continue;
             }
+            Ok(s) if s.mission.is_some() => {
+                eprintln!("skipping {} (mode \"mission\" is CPU-only)", f.display());
+                continue;
+            }
             Ok(s) => s,
             Err(e) => {
                 eprintln!("skipping {} (not a hover sweep of this build?): {e}", f.display());

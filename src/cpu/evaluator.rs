@@ -4,6 +4,7 @@
 use crate::cpu::forward::disk::FlightCase;
 use crate::cpu::forward::evaluate_forward;
 use crate::cpu::hover::{evaluate_hover, Scratch};
+use crate::cpu::mission::evaluate_mission;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
 use crate::model::design::Design;
 use crate::model::options::Mode;
@@ -24,6 +25,9 @@ pub struct CpuEvaluator {
 
 /// Evaluates one design of `sweep` by index (the single-design entry point).
 pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut Scratch) -> HoverResult {
+    if let Some(m) = &sweep.mission {
+        return evaluate_mission(sweep, m, index, scratch);
+    }
     match sweep.options.mode {
         Mode::Hover => evaluate_hover(&sweep.design(index), scratch),
         Mode::Forward(settings) => {

@@ -74,5 +74,6 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
         stall_fraction: loads.stall_fraction,
         status: bits,
         forward: None,
+        mission: None,
     }
 }

@@ -6,6 +6,7 @@ pub mod evaluator;
 pub mod forward;
 pub mod hover;
 pub mod inflow;
+pub mod mission;
 pub mod polar;
 pub mod rotor;
 pub mod trim;

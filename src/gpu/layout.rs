@@ -255,6 +255,7 @@ impl HoverRecord {
             stall_fraction: self.stall_fraction.into(),
             status: self.status,
             forward: None,
+            mission: None,
         }
     }
 }

@@ -3,6 +3,7 @@
 
 pub mod atmosphere;
 pub mod design;
+pub mod mission;
 pub mod options;
 pub mod params;
 pub mod result;

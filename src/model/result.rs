@@ -1,5 +1,7 @@
 //! What one design evaluation yields, in the units of `points.csv`.
 
+use crate::model::mission::MAX_CRUISE_POINTS;
+
 /// Outputs of one design (columns of `points.csv` after the inputs): axial flight, and
 /// forward flight with its extra outputs in `forward`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -38,6 +40,9 @@ pub struct HoverResult {
     pub status: u32,
     /// Forward-flight outputs (`mode = "forward"` only; the GPU path never sets them).
     pub forward: Option<ForwardResult>,
+    /// Mission outputs (`mode = "mission"` only, a CPU-path mode): the cruise points. The
+    /// fields above then hold the hover condition.
+    pub mission: Option<MissionResult>,
 }
 
 /// The outputs only forward flight has (physics.md, "Forward flight").
@@ -71,4 +76,25 @@ pub struct ForwardResult {
     pub inflow_ratio: f64,
     /// Newton iterations of the trim (or of the free-flapping solve).
     pub trim_iterations: u32,
+}
+
+/// The outputs only mission mode has (`model::mission`): the cruise powers and their
+/// weighted means.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MissionResult {
+    /// Number of cruise points (the first entries of `cruise_point_kw`).
+    pub cruise_points: usize,
+    /// Shaft power at each cruise point [kW], in the order of `cruise_advance_ratios`.
+    pub cruise_point_kw: [f64; MAX_CRUISE_POINTS],
+    /// Cruise-weighted mean of the cruise points' powers [kW].
+    pub cruise_power_kw: f64,
+    /// Time-weighted mean power over hover and the cruise points [kW].
+    pub mission_power_kw: f64,
+}
+
+impl MissionResult {
+    /// The power of cruise point `k` [kW], `None` beyond the mission's cruise points.
+    pub fn cruise_point(&self, k: usize) -> Option<f64> {
+        (k < self.cruise_points).then(|| self.cruise_point_kw[k])
+    }
 }

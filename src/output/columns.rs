@@ -1,10 +1,12 @@
 //! The output columns of a design: name (with unit), meaning, and how to read it from a
 //! result. These tables drive `points.csv`, `optimum.csv`, objectives, constraints,
 //! heatmaps and the README's column reference: [`HOVER_COLUMNS`] in every mode, then
-//! [`FORWARD_COLUMNS`] in forward mode.
+//! [`FORWARD_COLUMNS`] in forward mode, or [`MISSION_COLUMNS`] in mission mode (where the
+//! hover columns hold the hover condition).
 
 use crate::model::options::Mode;
-use crate::model::result::{ForwardResult, HoverResult};
+use crate::model::result::{ForwardResult, HoverResult, MissionResult};
+use crate::sweep::Sweep;
 
 /// One output column of `points.csv`.
 pub struct Column {
@@ -60,18 +62,51 @@ pub const FORWARD_COLUMNS: &[Column] = &[
     Column { name: "trim_iterations", unit: "-", doc: "Forward: Newton iterations of the trim (or of the free-flapping solve)", get: |r| fwd(r, |f| f64::from(f.trim_iterations)) },
 ];
 
-/// Every output column of every mode.
-pub fn all_columns() -> impl Iterator<Item = &'static Column> {
-    HOVER_COLUMNS.iter().chain(FORWARD_COLUMNS)
+/// Reads a mission output (empty outside mission mode).
+fn mis(r: &HoverResult, get: fn(&MissionResult) -> Option<f64>) -> Option<f64> {
+    r.mission.as_ref().and_then(get)
 }
 
-/// The output columns of `mode`, in `points.csv` order.
+/// The columns of [`MISSION_COLUMNS`] every mission writes; one per cruise point follows.
+pub const MISSION_SUMMARY_COLUMNS: usize = 2;
+
+/// Output columns mission mode adds, in `points.csv` order (after [`HOVER_COLUMNS`]):
+/// the [`MISSION_SUMMARY_COLUMNS`] weighted powers, then one column per cruise point
+/// (a mission with `n` cruise points writes the first `n`).
+pub const MISSION_COLUMNS: &[Column] = &[
+    Column { name: "cruise_power_kw", unit: "kW", doc: "Mission: cruise-weighted mean shaft power over the cruise points, sum w_k P_k / sum w_k (w_k: cruise_weights; each point level flight in propulsive trim at the design's weight)", get: |r| mis(r, |m| Some(m.cruise_power_kw)) },
+    Column { name: "mission_power_kw", unit: "kW", doc: "Mission: time-weighted mean shaft power over the mission, (w_h P_hover + sum w_k P_k) / (w_h + sum w_k) (w_h: hover_weight; P_hover is power_kw)", get: |r| mis(r, |m| Some(m.mission_power_kw)) },
+    Column { name: "cruise1_power_kw", unit: "kW", doc: "Mission: shaft power at the first cruise advance ratio", get: |r| mis(r, |m| m.cruise_point(0)) },
+    Column { name: "cruise2_power_kw", unit: "kW", doc: "Mission: shaft power at the second cruise advance ratio", get: |r| mis(r, |m| m.cruise_point(1)) },
+    Column { name: "cruise3_power_kw", unit: "kW", doc: "Mission: shaft power at the third cruise advance ratio", get: |r| mis(r, |m| m.cruise_point(2)) },
+    Column { name: "cruise4_power_kw", unit: "kW", doc: "Mission: shaft power at the fourth cruise advance ratio", get: |r| mis(r, |m| m.cruise_point(3)) },
+];
+
+/// Every output column of every mode.
+pub fn all_columns() -> impl Iterator<Item = &'static Column> {
+    HOVER_COLUMNS.iter().chain(FORWARD_COLUMNS).chain(MISSION_COLUMNS)
+}
+
+/// The output columns of `mode`, in `points.csv` order (without the mission columns:
+/// see [`scope_columns`]).
 pub fn mode_columns(mode: Mode) -> impl Iterator<Item = &'static Column> {
     let extra: &'static [Column] = match mode {
         Mode::Hover => &[],
         Mode::Forward(_) => FORWARD_COLUMNS,
     };
     HOVER_COLUMNS.iter().chain(extra)
+}
+
+/// The output columns of `mode` with, in mission mode, the mission columns of its
+/// `cruise_points`, in `points.csv` order.
+pub fn scope_columns(mode: Mode, cruise_points: Option<usize>) -> impl Iterator<Item = &'static Column> {
+    let mission = cruise_points.map_or(&[][..], |n| &MISSION_COLUMNS[..MISSION_SUMMARY_COLUMNS + n]);
+    mode_columns(mode).chain(mission)
+}
+
+/// The output columns of `sweep`, in `points.csv` order.
+pub fn sweep_columns(sweep: &Sweep) -> impl Iterator<Item = &'static Column> {
+    scope_columns(sweep.options.mode, sweep.mission.as_ref().map(|m| m.cruise.len()))
 }
 
 /// Looks an output column up by name.

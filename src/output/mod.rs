@@ -3,6 +3,7 @@
 pub mod columns;
 pub mod folder;
 pub mod heatmap;
+pub mod pareto;
 pub mod png;
 pub mod power_curve;
 pub mod rows;

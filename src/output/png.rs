@@ -6,6 +6,7 @@
 
 use std::path::Path;
 
+pub mod pareto;
 pub mod power_curve;
 
 use ab_glyph::{point, Font, FontRef, GlyphId, PxScale, ScaleFont};

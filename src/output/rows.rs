@@ -4,7 +4,7 @@
 use crate::eval::Precision;
 use crate::model::result::HoverResult;
 use crate::model::status::status_text;
-use crate::output::columns::{mode_columns, Column};
+use crate::output::columns::{sweep_columns, Column};
 use crate::sweep::Sweep;
 use std::io::Write;
 
@@ -26,7 +26,7 @@ pub fn format_number(v: f64, precision: Precision) -> String {
 /// Output columns written after the axes: all but one named like an axis
 /// (`collective_deg` when the collective is swept rather than trimmed).
 pub fn output_columns(sweep: &Sweep) -> impl Iterator<Item = &'static Column> + '_ {
-    mode_columns(sweep.options.mode).filter(|c| !sweep.axes.iter().any(|a| a.param.key() == c.name))
+    sweep_columns(sweep).filter(|c| !sweep.axes.iter().any(|a| a.param.key() == c.name))
 }
 
 /// The header: axis keys, output columns, `status`, `design_index`.

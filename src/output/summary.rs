@@ -2,7 +2,7 @@
 
 use crate::eval::BackendInfo;
 use crate::model::status::{status_text, FLAGS};
-use crate::output::columns::{all_columns, mode_columns};
+use crate::output::columns::{all_columns, sweep_columns};
 use crate::reduce::counts::Counts;
 use crate::sweep::Sweep;
 use serde_json::{json, Map, Value};
@@ -24,6 +24,8 @@ pub struct RunReport<'a> {
     /// Forward sweeps along `advance_ratio`: best endurance and best range
     /// (`output::power_curve`).
     pub power_curve: Option<&'a Value>,
+    /// Mission sweeps: the Pareto front (`output::pareto`).
+    pub pareto: Option<&'a Value>,
 }
 
 /// A design as a JSON object: inputs (every axis), outputs, status.
@@ -33,7 +35,7 @@ pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverRes
     for (pos, axis) in sweep.axes.iter().enumerate() {
         m.insert(axis.param.key().into(), json!(axis.values[sweep.axis_digit(index, pos)]));
     }
-    for c in mode_columns(sweep.options.mode) {
+    for c in sweep_columns(sweep) {
         m.insert(c.name.into(), (c.get)(r).map_or(Value::Null, |v| json!(v)));
     }
     m.insert("status".into(), json!(status_text(r.status)));
@@ -72,7 +74,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     let v = json!({
         "rotorsweep_version": env!("CARGO_PKG_VERSION"),
         "sweep": { "name": s.name, "file": s.path.display().to_string(), "sha256": s.sha256 },
-        "mode": match s.options.mode { crate::model::options::Mode::Hover => "hover", crate::model::options::Mode::Forward(_) => "forward" },
+        "mode": s.mode_name(),
         "backend": rep.backend.backend,
         "adapter": rep.backend.adapter,
         "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
@@ -91,6 +93,21 @@ pub fn summary_json(rep: &RunReport) -> String {
     let mut v = v;
     if let (Some(pc), Some(m)) = (rep.power_curve, v.as_object_mut()) {
         m.insert("power_curve".into(), pc.clone());
+    }
+    if let (Some(mission), Some(m)) = (&s.mission, v.as_object_mut()) {
+        m.insert(
+            "mission".into(),
+            json!({
+                "hover_weight": mission.hover_weight,
+                "cruise_advance_ratios": mission.cruise.iter().map(|c| c.advance_ratio).collect::<Vec<_>>(),
+                "cruise_weights": mission.cruise.iter().map(|c| c.weight).collect::<Vec<_>>(),
+                "inflow": mission.forward.inflow.name(),
+                "azimuth_stations": mission.forward.azimuth_stations,
+            }),
+        );
+    }
+    if let (Some(front), Some(m)) = (rep.pareto, v.as_object_mut()) {
+        m.insert("pareto".into(), front.clone());
     }
     serde_json::to_string_pretty(&v).expect("JSON of plain values") + "\n"
 }

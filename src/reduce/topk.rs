@@ -1,7 +1,7 @@
 //! The best designs under the objective and constraints, ties broken by design index.
 
 use crate::model::result::HoverResult;
-use crate::model::status::FAILED;
+use crate::reduce::feasible::Constraints;
 use crate::reduce::value::ValueSource;
 use crate::sweep::{OutputSpec, Sweep};
 
@@ -21,7 +21,7 @@ pub struct TopK {
     k: usize,
     maximize: bool,
     objective: ValueSource,
-    constraints: Vec<(ValueSource, bool, f64)>,
+    constraints: Constraints,
     best: Vec<Ranked>,
 }
 
@@ -32,11 +32,7 @@ impl TopK {
             k: spec.top,
             maximize: spec.maximize,
             objective: ValueSource::resolve(&spec.objective),
-            constraints: spec
-                .constraints
-                .iter()
-                .map(|c| (ValueSource::resolve(&c.column), c.is_max, c.bound))
-                .collect(),
+            constraints: Constraints::new(spec),
             best: Vec::new(),
         }
     }
@@ -52,14 +48,8 @@ impl TopK {
 
     /// Whether a design is feasible: no failure flag, constraints met, objective defined.
     pub fn objective_if_feasible(&self, sweep: &Sweep, index: u64, r: &HoverResult) -> Option<f64> {
-        if r.status & FAILED != 0 {
+        if !self.constraints.admit(sweep, index, r) {
             return None;
-        }
-        for (src, is_max, bound) in &self.constraints {
-            let v = src.value(sweep, index, r)?;
-            if (*is_max && v > *bound) || (!*is_max && v < *bound) {
-                return None;
-            }
         }
         self.objective.value(sweep, index, r)
     }

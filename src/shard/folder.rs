@@ -11,6 +11,11 @@ use anyhow::{bail, Context};
 use serde_json::json;
 use sha2::{Digest, Sha256};
 
+/// The shard's Pareto front (mission sweeps): its rows, as `pareto.csv` has them.
+pub const FRONT_ROWS: &str = "pareto.csv";
+/// The shard's Pareto front: each point's figure of merit, cruise power, index and design.
+pub const FRONT_POINTS: &str = "pareto.json";
+
 /// File name of heatmap `k`'s envelope cells in a shard folder.
 pub fn cells_file(k: usize) -> String {
     format!("cells_{k}.csv")
@@ -63,6 +68,22 @@ pub fn write_shard(
         .map(|c| json!({ "objective": c.objective, "index": c.index, "design": c.design }))
         .collect();
     std::fs::write(folder.file("candidates.json"), serde_json::to_string_pretty(&candidates)? + "\n")?;
+    if let Some(front) = &reduced.pareto {
+        let mut w = csv::Writer::from_path(folder.file(FRONT_ROWS))?;
+        w.write_record(header(sweep))?;
+        let mut points = Vec::new();
+        for p in front.points() {
+            w.write_record(&p.item.fields)?;
+            points.push(json!({
+                "figure_of_merit": p.figure_of_merit,
+                "cruise_power_kw": p.cruise_power_kw,
+                "index": p.index,
+                "design": p.item.design,
+            }));
+        }
+        w.flush()?;
+        std::fs::write(folder.file(FRONT_POINTS), serde_json::to_string_pretty(&points)? + "\n")?;
+    }
     for (k, m) in reduced.maps.iter().enumerate() {
         write_cells(&folder.file(&cells_file(k)), m)?;
     }

@@ -5,10 +5,12 @@
 
 use crate::eval::{BackendInfo, Precision};
 use crate::output::folder::StagedFolder;
+use crate::output::pareto::FrontRow;
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::{Cell, HeatmapAccumulator};
+use crate::reduce::pareto::{FrontPoint, ParetoFront};
 use crate::run::{write_outputs, Candidate, Reduced};
-use crate::shard::folder::cells_file;
+use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS};
 use crate::shard::{MANIFEST, MARKER, SWEEP_COPY};
 use crate::sweep::parse::parse_str;
 use anyhow::{anyhow, bail, Context};
@@ -119,6 +121,23 @@ fn read_candidates(s: &ShardIn) -> anyhow::Result<Vec<Candidate>> {
     Ok(out)
 }
 
+/// Folds a shard's Pareto front into `front`.
+fn merge_front(s: &ShardIn, front: &mut ParetoFront<FrontRow>) -> anyhow::Result<()> {
+    let bad = || anyhow!("{}: bad point in {FRONT_POINTS}", s.dir.display());
+    let json: Vec<Value> = serde_json::from_str(&std::fs::read_to_string(s.dir.join(FRONT_POINTS))?)
+        .with_context(|| format!("{}: {FRONT_POINTS}", s.dir.display()))?;
+    let mut rows = csv::Reader::from_path(s.dir.join(FRONT_ROWS))?;
+    for (j, row) in json.into_iter().zip(rows.records()) {
+        front.insert(FrontPoint {
+            figure_of_merit: j["figure_of_merit"].as_f64().ok_or_else(bad)?,
+            cruise_power_kw: j["cruise_power_kw"].as_f64().ok_or_else(bad)?,
+            index: j["index"].as_u64().ok_or_else(bad)?,
+            item: FrontRow { fields: row?.iter().map(str::to_string).collect(), design: j["design"].clone() },
+        });
+    }
+    Ok(())
+}
+
 fn merge_cells(s: &ShardIn, k: usize, acc: &mut HeatmapAccumulator) -> anyhow::Result<()> {
     let path = s.dir.join(cells_file(k));
     let mut r = csv::Reader::from_path(&path).with_context(|| format!("{}", path.display()))?;
@@ -199,6 +218,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     let mut candidates = Vec::new();
     let mut maps: Vec<HeatmapAccumulator> =
         sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(&sweep, h)).collect();
+    let mut pareto = sweep.mission.as_ref().map(|_| ParetoFront::default());
     let mut wall: f64 = 0.0;
     for s in &shards {
         let c: Counts = serde_json::from_value(field(s, "counts")?.clone())
@@ -207,6 +227,9 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
         candidates.extend(read_candidates(s)?);
         for (k, m) in maps.iter_mut().enumerate() {
             merge_cells(s, k, m)?;
+        }
+        if let Some(front) = &mut pareto {
+            merge_front(s, front)?;
         }
         wall = wall.max(field(s, "wall_time_s")?.as_f64().unwrap_or(0.0));
     }
@@ -238,7 +261,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
         merge_points(&shards, &folder.file("points.csv"))?;
     }
     let designs = counts.total;
-    let reduced = Reduced { counts, candidates, maps, curves: None };
+    let reduced = Reduced { counts, candidates, maps, curves: None, pareto };
     write_outputs(&folder, &sweep, &info, &reduced, points, wall.max(started.elapsed().as_secs_f64()))?;
     folder.commit()?;
     Ok(designs)

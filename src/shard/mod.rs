@@ -10,8 +10,10 @@
 //! **Shard folder.** `shard.json` (manifest: version, the sweep file's SHA-256, I, N, B,
 //! counts and ranges, backend), `sweep.toml` (the sweep file itself), `candidates.csv`
 //! and `candidates.json` (the shard's top designs, as rows and as JSON), `cells_<k>.csv`
-//! (heatmap `k`'s envelope cells with the design achieving each), `points.csv` (its rows,
-//! when enabled) and, written last, the completion marker `COMPLETE`.
+//! (heatmap `k`'s envelope cells with the design achieving each), for mission sweeps
+//! `pareto.csv` and `pareto.json` (the shard's Pareto front, as rows and as points),
+//! `points.csv` (its rows, when enabled) and, written last, the completion marker
+//! `COMPLETE`.
 
 mod folder;
 mod merge;

@@ -10,7 +10,8 @@ pub mod parse;
 pub mod table;
 
 use crate::model::design::Design;
-use crate::model::options::Options;
+use crate::model::mission::Mission;
+use crate::model::options::{Mode, Options};
 use crate::model::params::{Param, ParamValues};
 use crate::model::table::PolarTable;
 use std::path::PathBuf;
@@ -102,12 +103,25 @@ pub struct Sweep {
     pub output: OutputSpec,
     /// The tabulated polar of `[airfoil] table`, shared by every design.
     pub table: Option<Arc<PolarTable>>,
+    /// `mode = "mission"`: the cruise points and weights. `options.mode` is then
+    /// [`Mode::Hover`], the hover condition, which the hover columns hold. Only the CPU
+    /// path evaluates missions (`backend::select_for` keeps them off the GPU path).
+    pub mission: Option<Mission>,
 }
 
 impl Sweep {
     /// Number of designs in the grid.
     pub fn len(&self) -> u64 {
         self.axes.iter().map(|a| a.values.len() as u64).product()
+    }
+
+    /// The `mode` key: `hover`, `forward` or `mission`.
+    pub fn mode_name(&self) -> &'static str {
+        match (self.options.mode, &self.mission) {
+            (Mode::Hover, None) => "hover",
+            (Mode::Hover, Some(_)) => "mission",
+            (Mode::Forward(_), _) => "forward",
+        }
     }
 
     /// Whether the grid is empty (never, for a validated sweep).

@@ -15,6 +15,8 @@ use std::path::Path;
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
+mod mission;
+
 /// Largest number of designs a sweep may hold.
 pub const MAX_DESIGNS: u64 = 1 << 53;
 /// Largest number of values one axis may hold.
@@ -55,6 +57,14 @@ struct Parser<'a> {
     text: &'a str,
 }
 
+/// What decides the output columns while the sweep is parsed: the mode, and in mission
+/// mode the number of cruise points.
+#[derive(Clone, Copy)]
+struct Scope {
+    mode: Mode,
+    cruise_points: Option<usize>,
+}
+
 /// The numeric and option values gathered from one numeric section.
 #[derive(Default)]
 struct Gathered {
@@ -88,6 +98,9 @@ impl<'a> Parser<'a> {
         let mut inflow: Option<(ForwardInflow, usize)> = None;
         let mut azimuth_stations = 36u32;
         let mut swirl_at = None;
+        // `mode = "mission"` offset; the `[mission]` table (key offset, item).
+        let mut mission_at: Option<usize> = None;
+        let mut mission_item: Option<(usize, &Item)> = None;
         for (key, item) in root.iter() {
             let k = key.get_ref().as_ref();
             match k {
@@ -101,14 +114,17 @@ impl<'a> Parser<'a> {
                             Mode::Hover
                         }
                         "mission" => {
-                            return Err(self.err(item.span().start, "mode", format!(
-                                "mode \"{v}\" is not available in this build; use \"hover\" (axial flight: hover, climb, descent) or \"forward\""
-                            )))
+                            mission_at = Some(item.span().start);
+                            Mode::Hover
                         }
                         _ => {
-                            return Err(self.err(item.span().start, "mode", format!(
-                                "unknown mode \"{v}\"; expected \"hover\" or \"forward\""
-                            )))
+                            return Err(self.err(
+                                item.span().start,
+                                "mode",
+                                format!(
+                                    "unknown mode \"{v}\"; expected \"hover\", \"forward\" or \"mission\""
+                                ),
+                            ))
                         }
                     };
                 }
@@ -218,11 +234,12 @@ impl<'a> Parser<'a> {
                     }
                 }
                 "output" => output_item = Some(item),
+                "mission" => mission_item = Some((key.span().start, item)),
                 _ => {
                     return Err(self.unknown(
                         key,
                         k,
-                        "name, mode, [rotor], [airfoil], [operating], [numerics], [output]",
+                        "name, mode, [rotor], [airfoil], [operating], [numerics], [mission], [output]",
                     ))
                 }
             }
@@ -317,15 +334,30 @@ impl<'a> Parser<'a> {
                 azimuth_stations,
                 swirl.then_some(swirl_at).flatten(),
             )?);
-        } else if let Some((_, off)) = inflow {
+        } else if let (None, Some((_, off))) = (mission_at, inflow) {
             return Err(self.err(
                 off,
                 "operating.inflow",
                 "applies to forward flight only; mode \"hover\" is axial flight",
             ));
         }
+        let mission = match (mission_at, mission_item) {
+            (Some(mode_at), item) => Some(self.mission(
+                &gathered,
+                mode_at,
+                item.map(|i| i.1),
+                control,
+                inflow.map(|i| i.0),
+                azimuth_stations,
+                swirl.then_some(swirl_at).flatten(),
+            )?),
+            (None, Some((at, _))) => {
+                return Err(self.err(at, "mission", "the [mission] table applies to mode \"mission\" only"))
+            }
+            (None, None) => None,
+        };
         for p in [Param::AdvanceRatio, Param::FlatPlateAreaM2, Param::DiskAngleDeg] {
-            if forward_at.is_some() {
+            if forward_at.is_some() || mission.is_some() {
                 break;
             }
             if let Some((values, offset)) = gathered.values.get(&p) {
@@ -412,7 +444,8 @@ impl<'a> Parser<'a> {
                 format!("the grid holds more than {MAX_DESIGNS} designs"),
             ));
         }
-        let output = self.output(output_item, &axes, mode)?;
+        let scope = Scope { mode, cruise_points: mission.as_ref().map(|m| m.cruise.len()) };
+        let output = self.output(output_item, &axes, scope)?;
         let name = name.unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
         });
@@ -425,6 +458,7 @@ impl<'a> Parser<'a> {
             axes,
             output,
             table,
+            mission,
         })
     }
 
@@ -470,14 +504,20 @@ impl<'a> Parser<'a> {
         Ok(ForwardSettings { inflow: inflow.unwrap_or(ForwardInflow::Bemt), azimuth_stations, propulsive })
     }
 
-    fn output(&self, item: Option<&Item>, axes: &[Axis], mode: Mode) -> Result<OutputSpec, InputError> {
+    fn output(&self, item: Option<&Item>, axes: &[Axis], scope: Scope) -> Result<OutputSpec, InputError> {
+        // Forward flight has no figure of merit: its default ranks by least power; a
+        // mission by least mission-weighted power.
+        let (objective, maximize) = match (scope.mode, scope.cruise_points) {
+            (Mode::Forward(_), _) => ("power_kw", false),
+            (Mode::Hover, Some(_)) => ("mission_power_kw", false),
+            (Mode::Hover, None) => ("figure_of_merit", true),
+        };
         let mut spec = OutputSpec {
             points: true,
             max_points: 1_000_000,
             top: 20,
-            // Forward flight has no figure of merit: its default ranks by least power.
-            objective: if matches!(mode, Mode::Forward(_)) { "power_kw" } else { "figure_of_merit" }.into(),
-            maximize: !matches!(mode, Mode::Forward(_)),
+            objective: objective.into(),
+            maximize,
             constraints: Vec::new(),
             heatmaps: Vec::new(),
         };
@@ -510,7 +550,7 @@ impl<'a> Parser<'a> {
                             ))
                         }
                     };
-                    self.check_column(column, value, &full, mode)?;
+                    self.check_column(column, value, &full, scope)?;
                     spec.objective = column.to_string();
                 }
                 "constraints" => {
@@ -529,7 +569,7 @@ impl<'a> Parser<'a> {
                                 "a constraint key must be COLUMN_max or COLUMN_min",
                             ));
                         };
-                        self.check_column(column, ck, &ckey, mode)?;
+                        self.check_column(column, ck, &ckey, scope)?;
                         let bound = self.number(cv, &ckey)?;
                         spec.constraints.push(Constraint { column: column.into(), is_max, bound });
                     }
@@ -543,7 +583,7 @@ impl<'a> Parser<'a> {
                         ));
                     };
                     for h in list.iter() {
-                        spec.heatmaps.push(self.heatmap(h, axes, mode)?);
+                        spec.heatmaps.push(self.heatmap(h, axes, scope)?);
                     }
                 }
                 _ => {
@@ -558,7 +598,7 @@ impl<'a> Parser<'a> {
         Ok(spec)
     }
 
-    fn heatmap(&self, item: &Item, axes: &[Axis], mode: Mode) -> Result<HeatmapSpec, InputError> {
+    fn heatmap(&self, item: &Item, axes: &[Axis], scope: Scope) -> Result<HeatmapSpec, InputError> {
         let t = self.table(item, "output.heatmap")?;
         let (mut x, mut y, mut value, mut reduce) = (None, None, None, Reduce::Max);
         for (key, v) in t.iter() {
@@ -586,7 +626,7 @@ impl<'a> Parser<'a> {
                 }
                 "value" => {
                     let name = self.string(v, &full)?;
-                    self.check_column(name, v, &full, mode)?;
+                    self.check_column(name, v, &full, scope)?;
                     value = Some(name.to_string());
                 }
                 "reduce" => {
@@ -616,11 +656,23 @@ impl<'a> Parser<'a> {
         Ok(HeatmapSpec { x, y, value, reduce })
     }
 
-    /// Checks that `name` is an output column of `mode` (or an input key). The figure of
-    /// merit, empty in forward flight, and the forward-only columns, empty in hover, are
-    /// refused where they could only ever be empty.
-    fn check_column<T>(&self, name: &str, at: &Spanned<T>, key: &str, mode: Mode) -> Result<(), InputError> {
-        let forward = matches!(mode, Mode::Forward(_));
+    /// Checks that `name` is an output column of the sweep's mode (or an input key). The
+    /// figure of merit, empty in forward flight, the forward-only columns, empty in hover
+    /// and mission mode, and the mission columns, empty outside mission mode (and beyond
+    /// its cruise points), are refused where they could only ever be empty.
+    fn check_column<T>(
+        &self,
+        name: &str,
+        at: &Spanned<T>,
+        key: &str,
+        scope: Scope,
+    ) -> Result<(), InputError> {
+        let forward = matches!(scope.mode, Mode::Forward(_));
+        let mode = match (forward, scope.cruise_points) {
+            (true, _) => "forward",
+            (false, Some(_)) => "mission",
+            (false, None) => "hover",
+        };
         if forward && name == "figure_of_merit" {
             return Err(self.err(at.span().start, key, "figure_of_merit is a hover output (empty in mode \"forward\"); try power_kw, l_over_de or cp"));
         }
@@ -628,13 +680,33 @@ impl<'a> Parser<'a> {
             return Err(self.err(
                 at.span().start,
                 key,
-                format!("\"{name}\" is a forward-flight output (empty in mode \"hover\")"),
+                format!("\"{name}\" is a forward-flight output (empty in mode \"{mode}\")"),
             ));
+        }
+        if let Some(pos) = columns::MISSION_COLUMNS.iter().position(|c| c.name == name) {
+            match scope.cruise_points {
+                None => {
+                    return Err(self.err(
+                        at.span().start,
+                        key,
+                        format!("\"{name}\" is a mission output (empty in mode \"{mode}\")"),
+                    ))
+                }
+                Some(n) if pos >= columns::MISSION_SUMMARY_COLUMNS + n => {
+                    return Err(self.err(
+                        at.span().start,
+                        key,
+                        format!("\"{name}\" is empty: this mission has {n} cruise point(s) in mission.cruise_advance_ratios"),
+                    ))
+                }
+                Some(_) => {}
+            }
         }
         if columns::find(name).is_some() || Param::ALL.iter().any(|p| p.key() == name) {
             Ok(())
         } else {
-            let names: Vec<_> = columns::mode_columns(mode).map(|c| c.name).collect();
+            let names: Vec<_> =
+                columns::scope_columns(scope.mode, scope.cruise_points).map(|c| c.name).collect();
             Err(self.err(
                 at.span().start,
                 key,

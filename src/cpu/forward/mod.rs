@@ -109,5 +109,6 @@ pub fn evaluate_forward(d: &Design, case: FlightCase, settings: ForwardSettings)
             inflow_ratio: l.lambda_bar,
             trim_iterations: t.iterations,
         }),
+        mission: None,
     }
 }

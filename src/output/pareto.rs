@@ -1,0 +1,86 @@
+//! Mission sweeps: `pareto.csv` (the front's designs, the columns of `optimum.csv`, by
+//! increasing cruise power), `pareto.png` (when the front has a point) and the `pareto`
+//! object of `summary.json`.
+
+use crate::eval::Precision;
+use crate::model::result::HoverResult;
+use crate::output::png::pareto::{write_pareto_png, ParetoPicture};
+use crate::output::rows::{fill_row, RowWriter};
+use crate::output::summary::design_json;
+use crate::reduce::pareto::ParetoFront;
+use crate::sweep::Sweep;
+use serde_json::{json, Value};
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::Path;
+
+/// A point of the front, formatted: its `pareto.csv` row and its `summary.json` object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrontRow {
+    /// Its row (the columns of `optimum.csv`).
+    pub fields: Vec<String>,
+    /// Its design as JSON (`summary::design_json`).
+    pub design: Value,
+}
+
+/// The front of results `front`, formatted at `precision`.
+pub fn format_front(
+    sweep: &Sweep,
+    front: &ParetoFront<HoverResult>,
+    precision: Precision,
+) -> ParetoFront<FrontRow> {
+    front.map(|p| {
+        let mut fields = Vec::new();
+        fill_row(&mut fields, sweep, p.index, &p.item, precision);
+        FrontRow { fields, design: design_json(sweep, p.index, &p.item) }
+    })
+}
+
+/// Writes `pareto.csv` and, when the front has a point, `pareto.png` (the optimum
+/// design `best` starred where it lies on the front). Returns the files written and the
+/// `summary.json` object.
+pub fn write_pareto(
+    dir: &Path,
+    sweep: &Sweep,
+    front: &ParetoFront<FrontRow>,
+    best: Option<u64>,
+    precision: Precision,
+) -> anyhow::Result<(Vec<String>, Value)> {
+    let mut files = vec!["pareto.csv".to_string()];
+    let mut w = RowWriter::new(BufWriter::new(File::create(dir.join("pareto.csv"))?), sweep, precision)?;
+    for p in front.points() {
+        w.write_fields(&p.item.fields)?;
+    }
+    w.finish()?;
+    let points: Vec<(f64, f64, u64)> =
+        front.points().iter().map(|p| (p.cruise_power_kw, p.figure_of_merit, p.index)).collect();
+    if !points.is_empty() {
+        let mu: Vec<String> =
+            sweep.mission.iter().flat_map(|m| m.cruise.iter().map(|c| c.advance_ratio.to_string())).collect();
+        let x_label = match mu.len() {
+            1 => format!("cruise power at mu = {} [kW]", mu[0]),
+            _ => format!("cruise power, weighted mean at mu = {} [kW]", mu.join(", ")),
+        };
+        let n = points.len();
+        let title = format!("{}: Pareto front of {n} design{}", sweep.name, if n == 1 { "" } else { "s" });
+        let objective =
+            format!("{}:{}", if sweep.output.maximize { "max" } else { "min" }, sweep.output.objective);
+        let pic = ParetoPicture {
+            title: &title,
+            x_label: &x_label,
+            points: &points,
+            optimum: best.and_then(|b| points.iter().position(|p| p.2 == b)),
+            objective: &objective,
+        };
+        write_pareto_png(&dir.join("pareto.png"), &pic)?;
+        files.push("pareto.png".into());
+    }
+    let summary = json!({
+        "points": points.len(),
+        "front": points
+            .iter()
+            .map(|p| json!({ "design_index": p.2, "cruise_power_kw": p.0, "figure_of_merit": p.1 }))
+            .collect::<Vec<_>>(),
+    });
+    Ok((files, summary))
+}
