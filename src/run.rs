@@ -7,11 +7,13 @@ use crate::eval::{BackendInfo, Evaluator, Sink};
 use crate::model::result::HoverResult;
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{stem, write_heatmap};
+use crate::output::pareto::{format_front, write_pareto, FrontRow};
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::HeatmapAccumulator;
+use crate::reduce::pareto::ParetoFront;
 use crate::reduce::power_curve::PowerCurves;
 use crate::reduce::Reducers;
 use crate::shard::{self, ShardSpec};
@@ -63,6 +65,8 @@ pub struct Reduced {
     /// Best endurance and best range along the `advance_ratio` axis (forward sweeps,
     /// unsharded runs only).
     pub curves: Option<PowerCurves>,
+    /// The Pareto front of hover figure of merit against cruise power (mission sweeps).
+    pub pareto: Option<ParetoFront<FrontRow>>,
 }
 
 /// Refuses a sweep whose `points.csv` would exceed `max_points` (before any work).
@@ -147,7 +151,7 @@ pub fn run(
         }
         None => false,
     };
-    let Reducers { counts, topk, maps, curves } = reducers;
+    let Reducers { counts, topk, maps, curves, pareto } = reducers;
     let candidates = topk
         .ranked()
         .iter()
@@ -162,7 +166,8 @@ pub fn run(
             }
         })
         .collect();
-    let reduced = Reduced { counts, candidates, maps, curves };
+    let pareto = pareto.map(|p| format_front(sweep, p.front(), info.precision));
+    let reduced = Reduced { counts, candidates, maps, curves, pareto };
     let wall_time_s = started.elapsed().as_secs_f64();
     match shard {
         Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
@@ -211,6 +216,15 @@ pub fn write_outputs(
         }
         None => None,
     };
+    let pareto = match &reduced.pareto {
+        Some(front) => {
+            let (written, json) =
+                write_pareto(&folder.file(""), sweep, front, best.map(|b| b.index), info.precision)?;
+            files.extend(written);
+            Some(json)
+        }
+        None => None,
+    };
     files.push("summary.json".into());
     let json = summary_json(&RunReport {
         sweep,
@@ -220,6 +234,7 @@ pub fn write_outputs(
         wall_time_s,
         files: &files,
         power_curve: power_curve.as_ref(),
+        pareto: pareto.as_ref(),
     });
     std::fs::write(folder.file("summary.json"), json)?;
     Ok(())

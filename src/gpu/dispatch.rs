@@ -487,8 +487,8 @@ impl Evaluator for GpuEvaluator {
     }
 
     /// Reduces on the device (only the reduced data is read back, and the records only
-    /// when `rows` wants them), except power curves and reductions beyond what the kernel
-    /// holds (`DeviceReduction::plan`), which the host reduces.
+    /// when `rows` wants them), except power curves, Pareto fronts and reductions beyond
+    /// what the kernel holds (`DeviceReduction::plan`), which the host reduces.
     fn evaluate_reduced(
         &mut self,
         sweep: &Sweep,
@@ -504,7 +504,7 @@ impl Evaluator for GpuEvaluator {
         let plan =
             DeviceReduction::plan(sweep, kernel_of(sweep), max_cells.min(u64::from(u32::MAX / CELL_WORDS)));
         match plan {
-            Some(plan) if reducers.curves.is_none() => {
+            Some(plan) if reducers.curves.is_none() && reducers.pareto.is_none() => {
                 self.run_chunks(sweep, range, Some((plan, reducers)), rows, progress)
             }
             _ => reduce_on_host(self, sweep, range, reducers, rows, progress),

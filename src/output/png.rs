@@ -6,6 +6,7 @@
 
 use std::path::Path;
 
+pub mod pareto;
 pub mod power_curve;
 
 use ab_glyph::{point, Font, FontRef, GlyphId, PxScale, ScaleFont};
@@ -503,7 +504,9 @@ fn draw_legend(canvas: &mut Canvas, pic: &HeatmapPicture, labels: &Labels) {
         let nx = pic.x_values.len();
         let at = format!("{} = {}, {} = {}", pic.x_label, labels.x[ix], pic.y_label, labels.y[iy]);
         let text = match finite(pic.cells[iy * nx + ix]) {
-            Some(v) => format!("optimum (objective, constraints) at {at}; cell value {}", format_number(v, 0.0)),
+            Some(v) => {
+                format!("optimum (objective, constraints) at {at}; cell value {}", format_number(v, 0.0))
+            }
             None => format!("optimum (objective, constraints) at {at}"),
         };
         entries.push((LegendKey::Star, text));

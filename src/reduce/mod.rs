@@ -1,7 +1,10 @@
-//! Reducers fed by every evaluated design: counts, ranges, top-k and heatmap envelopes.
+//! Reducers fed by every evaluated design: counts, ranges, top-k, heatmap envelopes,
+//! power curves and the Pareto front of mission mode.
 
 pub mod counts;
+pub mod feasible;
 pub mod heatmap;
+pub mod pareto;
 pub mod power_curve;
 pub mod topk;
 pub mod value;
@@ -10,6 +13,7 @@ use crate::model::result::HoverResult;
 use crate::sweep::Sweep;
 use counts::Counts;
 use heatmap::HeatmapAccumulator;
+use pareto::ParetoReducer;
 use power_curve::PowerCurves;
 use topk::TopK;
 
@@ -24,6 +28,8 @@ pub struct Reducers {
     pub maps: Vec<HeatmapAccumulator>,
     /// Best endurance and best range along `advance_ratio` (forward sweeps, when asked).
     pub curves: Option<PowerCurves>,
+    /// The Pareto front of hover figure of merit against cruise power (mission sweeps).
+    pub pareto: Option<ParetoReducer>,
 }
 
 impl Reducers {
@@ -34,6 +40,7 @@ impl Reducers {
             topk: TopK::new(&sweep.output),
             maps: sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(sweep, h)).collect(),
             curves: if curves { PowerCurves::new(sweep, max_curves) } else { None },
+            pareto: ParetoReducer::new(sweep),
         }
     }
 
@@ -46,6 +53,9 @@ impl Reducers {
         }
         if let Some(c) = &mut self.curves {
             c.add(sweep, index, r);
+        }
+        if let Some(p) = &mut self.pareto {
+            p.add(sweep, index, r);
         }
     }
 }
