@@ -329,9 +329,11 @@ pub const MAX_MAPS: usize = 8;
 /// Status-flag counters of [`ReduceTotals`] (at least `status::FLAGS.len()`).
 pub const MAX_FLAGS: usize = 8;
 const _: () = assert!(crate::model::status::FLAGS.len() <= MAX_FLAGS);
-/// Output columns the reductions know (`columns::all_columns`), each with a `COL_*` code.
-pub const N_COLUMNS: usize =
-    crate::output::columns::HOVER_COLUMNS.len() + crate::output::columns::FORWARD_COLUMNS.len();
+/// Output columns the reductions know (`columns::all_columns`), each with a `COL_*` code
+/// (the mission columns are always empty on the device: mission mode has no kernel).
+pub const N_COLUMNS: usize = crate::output::columns::HOVER_COLUMNS.len()
+    + crate::output::columns::FORWARD_COLUMNS.len()
+    + crate::output::columns::MISSION_COLUMNS.len();
 /// Value code of an input parameter: `VALUE_INPUT + Param::index()` (a column's is its
 /// position in `columns::all_columns`).
 pub const VALUE_INPUT: u32 = 0x1_0000;
