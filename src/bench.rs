@@ -90,13 +90,13 @@ fn timed(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<(Vec<HoverR
     Ok((all, rate))
 }
 
-/// Evaluates every design of `s` into fresh reducers (what `run` does with
+/// Evaluates `n` designs of `s` into fresh reducers (what `run` does with
 /// `points = false`: on the GPU path, reduced on the device); returns designs/s.
-fn timed_reduced(e: &mut dyn Evaluator, s: &Sweep) -> anyhow::Result<f64> {
+fn timed_reduced(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<f64> {
     let mut reducers = Reducers::new(s, false, 0);
     let started = Instant::now();
-    e.evaluate_reduced(s, 0..s.len(), &mut reducers, None, &mut |_| Ok(()))?;
-    Ok(s.len() as f64 / started.elapsed().as_secs_f64().max(1e-12))
+    e.evaluate_reduced(s, 0..n, &mut reducers, None, &mut |_| Ok(()))?;
+    Ok(n as f64 / started.elapsed().as_secs_f64().max(1e-12))
 }
 
 /// Worst differences between two result sets of the same designs.
@@ -169,7 +169,7 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
         );
         let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
         if let Some(g) = gpu.as_mut() {
-            // Warm-up (pipeline caches, first allocation), then the timed run.
+            // Warm-up of both ways (pipelines, first allocations), then the timed runs.
             let warm = timed(g.as_mut(), s, n.min(if forward { 4 } else { 1024 }));
             if let (true, Err(e)) = (forward, &warm) {
                 // A software adapter refuses forward designs beyond its loop cap.
@@ -177,9 +177,10 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
                 continue;
             }
             warm?;
+            timed_reduced(g.as_mut(), s, n.min(if forward { 4 } else { 1024 }))?;
             let (res, rate) = timed(g.as_mut(), s, n)?;
             println!("  gpu: {rate:>14.0} designs/s ({n} designs, every record read back)");
-            let reduced = timed_reduced(g.as_mut(), s)?;
+            let reduced = timed_reduced(g.as_mut(), s, n)?;
             println!("  gpu: {reduced:>14.0} designs/s ({n} designs, reduced on the device)");
             let d = compare(&cres, &res[..cres.len()]);
             println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);

@@ -228,6 +228,17 @@ fn ties_go_to_the_lower_design_index() {
 }
 
 #[test]
+fn a_sweep_without_heatmaps_reduces_on_the_device_too() {
+    let Some(mut ev) = gpu(50) else { return };
+    let text = &TRIMMED[..TRIMMED.find("[[output.heatmap]]").expect("TRIMMED has heatmaps")];
+    let s = sweep(text);
+    assert!(s.output.heatmaps.is_empty());
+    let device = on_device(&mut ev, &s);
+    assert_identical(&device, &on_host(&mut ev, &s), "no heatmaps");
+    assert_eq!(device.topk.ranked().len(), 15);
+}
+
+#[test]
 fn more_places_than_feasible_designs_keeps_every_feasible_one() {
     let Some(mut ev) = gpu(50) else { return };
     let s = sweep(&TRIMMED.replace("top = 15", "top = 1000"));

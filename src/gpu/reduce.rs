@@ -267,9 +267,10 @@ impl DeviceReduction {
         Some(DeviceReduction { kernel, header, reduces, cells })
     }
 
-    /// Bytes of the totals buffer (fixed part and cells).
+    /// Bytes of the totals buffer: the fixed part and the cells, at least one (a
+    /// runtime-sized array binds at least one element).
     pub fn totals_bytes(&self) -> u64 {
-        std::mem::size_of::<ReduceTotals>() as u64 + self.cells * u64::from(CELL_WORDS) * 4
+        std::mem::size_of::<ReduceTotals>() as u64 + self.cells.max(1) * u64::from(CELL_WORDS) * 4
     }
 
     /// Bytes of the candidates buffer (at least one candidate: bindings may not be empty).
@@ -338,7 +339,7 @@ impl DeviceReduction {
         }
         let written = totals.written.min(self.header.top_k) as usize;
         let size = candidate_size(self.kernel) as usize;
-        let candidates = &bytes[fixed + cell_bytes..];
+        let candidates = &bytes[self.totals_bytes() as usize..];
         for c in candidates.chunks_exact(size).take(written) {
             let local = u32::from_le_bytes(c[..4].try_into().expect("4 bytes"));
             let result = match self.kernel {
