@@ -98,7 +98,7 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
             let mut evaluator = backend::select_for(backend, &s)?;
             let interrupt = Arc::new(AtomicBool::new(false));
             let flag = interrupt.clone();
-            // A second Ctrl-C is not caught: the default handler kills the process.
+            // Ctrl-C sets the flag; the run stops after the chunk in hand, writing nothing.
             let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
             let info = evaluator.info();
             if !quiet {
