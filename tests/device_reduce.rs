@@ -313,3 +313,34 @@ fn forward_grid_device_equals_host() {
     assert_eq!(device.topk.ranked().len(), 4);
     assert!(device.counts.ranges.iter().filter(|r| r.is_some()).count() > 20, "forward columns ranged");
 }
+
+#[test]
+fn an_evaluator_is_reusable_after_a_failed_run() {
+    let Some(mut ev) = gpu(37) else { return };
+    let s = sweep(TRIMMED);
+    // A sink that fails on the second chunk, with records and reduced data in flight.
+    let mut calls = 0;
+    let mut r = Reducers::new(&s, false, 0);
+    let failed = ev.evaluate_reduced(
+        &s,
+        0..s.len(),
+        &mut r,
+        Some(&mut |_, _: &[HoverResult]| {
+            calls += 1;
+            anyhow::ensure!(calls < 2, "the sink gives up");
+            Ok(())
+        }),
+        &mut |_| Ok(()),
+    );
+    assert!(failed.unwrap_err().to_string().contains("the sink gives up"));
+    // On llvmpipe the fine disk is cut short and refused (elsewhere it runs): a failure
+    // inside the chunk's readback, with both staging buffers mapped.
+    let fine = sweep(&FORWARD.replace(
+        "radial_stations = 8\nazimuth_stations = 12",
+        "radial_stations = 40\nazimuth_stations = 36",
+    ));
+    let mut r = Reducers::new(&fine, false, 0);
+    let _ = ev.evaluate_reduced(&fine, 0..fine.len(), &mut r, Some(&mut |_, _| Ok(())), &mut |_| Ok(()));
+    let device = on_device(&mut ev, &s);
+    assert_identical(&device, &on_host(&mut ev, &s), "after failed runs");
+}

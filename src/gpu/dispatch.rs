@@ -107,7 +107,7 @@ impl GpuEvaluator {
         &self.ctx
     }
 
-    /// Waits for chunk `p`, hands its records to `rows` and merges its reduced data; the
+    /// Waits for chunk `p`, merges its reduced data and hands its records to `rows`; both
     /// staging buffers are unmapped whatever happens.
     fn finish(
         &mut self,
@@ -119,63 +119,89 @@ impl GpuEvaluator {
     ) -> anyhow::Result<()> {
         self.ctx
             .device
-            .poll(wgpu::PollType::Wait { submission_index: Some(p.submission), timeout: None })
+            .poll(wgpu::PollType::Wait { submission_index: Some(p.submission.clone()), timeout: None })
             .map_err(|e| anyhow::anyhow!("GPU poll failed: {e}"))?;
-        let adapter = &self.ctx.info.name;
-        if let (Some(rx), Some(side)) = (&p.reduced, device.as_mut()) {
-            mapped(rx)?;
-            let staging = &side.staging[p.staging];
-            let merged = (|| {
-                let bytes = side.plan.totals_bytes() + side.plan.candidates_bytes();
-                let view = staging
-                    .get_mapped_range(..bytes)
-                    .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
-                let totals: ReduceTotals =
-                    bytemuck::pod_read_unaligned(&view[..std::mem::size_of::<ReduceTotals>()]);
-                if totals.loops_cut != 0 {
-                    return Err(loops_cut_error(adapter, p.first + u64::from(!totals.loops_cut)));
-                }
-                side.plan.merge(sweep, p.first, p.count, &view, side.reducers);
-                Ok(())
-            })();
-            staging.unmap();
-            merged?;
-        }
-        if let Some(rx) = &p.records {
-            mapped(rx)?;
-            let staging = &self.ctx.staging[p.staging];
-            let bytes = u64::from(p.count) * record_size(p.kernel);
-            // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
-            let mut cut = None;
-            {
-                let view = staging
-                    .get_mapped_range(..bytes)
-                    .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
-                // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
-                self.buffer.clear();
-                match p.kernel {
-                    Kernel::Hover => {
-                        let records: &[HoverRecord] = bytemuck::cast_slice(&view);
-                        self.buffer.extend(records.iter().map(HoverRecord::to_result));
-                    }
-                    Kernel::Forward => {
-                        let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
-                        cut = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0);
-                        if cut.is_none() {
-                            self.buffer.extend(records.iter().map(ForwardRecord::to_result));
-                        }
-                    }
-                }
-            }
-            staging.unmap();
-            if let Some(i) = cut {
-                return Err(loops_cut_error(adapter, p.first + i as u64));
-            }
-            if let Some(rows) = rows.as_mut() {
-                rows(p.first, &self.buffer)?;
-            }
+        let reduced = match (&p.reduced, device.as_mut()) {
+            (Some(rx), Some(side)) => self.merge_reduced(rx, &p, sweep, side),
+            _ => Ok(()),
+        };
+        let records = match &p.records {
+            Some(rx) => self.take_records(rx, &p),
+            None => Ok(()),
+        };
+        reduced?;
+        records?;
+        if let (Some(rows), Some(_)) = (rows.as_mut(), &p.records) {
+            rows(p.first, &self.buffer)?;
         }
         progress(u64::from(p.count))
+    }
+
+    /// Merges chunk `p`'s reduced data into `side`'s reducers (once mapped), then unmaps.
+    fn merge_reduced(
+        &self,
+        rx: &mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+        p: &InFlight,
+        sweep: &Sweep,
+        side: &mut DeviceSide,
+    ) -> anyhow::Result<()> {
+        mapped(rx)?;
+        let staging = &side.staging[p.staging];
+        let merged = (|| {
+            let bytes = side.plan.totals_bytes() + side.plan.candidates_bytes();
+            let view = staging
+                .get_mapped_range(..bytes)
+                .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
+            let totals: ReduceTotals =
+                bytemuck::pod_read_unaligned(&view[..std::mem::size_of::<ReduceTotals>()]);
+            if totals.loops_cut != 0 {
+                return Err(loops_cut_error(&self.ctx.info.name, p.first + u64::from(!totals.loops_cut)));
+            }
+            side.plan.merge(sweep, p.first, p.count, &view, side.reducers);
+            Ok(())
+        })();
+        staging.unmap();
+        merged
+    }
+
+    /// Converts chunk `p`'s records (once mapped) into `self.buffer`, then unmaps.
+    fn take_records(
+        &mut self,
+        rx: &mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+        p: &InFlight,
+    ) -> anyhow::Result<()> {
+        mapped(rx)?;
+        let staging = &self.ctx.staging[p.staging];
+        let bytes = u64::from(p.count) * record_size(p.kernel);
+        // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
+        let mut cut = None;
+        let converted = (|| {
+            let view = staging
+                .get_mapped_range(..bytes)
+                .map_err(|e| anyhow::anyhow!("GPU readback failed: {e:?}"))?;
+            // Mapped ranges are aligned to wgpu::MAP_ALIGNMENT (8), enough for the records.
+            self.buffer.clear();
+            match p.kernel {
+                Kernel::Hover => {
+                    let records: &[HoverRecord] = bytemuck::cast_slice(&view);
+                    self.buffer.extend(records.iter().map(HoverRecord::to_result));
+                }
+                Kernel::Forward => {
+                    let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
+                    cut = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0);
+                    if cut.is_none() {
+                        self.buffer.extend(records.iter().map(ForwardRecord::to_result));
+                    }
+                }
+            }
+            anyhow::Ok(())
+        })();
+        staging.unmap();
+        converted?;
+        match cut {
+            Some(i) => Err(loops_cut_error(&self.ctx.info.name, p.first + i as u64)),
+            None => Ok(()),
+        }
     }
 
     /// Waits for every chunk in flight and unmaps its staging buffers without using them
