@@ -2,7 +2,7 @@
 //! WGSL) or on the CPU reference path (f64).
 //!
 //! A design flows one way: sweep file → axes → design index → evaluator (CPU or GPU)
-//! → reducers → writers.
+//! → reducers (on the device, on the GPU path) → writers.
 
 pub mod backend;
 pub mod bench;

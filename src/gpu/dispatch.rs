@@ -1,5 +1,6 @@
-//! The GPU path as an [`Evaluator`]: chunks of designs decoded on the device, read back
-//! through rotating staging buffers and handed to the sink in index order.
+//! The GPU path as an [`Evaluator`]: chunks of designs decoded on the device, reduced
+//! there (`gpu::reduce`) and/or read back through rotating staging buffers, and handed
+//! on in index order.
 
 use crate::cpu::rotor::MAX_STATIONS;
 use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, Sink};
