@@ -6,6 +6,7 @@ use crate::gpu::reduce::ReducePipelines;
 use crate::gpu::shader::{compose, Kernel, PolarSource};
 use anyhow::Context as _;
 use std::borrow::Cow;
+use std::sync::{Arc, Mutex};
 
 /// Which adapters a context may use (the `--backend` choices that touch wgpu).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -202,6 +203,8 @@ pub struct GpuContext {
     pub(crate) chunk_capacity: u32,
     /// Invocations per workgroup of the pipeline.
     pub(crate) workgroup_size: u32,
+    /// The first wgpu error no error scope caught since the last [`GpuContext::check`].
+    uncaptured: Arc<Mutex<Option<String>>>,
 }
 
 impl GpuContext {
@@ -232,6 +235,14 @@ impl GpuContext {
         }))
         .with_context(|| format!("cannot open GPU device {}", info.name))?;
 
+        // Errors outside an error scope (validation of a dispatch, a lost device) become
+        // an error of the run instead of wgpu's default panic.
+        let uncaptured = Arc::new(Mutex::new(None));
+        let slot = uncaptured.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            let text = e.to_string().split_whitespace().collect::<Vec<_>>().join(" ");
+            slot.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(text);
+        }));
         let workgroup_size = workgroup_size(&info);
         let parametric =
             Pipeline::new(&device, &info, workgroup_size, Kernel::Hover, PolarSource::Parametric)?;
@@ -273,6 +284,7 @@ impl GpuContext {
             staging: Vec::new(),
             chunk_capacity,
             workgroup_size,
+            uncaptured,
         })
     }
 
@@ -304,6 +316,14 @@ impl GpuContext {
         }
         let found = self.lazy.iter().find(|(k, _)| *k == (kernel, polar));
         &found.expect("GpuContext::prepare built the pipeline").1
+    }
+
+    /// Fails with the first wgpu error no error scope caught (one line), if there was one.
+    pub(crate) fn check(&self) -> anyhow::Result<()> {
+        match self.uncaptured.lock().unwrap_or_else(|p| p.into_inner()).take() {
+            Some(e) => anyhow::bail!("GPU error on {}: {e}", self.info.name),
+            None => Ok(()),
+        }
     }
 
     /// Makes the record staging buffers unless they are there.
@@ -341,5 +361,29 @@ impl GpuContext {
     /// Largest number of designs per chunk.
     pub fn chunk_capacity(&self) -> u32 {
         self.chunk_capacity
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_uncaptured_wgpu_error_is_one_line_of_the_run_not_a_panic() {
+        let Some(ctx) = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context") else {
+            if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
+                panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
+            }
+            eprintln!("\n*** uncaptured-error test SKIPPED: no wgpu adapter ***\n");
+            return;
+        };
+        assert!(ctx.check().is_ok());
+        // The results buffer has no COPY_DST: writing to it is a validation error.
+        ctx.queue.write_buffer(&ctx.results, 0, &[0u8; 4]);
+        ctx.queue.submit([]);
+        let e = ctx.check().expect_err("the validation error is reported").to_string();
+        assert!(e.starts_with("GPU error on "), "{e}");
+        assert!(!e.contains('\n'), "one line: {e}");
+        assert!(ctx.check().is_ok(), "reported once");
     }
 }

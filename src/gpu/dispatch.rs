@@ -122,6 +122,7 @@ impl GpuEvaluator {
             .device
             .poll(wgpu::PollType::Wait { submission_index: Some(p.submission.clone()), timeout: None })
             .map_err(|e| anyhow::anyhow!("GPU poll failed: {e}"))?;
+        let failed = self.ctx.check();
         let reduced = match (&p.reduced, device.as_mut()) {
             (Some(rx), Some(side)) => self.merge_reduced(rx, &p, sweep, side),
             _ => Ok(()),
@@ -130,6 +131,7 @@ impl GpuEvaluator {
             Some(rx) => self.take_records(rx, &p),
             None => Ok(()),
         };
+        failed?;
         reduced?;
         records?;
         if let (Some(rows), Some(_)) = (rows.as_mut(), &p.records) {
