@@ -6,7 +6,7 @@
 use crate::eval::{BackendInfo, Evaluator, Sink};
 use crate::model::result::HoverResult;
 use crate::output::folder::StagedFolder;
-use crate::output::heatmap::{stem, write_heatmap};
+use crate::output::heatmap::{cells_file, stem, write_heatmap};
 use crate::output::pareto::{format_front, write_pareto, FrontRow};
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::{fill_row, RowWriter};
@@ -205,6 +205,7 @@ pub fn write_outputs(
     for m in &reduced.maps {
         write_heatmap(&folder.file(""), sweep, m, best.map(|b| b.index), info.precision)?;
         files.push(format!("{}.csv", stem(m)));
+        files.push(cells_file(m));
         files.push(format!("{}.png", stem(m)));
     }
     let power_curve = match &reduced.curves {

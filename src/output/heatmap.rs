@@ -1,7 +1,11 @@
-//! `heatmap_<value>_<x>_<y>.csv` (the matrix with its axis values) and `.png`.
+//! `heatmap_<value>_<x>_<y>.csv` (the matrix with its axis values), `.png`, and
+//! `heatmap_<value>_<x>_<y>_cells.csv` (every cell with the design that achieves it).
 //!
-//! CSV layout: the first row is `<y> \ <x>` then the x values; every further row is one
-//! y value then the reduced values of its cells (empty where no valid design fell).
+//! Matrix layout: the first row is `<y> \ <x>` then the x values; every further row is
+//! one y value then the reduced values of its cells (empty where no valid design fell).
+//! Cells layout: one row per cell (y slowest, x fastest): the x and y values, the cell's
+//! value, the number of valid designs in it, and, for `max` and `min`, the index of the
+//! design achieving the value (the lowest on ties) and its values of the other axes.
 
 use crate::eval::Precision;
 use crate::model::params::Param;
@@ -9,7 +13,7 @@ use crate::output::columns;
 use crate::output::png::{write_heatmap_png, HeatmapPicture};
 use crate::output::rows::format_number;
 use crate::reduce::heatmap::HeatmapAccumulator;
-use crate::sweep::Sweep;
+use crate::sweep::{Reduce, Sweep};
 use std::path::Path;
 
 /// File stem of a heatmap: `heatmap_<value>_<x>_<y>`.
@@ -35,7 +39,66 @@ fn axis_title(p: Param) -> String {
     format!("{key} [{unit}]")
 }
 
-/// Writes the CSV and PNG of one heatmap into `dir`; `marker` is the optimum design.
+/// File name of a heatmap's cells table: `<stem>_cells.csv`.
+pub fn cells_file(acc: &HeatmapAccumulator) -> String {
+    format!("{}_cells.csv", stem(acc))
+}
+
+/// Writes the cells table of one heatmap into `dir` (see the module doc).
+fn write_cells(
+    dir: &Path,
+    sweep: &Sweep,
+    acc: &HeatmapAccumulator,
+    precision: Precision,
+) -> anyhow::Result<()> {
+    let (_, x_axis) = sweep.axis(acc.spec.x).expect("validated axis");
+    let (_, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
+    let extremum = acc.spec.reduce != Reduce::Mean;
+    let others: Vec<(usize, Param)> = sweep
+        .axes
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.param != acc.spec.x && a.param != acc.spec.y)
+        .map(|(pos, a)| (pos, a.param))
+        .collect();
+    let mut w = csv::Writer::from_path(dir.join(cells_file(acc)))?;
+    let mut row = vec![
+        acc.spec.x.key().to_string(),
+        acc.spec.y.key().to_string(),
+        format!("{}_{}", acc.spec.reduce.name(), acc.spec.value),
+        "designs".to_string(),
+    ];
+    if extremum {
+        row.push("design_index".into());
+        row.extend(others.iter().map(|(_, p)| p.key().to_string()));
+    }
+    w.write_record(&row)?;
+    for (iy, y) in y_axis.values.iter().enumerate() {
+        for (ix, x) in x_axis.values.iter().enumerate() {
+            let cell = acc.cells()[iy * acc.nx + ix];
+            row.clear();
+            row.push(format!("{x}"));
+            row.push(format!("{y}"));
+            row.push(acc.value(ix, iy).map_or_else(String::new, |v| format_number(v, precision)));
+            row.push(cell.count.to_string());
+            if extremum {
+                if cell.count == 0 {
+                    row.extend(std::iter::repeat_n(String::new(), 1 + others.len()));
+                } else {
+                    row.push(cell.index.to_string());
+                    for (pos, _) in &others {
+                        row.push(format!("{}", sweep.axes[*pos].values[sweep.axis_digit(cell.index, *pos)]));
+                    }
+                }
+            }
+            w.write_record(&row)?;
+        }
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Writes the CSVs and PNG of one heatmap into `dir`; `marker` is the optimum design.
 pub fn write_heatmap(
     dir: &Path,
     sweep: &Sweep,
@@ -62,6 +125,7 @@ pub fn write_heatmap(
         w.write_record(&row)?;
     }
     w.flush()?;
+    write_cells(dir, sweep, acc, precision)?;
 
     let others: Vec<&str> = sweep
         .axes
