@@ -4,7 +4,8 @@
 # Checks for the Vulkan loader and NVIDIA's Vulkan ICD, lists the adapters, fails if
 # the adapter is a CPU (llvmpipe/lavapipe), then runs `rotorsweep bench --backend gpu`
 # on 10^7 trimmed hover designs (the CPU path on a 20,000-design prefix for the ratio
-# and the differences) and prints a one-screen table.
+# and the differences), the built-in grids, and times `rotorsweep run` end to end on
+# 1.2 x 10^8 and 10^9 trimmed designs.
 set -uo pipefail
 bin=${1:-target/release/rotorsweep}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,3 +39,11 @@ echo "== rotorsweep bench --backend gpu (10^7 trimmed hover designs)"
 "$bin" bench "$root/sweeps/bench_10m_trimmed.toml" --backend gpu --cpu-designs 20000
 echo "== built-in grids"
 "$bin" bench --backend gpu
+echo "== time to an FM map: rotorsweep run on 1.2 x 10^8 and 10^9 trimmed designs (device reductions)"
+for s in big_hover_map gpu_hover_map_1e9; do
+  out=$(mktemp -d)
+  TIMEFORMAT="$s: %R s wall"
+  time "$bin" run "$root/sweeps/$s.toml" --backend gpu --quiet --out "$out/$s" \
+    && grep -E '"(designs|designs_per_s|peak_memory_mib)":' "$out/$s/summary.json"
+  rm -rf "$out"
+done
