@@ -9,7 +9,10 @@ use crate::gpu::layout::{
     control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, ReduceHeader,
     ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT, WORKGROUP_SIZE,
 };
-use crate::gpu::reduce::{record_size, DeviceReduction, SELECT_ROUNDS};
+use crate::gpu::reduce::{
+    record_size, DeviceReduction, PASS_CELLS_INDEX, PASS_MAIN, PASS_SELECT_BEGIN, PASS_SELECT_COMPACT,
+    PASS_SELECT_DIGIT, PASS_SELECT_HISTOGRAM, SELECT_ROUNDS,
+};
 use crate::gpu::shader::{Kernel, PolarSource};
 use crate::gpu::table::table_buffer;
 use crate::model::options::Mode;
@@ -445,17 +448,17 @@ impl GpuEvaluator {
                             pass.dispatch_workgroups(1, 1, 1);
                         }
                     };
-                    run(0, true);
+                    run(PASS_MAIN, true);
                     if side.plan.has_extremum_maps() {
-                        run(1, true);
+                        run(PASS_CELLS_INDEX, true);
                     }
                     if side.plan.top_k() > 0 {
-                        run(2, false);
+                        run(PASS_SELECT_BEGIN, false);
                         for _ in 0..SELECT_ROUNDS {
-                            run(3, true);
-                            run(4, false);
+                            run(PASS_SELECT_HISTOGRAM, true);
+                            run(PASS_SELECT_DIGIT, false);
                         }
-                        run(5, true);
+                        run(PASS_SELECT_COMPACT, true);
                     }
                 }
                 let totals = side.plan.totals_bytes();

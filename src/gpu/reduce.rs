@@ -17,7 +17,8 @@ use crate::reduce::Reducers;
 use crate::sweep::{Reduce, Sweep};
 use std::borrow::Cow;
 
-/// Entry points of the reduction passes, in `ReducePipelines` order.
+/// Entry points of the reduction passes, in `ReducePipelines` order (the `PASS_*`
+/// indices).
 pub const REDUCE_ENTRIES: [&str; 6] = [
     "reduce_main",
     "reduce_cells_index",
@@ -26,6 +27,18 @@ pub const REDUCE_ENTRIES: [&str; 6] = [
     "select_digit",
     "select_compact",
 ];
+/// Counts, ranges and heatmap cells (whole chunk).
+pub const PASS_MAIN: usize = 0;
+/// The design index achieving each max/min cell (whole chunk).
+pub const PASS_CELLS_INDEX: usize = 1;
+/// Start of the top-k selection (one invocation).
+pub const PASS_SELECT_BEGIN: usize = 2;
+/// One round's histogram (whole chunk).
+pub const PASS_SELECT_HISTOGRAM: usize = 3;
+/// One round's digit (one invocation).
+pub const PASS_SELECT_DIGIT: usize = 4;
+/// The selected records into the candidates (whole chunk).
+pub const PASS_SELECT_COMPACT: usize = 5;
 
 /// Rounds of the radix select (8 bits of the 64-bit key each).
 pub const SELECT_ROUNDS: usize = 8;
