@@ -2,6 +2,10 @@
 
 use crate::cpu::evaluator::evaluate_index;
 use crate::cpu::hover::Scratch;
+use crate::gpu::reduce::DeviceReduction;
+use crate::gpu::shader::Kernel;
+use crate::reduce::power_curve::PowerCurves;
+use crate::run::MAX_CURVES;
 use crate::model::options::{Control, Mode};
 use crate::sweep::Sweep;
 use std::fmt::Write;
@@ -69,6 +73,24 @@ pub fn report(s: &Sweep) -> String {
         s.output.objective,
         s.output.heatmaps.len()
     );
+    if s.mission.is_none() {
+        let kernel = if s.options.mode == Mode::Hover { Kernel::Hover } else { Kernel::Forward };
+        let on_host = if PowerCurves::new(s, MAX_CURVES).is_some() {
+            Some("the power curves along advance_ratio need every record")
+        } else if DeviceReduction::plan(s, kernel, u64::MAX).is_none() {
+            Some("more constraints or heatmaps than the device takes")
+        } else {
+            None
+        };
+        let _ = writeln!(
+            t,
+            "reductions on the GPU path: {}",
+            match on_host {
+                None => "on the device (only reduced data is read back)".to_string(),
+                Some(why) => format!("on the host ({why})"),
+            }
+        );
+    }
     if s.output.points && n > s.output.max_points {
         let _ = writeln!(
             t,
