@@ -155,7 +155,8 @@ fn trimmed_grid_device_equals_host_and_cpu() {
 }
 
 /// Fixed collective through stall and negative thrust (failed designs absent, FM empty
-/// where CT <= 0): FM ranked, 2,400 designs in chunks of 101.
+/// where CT <= 0): FM ranked, 2,400 designs in chunks of 101; the mean of the collective
+/// sums negative and positive values.
 const FIXED: &str = r#"
 [rotor]
 radius_m = 8.18
@@ -185,6 +186,11 @@ x = "collective_deg"
 y = "twist_deg"
 value = "figure_of_merit"
 reduce = "max"
+[[output.heatmap]]
+x = "twist_deg"
+y = "solidity"
+value = "collective_deg"
+reduce = "mean"
 "#;
 
 #[test]
@@ -222,7 +228,7 @@ fn ties_go_to_the_lower_design_index() {
     assert!(ranked.iter().all(|r| r.objective == 221.0));
     assert!(ranked.windows(2).all(|w| w[0].index < w[1].index), "ties in index order");
     let cpu = cpu_reduced(&s);
-    for m in [3, 4] {
+    for m in [4, 5] {
         assert_eq!(device.maps[m].cells(), cpu.maps[m].cells(), "tied map {m} against the CPU path");
     }
 }
