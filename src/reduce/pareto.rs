@@ -57,7 +57,10 @@ impl<T> ParetoFront<T> {
     /// Offers `p`: it joins the front unless a point of the front beats it, and removes
     /// the points it beats.
     pub fn insert(&mut self, p: FrontPoint<T>) {
-        if self.points.iter().any(|q| q.beats(&p)) {
+        // The front rises in both coordinates, so of the points with no more cruise power
+        // than `p` the last has the most figure of merit: it beats `p` if any does.
+        let at_most = self.points.partition_point(|q| q.cruise_power_kw <= p.cruise_power_kw);
+        if at_most > 0 && self.points[at_most - 1].beats(&p) {
             return;
         }
         self.points.retain(|q| !p.beats(q));
