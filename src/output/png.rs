@@ -8,6 +8,7 @@ use std::path::Path;
 
 pub mod pareto;
 pub mod power_curve;
+mod xy;
 
 use ab_glyph::{point, Font, FontRef, GlyphId, PxScale, ScaleFont};
 use anyhow::{bail, Context, Result};

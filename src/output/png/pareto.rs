@@ -3,11 +3,8 @@
 //! with their design index and the optimum starred when it lies on the front. Uses the
 //! heatmap renderer's canvas, font and tick rules.
 
-use super::{
-    format_number, nice_step, solid, Align, Canvas, Direction, TextStyle, FONT_BYTES, FRAME, HEIGHT, INK,
-    WIDTH,
-};
-use super::{AXIS_TITLE_SIZE, LEGEND_SIZE, TICK_SIZE, TITLE_SIZE};
+use super::xy::XyPlot;
+use super::{solid, Align, Canvas, Direction, TextStyle, FONT_BYTES, HEIGHT, INK, LEGEND_SIZE, WIDTH};
 use ab_glyph::FontRef;
 use anyhow::{bail, Context, Result};
 use std::path::Path;
@@ -39,18 +36,6 @@ fn padded_range(values: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// Tick values, multiples of a nice step, within `lo..=hi`, labelled.
-fn ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
-    let step = nice_step(hi - lo);
-    let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
-    (first..=last)
-        .map(|k| {
-            let v = k as f64 * step;
-            (v, format_number(v, step))
-        })
-        .collect()
-}
-
 /// Renders `pic` to a PNG file at `path` (1000 x 750 px).
 pub fn write_pareto_png(path: &Path, pic: &ParetoPicture) -> Result<()> {
     let n = pic.points.len();
@@ -64,11 +49,17 @@ pub fn write_pareto_png(path: &Path, pic: &ParetoPicture) -> Result<()> {
     let pixmap = Pixmap::new(WIDTH, HEIGHT).context("allocating the Pareto pixmap")?;
     let mut canvas = Canvas { pixmap, font };
     canvas.pixmap.fill(tiny_skia::Color::WHITE);
-    let (x_lo, x_hi) = padded_range(pic.points.iter().map(|p| p.0));
-    let (y_lo, y_hi) = padded_range(pic.points.iter().map(|p| p.1));
-    let (left, top, right, bottom) = (110.0f32, 64.0f32, WIDTH as f32 - 40.0, HEIGHT as f32 - 104.0);
-    let px = |kw: f64| left + (right - left) * ((kw - x_lo) / (x_hi - x_lo)) as f32;
-    let py = |fm: f64| bottom - (bottom - top) * ((fm - y_lo) / (y_hi - y_lo)) as f32;
+    let plot = XyPlot {
+        left: 110.0,
+        top: 64.0,
+        right: WIDTH as f32 - 40.0,
+        bottom: HEIGHT as f32 - 104.0,
+        x: padded_range(pic.points.iter().map(|p| p.0)),
+        y: padded_range(pic.points.iter().map(|p| p.1)),
+    };
+    let (right, bottom) = (plot.right, plot.bottom);
+    let px = |kw: f64| plot.px(kw);
+    let py = |fm: f64| plot.py(fm);
     // The attainable boundary: the best figure of merit at up to a given cruise power
     // steps up at each point of the front, and holds to the right edge after the last.
     let mut pb = PathBuilder::new();
@@ -114,32 +105,7 @@ pub fn write_pareto_png(path: &Path, pic: &ParetoPicture) -> Result<()> {
             LEGEND_SIZE,
         );
     }
-    // Axes, ticks, titles.
-    canvas.frame(left, top, right, bottom, FRAME);
-    let tick = TextStyle::new(TICK_SIZE, Align::Centre, Direction::Horizontal);
-    for (v, t) in ticks(x_lo, x_hi) {
-        canvas.rect(px(v) - 0.5, bottom, px(v) + 0.5, bottom + 6.0, FRAME);
-        canvas.text(&t, px(v), bottom + 18.0, tick);
-    }
-    let ytick = TextStyle::new(TICK_SIZE, Align::End, Direction::Horizontal);
-    for (v, t) in ticks(y_lo, y_hi) {
-        canvas.rect(left - 6.0, py(v) - 0.5, left, py(v) + 0.5, FRAME);
-        canvas.text(&t, left - 10.0, py(v), ytick);
-    }
-    let title = TextStyle::new(TITLE_SIZE, Align::Centre, Direction::Horizontal).fit(
-        &canvas.font,
-        pic.title,
-        WIDTH as f32 - 40.0,
-    );
-    canvas.text(pic.title, WIDTH as f32 / 2.0, 32.0, title);
-    let axis = TextStyle::new(AXIS_TITLE_SIZE, Align::Centre, Direction::Horizontal).fit(
-        &canvas.font,
-        pic.x_label,
-        right - left,
-    );
-    canvas.text(pic.x_label, (left + right) / 2.0, bottom + 52.0, axis);
-    let up = TextStyle::new(AXIS_TITLE_SIZE, Align::Centre, Direction::Up);
-    canvas.text("hover figure of merit [-]", 30.0, (top + bottom) / 2.0, up);
+    plot.draw_axes(&mut canvas, pic.title, pic.x_label, "hover figure of merit [-]");
     // Legend, in the lower right corner (the dominated region).
     let legend = TextStyle::new(LEGEND_SIZE, Align::End, Direction::Horizontal);
     let (lx, ly) = (right - 16.0, bottom - 20.0);

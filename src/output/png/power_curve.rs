@@ -2,10 +2,9 @@
 //! the breakdown stacked (induced, profile, parasite), best endurance and best range
 //! marked. Uses the heatmap renderer's canvas, font and tick rules.
 
-use super::{
-    nice_step, solid, trim_zeros, Align, Canvas, Direction, TextStyle, FONT_BYTES, FRAME, HEIGHT, INK, WIDTH,
-};
-use super::{AXIS_TITLE_SIZE, LEGEND_SIZE, TICK_SIZE, TITLE_SIZE};
+use super::xy::XyPlot;
+use super::LEGEND_SIZE;
+use super::{solid, trim_zeros, Align, Canvas, Direction, TextStyle, FONT_BYTES, HEIGHT, INK, WIDTH};
 use ab_glyph::FontRef;
 use anyhow::{bail, Context, Result};
 use std::path::Path;
@@ -34,18 +33,6 @@ const INDUCED: [u8; 3] = [68, 114, 196];
 const PROFILE: [u8; 3] = [112, 173, 71];
 const PARASITE: [u8; 3] = [237, 125, 49];
 
-/// Tick values `0, step, 2 step, ...` up to `max`, labelled.
-fn ticks(max: f64) -> Vec<(f64, String)> {
-    let step = nice_step(max);
-    let n = (max / step).floor() as usize;
-    (0..=n)
-        .map(|i| {
-            let v = i as f64 * step;
-            (v, trim_zeros(&format!("{v:.3}")).to_string())
-        })
-        .collect()
-}
-
 /// Renders `pic` to a PNG file at `path` (1000 x 750 px).
 pub fn write_power_curve_png(path: &Path, pic: &PowerCurvePicture) -> Result<()> {
     let n = pic.mu.len();
@@ -71,9 +58,17 @@ pub fn write_power_curve_png(path: &Path, pic: &PowerCurvePicture) -> Result<()>
     if !(y_max > 0.0 && x_max > 0.0) {
         bail!("a power curve needs positive power and advance ratios");
     }
-    let (left, top, right, bottom) = (110.0f32, 64.0f32, WIDTH as f32 - 230.0, HEIGHT as f32 - 104.0);
-    let px = |mu: f64| left + (right - left) * (mu / x_max) as f32;
-    let py = |p: f64| bottom - (bottom - top) * (p / y_max) as f32;
+    let plot = XyPlot {
+        left: 110.0,
+        top: 64.0,
+        right: WIDTH as f32 - 230.0,
+        bottom: HEIGHT as f32 - 104.0,
+        x: (0.0, x_max),
+        y: (0.0, y_max),
+    };
+    let (top, right) = (plot.top, plot.right);
+    let px = |mu: f64| plot.px(mu);
+    let py = |p: f64| plot.py(p);
     for k in (0..3).rev() {
         let mut pb = PathBuilder::new();
         pb.move_to(px(pic.mu[0]), py(stacks[k][0]));
@@ -126,28 +121,7 @@ pub fn write_power_curve_png(path: &Path, pic: &PowerCurvePicture) -> Result<()>
             LEGEND_SIZE,
         );
     }
-    // Axes, ticks, titles.
-    canvas.frame(left, top, right, bottom, FRAME);
-    let tick = TextStyle::new(TICK_SIZE, Align::Centre, Direction::Horizontal);
-    for (v, t) in ticks(x_max) {
-        canvas.rect(px(v) - 0.5, bottom, px(v) + 0.5, bottom + 6.0, FRAME);
-        canvas.text(&t, px(v), bottom + 18.0, tick);
-    }
-    let ytick = TextStyle::new(TICK_SIZE, Align::End, Direction::Horizontal);
-    for (v, t) in ticks(y_max) {
-        canvas.rect(left - 6.0, py(v) - 0.5, left, py(v) + 0.5, FRAME);
-        canvas.text(&t, left - 10.0, py(v), ytick);
-    }
-    let title = TextStyle::new(TITLE_SIZE, Align::Centre, Direction::Horizontal).fit(
-        &canvas.font,
-        pic.title,
-        WIDTH as f32 - 40.0,
-    );
-    canvas.text(pic.title, WIDTH as f32 / 2.0, 32.0, title);
-    let axis = TextStyle::new(AXIS_TITLE_SIZE, Align::Centre, Direction::Horizontal);
-    canvas.text("advance ratio mu [-]", (left + right) / 2.0, bottom + 52.0, axis);
-    let up = TextStyle::new(AXIS_TITLE_SIZE, Align::Centre, Direction::Up);
-    canvas.text("shaft power [kW]", 30.0, (top + bottom) / 2.0, up);
+    plot.draw_axes(&mut canvas, pic.title, "advance ratio mu [-]", "shaft power [kW]");
     // Legend.
     let legend = TextStyle::new(LEGEND_SIZE, Align::Start, Direction::Horizontal);
     let lx = right + 24.0;
