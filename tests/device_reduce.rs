@@ -8,12 +8,12 @@
 //! without one unless `ROTORSWEEP_REQUIRE_GPU=1`.
 
 mod common;
-use common::sweep;
+use common::{gpu_context, sweep};
 use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::eval::{reduce_on_host, Evaluator};
 use rotorsweep::gpu::reduce::DeviceReduction;
 use rotorsweep::gpu::shader::Kernel;
-use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::{Reduce, Sweep};
@@ -22,14 +22,7 @@ use rotorsweep::sweep::{Reduce, Sweep};
 const REL_EPS: f64 = 1e-3;
 
 fn gpu(chunk: u32) -> Option<GpuEvaluator> {
-    let ctx = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context");
-    if ctx.is_none() {
-        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
-            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
-        }
-        eprintln!("\n*** device-reduction comparisons SKIPPED: no wgpu adapter ***\n");
-    }
-    ctx.map(|c| GpuEvaluator::with_chunk_size(c, chunk))
+    gpu_context("device-reduction comparisons").map(|c| GpuEvaluator::with_chunk_size(c, chunk))
 }
 
 /// Reduced on the device (records never read back).

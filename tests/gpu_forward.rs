@@ -17,12 +17,14 @@
 //! relative (of max(|CPU|, `CP_FLOOR`)), CT within `CT_REL` (floor 1e-4), theta_75,
 //! theta_1c, theta_1s and the disk angle within `CONTROL_DEG`.
 
+mod common;
+use common::gpu_context;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::cpu::forward::STALL_FLAG_FRACTION;
 use rotorsweep::eval::Evaluator;
-use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::options::Mode;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED};
@@ -37,18 +39,6 @@ const CONTROL_DEG: f64 = 0.02;
 const STALL_FLAG_EPS: f64 = 2e-3;
 const MAX_EXCEPTION_FRACTION: f64 = 0.05;
 const MIN_COMPARED_FRACTION: f64 = 0.8;
-
-/// A GPU context on any adapter, or `None` (after a loud notice) when there is none.
-fn gpu() -> Option<GpuContext> {
-    let ctx = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context");
-    if ctx.is_none() {
-        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
-            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
-        }
-        eprintln!("\n*** GPU forward comparisons SKIPPED: no wgpu adapter ***\n");
-    }
-    ctx
-}
 
 /// The results of design `i`, or the error.
 fn one(ev: &mut dyn Evaluator, sweep: &Sweep, i: u64) -> anyhow::Result<HoverResult> {
@@ -262,7 +252,7 @@ fn compare_design(report: &mut Report, gpu: &mut GpuEvaluator, label: &str, swee
 
 #[test]
 fn random_forward_designs_match_the_cpu() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
     let mut ev = GpuEvaluator::new(ctx);
     let table = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
     let mut report = Report::default();
@@ -276,7 +266,7 @@ fn random_forward_designs_match_the_cpu() {
 
 #[test]
 fn shipped_forward_sweeps_match_the_cpu() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
     let software = ctx.is_software();
     let mut ev = GpuEvaluator::new(ctx);
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
@@ -303,7 +293,7 @@ fn shipped_forward_sweeps_match_the_cpu() {
 
 #[test]
 fn designs_beyond_the_gpu_limits_are_refused_not_truncated() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
     let software = ctx.is_software();
     let mut ev = GpuEvaluator::new(ctx);
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");

@@ -33,6 +33,8 @@
 //! circle, one Mach number) and on a Mach-dependent table over -20..20 deg (extended to
 //! the full circle), through deep stall, descent and reverse flow inboard.
 
+mod common;
+use common::gpu_context;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rotorsweep::cpu::annulus::{element, solve_annulus, Station, PHI_EDGE};
@@ -40,7 +42,7 @@ use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::cpu::polar::{section_stall_angles, wrap_angle};
 use rotorsweep::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
 use rotorsweep::eval::Evaluator;
-use rotorsweep::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
+use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
 use rotorsweep::sweep::parse::parse_str;
@@ -56,18 +58,6 @@ const MAX_EXCEPTION_FRACTION: f64 = 0.01;
 const MAX_ROOT_EXCEPTION_FRACTION: f64 = 0.02;
 const ROOT_SAMPLES: usize = 512;
 const ZERO_THRUST_CT: f64 = 1e-6;
-
-/// A GPU context on any adapter, or `None` (after a loud notice) when there is none.
-fn gpu() -> Option<GpuContext> {
-    let ctx = GpuContext::new(AdapterPolicy::Gpu).expect("GPU context");
-    if ctx.is_none() {
-        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
-            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
-        }
-        eprintln!("\n*** GPU comparisons SKIPPED: no wgpu adapter ***\n");
-    }
-    ctx
-}
 
 /// Results of `range` and the `first` index of every chunk handed to the sink.
 fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<HoverResult>, Vec<u64>) {
@@ -436,7 +426,7 @@ small_angle = {small_angle}
 
 #[test]
 fn random_designs_match_the_cpu() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
     eprintln!("adapter: {:?}", ctx.adapter_info());
     let mut ev = GpuEvaluator::new(ctx);
     let mut cpu_ev = CpuEvaluator::default();
@@ -479,7 +469,7 @@ fn mach_table_csv() -> String {
 
 #[test]
 fn random_tabulated_designs_match_the_cpu() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
     let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-tables-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mach_table = dir.join("mach_table.csv");
@@ -524,7 +514,7 @@ fn shipped_sweeps_match_the_cpu() {
         eprintln!("no sweep files in {}", dir.display());
         return;
     }
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
     let mut ev = GpuEvaluator::new(ctx);
     let mut cpu_ev = CpuEvaluator::default();
     let mut report = Report::default();
@@ -576,7 +566,7 @@ radial_stations = 12
 
 #[test]
 fn small_chunks_give_every_design_once_in_order() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
     let sweep = grid_sweep(17, 59, "");
     let range = 5..sweep.len(); // 998 designs: 9 chunks of 100 and one of 98
     let (cpu, _) = run(&mut CpuEvaluator::default(), &sweep, range.clone());
@@ -611,7 +601,7 @@ fn small_chunks_give_every_design_once_in_order() {
 
 #[test]
 fn grids_beyond_two_to_the_32_decode_on_the_device() {
-    let Some(ctx) = gpu() else { return };
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
     // 2048^3 = 2^33 designs; the last ones need every digit.
     let sweep = grid_sweep(2048, 2048, "taper = { from = 0.5, to = 1.0, steps = 2048 }");
     assert_eq!(sweep.len(), 1 << 33);

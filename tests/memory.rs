@@ -3,6 +3,7 @@
 //! path and on the GPU path (reductions on the device; any adapter, lavapipe in CI,
 //! skipped loudly without one unless `ROTORSWEEP_REQUIRE_GPU=1`).
 
+mod common;
 use std::process::Command;
 
 fn peak_mib(designs_per_axis: usize, backend: &str, dir: &std::path::Path) -> (f64, u64) {
@@ -54,14 +55,7 @@ fn peak_memory_is_independent_of_the_grid_size() {
 
 #[test]
 fn peak_memory_on_the_gpu_path_is_independent_of_the_grid_size() {
-    let found = rotorsweep::gpu::GpuContext::new(rotorsweep::gpu::AdapterPolicy::Gpu).expect("GPU context");
-    if found.is_none() {
-        if std::env::var("ROTORSWEEP_REQUIRE_GPU").as_deref() == Ok("1") {
-            panic!("ROTORSWEEP_REQUIRE_GPU=1 but no wgpu adapter was found");
-        }
-        eprintln!("\n*** GPU peak-memory test SKIPPED: no wgpu adapter ***\n");
-        return;
-    }
+    let Some(found) = common::gpu_context("GPU peak-memory test") else { return };
     drop(found);
     assert_flat("gpu");
 }
