@@ -29,6 +29,9 @@
 //! is f32 noise) and only one side has an FM (defined for CT > 0), that FM is compared
 //! with 0.
 //!
+//! Device reductions: on every random sweep, the reductions on the device equal the host
+//! reducers over the same GPU records bit for bit (`device_reductions_equal_host`).
+//!
 //! Tabulated polars: the same rules over random designs on the NACA 0012 table (full
 //! circle, one Mach number) and on a Mach-dependent table over -20..20 deg (extended to
 //! the full circle), through deep stall, descent and reverse flow inboard.
@@ -45,8 +48,9 @@ use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
+use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::parse::parse_str;
-use rotorsweep::sweep::Sweep;
+use rotorsweep::sweep::{Constraint, HeatmapSpec, Reduce, Sweep};
 use std::ops::Range;
 use std::path::Path;
 
@@ -441,10 +445,36 @@ fn random_designs_match_the_cpu() {
         let t = std::time::Instant::now();
         let (gpu, _) = run(&mut ev, &sweep, range.clone());
         t_gpu += t.elapsed().as_secs_f64();
-        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+        report.compare(&sweep.name, &sweep, range.clone(), &cpu, &gpu);
+        device_reductions_equal_host(&mut ev, &sweep, &gpu);
     }
     eprintln!("cpu {t_cpu:.2} s, gpu {t_gpu:.2} s");
     report.check();
+}
+
+/// The reductions on the device (`shaders/reduce.wgsl`, the twin of `reduce::Reducers`)
+/// of a random sweep, with maps over its first two axes (max FM with a blade-loading
+/// bound on the ranking, min CP, mean power), equal the host reducers over the GPU's own
+/// records `gpu` bit for bit.
+fn device_reductions_equal_host(ev: &mut GpuEvaluator, sweep: &Sweep, gpu: &[HoverResult]) {
+    let mut s = sweep.clone();
+    let (x, y) = (s.axes[0].param, s.axes[1].param);
+    for (value, reduce) in [("figure_of_merit", Reduce::Max), ("cp", Reduce::Min), ("power_kw", Reduce::Mean)]
+    {
+        s.output.heatmaps.push(HeatmapSpec { x, y, value: value.into(), reduce });
+    }
+    s.output.constraints.push(Constraint { column: "ct_over_sigma".into(), is_max: true, bound: 0.14 });
+    let mut device = Reducers::new(&s, false, 0);
+    ev.evaluate_reduced(&s, 0..s.len(), &mut device, None, &mut |_| Ok(())).unwrap();
+    let mut host = Reducers::new(&s, false, 0);
+    for (i, r) in gpu.iter().enumerate() {
+        host.add(&s, i as u64, r);
+    }
+    assert_eq!(device.counts, host.counts, "{}: counts and ranges", s.name);
+    assert_eq!(device.topk.ranked(), host.topk.ranked(), "{}: top-k", s.name);
+    for (m, (d, h)) in device.maps.iter().zip(&host.maps).enumerate() {
+        assert_eq!(d.cells(), h.cells(), "{}: cells of map {m}", s.name);
+    }
 }
 
 /// A Mach-dependent CSV polar over -20..20 deg only (so extended to the full circle):
