@@ -7,6 +7,7 @@
 // Passes, in one submission after the evaluation kernel:
 //   reduce_main          counts per status, range of every column, heatmap cells
 //                        (count, best value key, mean sum), designs eligible for the top-k
+//                        and their keys (`keys`, read by the selection passes)
 //   reduce_cells_index   the lowest design index achieving each max/min cell
 //   select_begin         the top-k selection: take every eligible design, or
 //   8 x (select_histogram, select_digit)
@@ -87,6 +88,9 @@ struct Candidate {
 @group(0) @binding(5) var<uniform> reduce_header: ReduceHeader;
 @group(0) @binding(6) var<storage, read_write> totals: ReduceTotals;
 @group(0) @binding(7) var<storage, read_write> candidates: array<Candidate>;
+// Each design's objective key when it is eligible for the top-k, else 0 (no key is 0):
+// written once by `reduce_main`, read by the selection passes.
+@group(0) @binding(8) var<storage, read_write> keys: array<u32>;
 
 fn is_finite(x: f32) -> bool {
     return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;
@@ -313,9 +317,6 @@ fn reduce_design(local: u32) {
             }
         }
     }
-    if eligible(r, local).yes {
-        atomicAdd(&wg_counts[WG_ELIGIBLE], 1u);
-    }
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -330,6 +331,11 @@ fn reduce_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_inv
     let local = local_index(gid);
     if local < header.count {
         reduce_design(local);
+        let e = eligible(results[local], local);
+        keys[local] = select(0u, e.key, e.yes);
+        if e.yes {
+            atomicAdd(&wg_counts[WG_ELIGIBLE], 1u);
+        }
     }
     workgroupBarrier();
     for (var i = li; i < RANGE_WORDS; i += WORKGROUP_SIZE) {
@@ -426,10 +432,10 @@ fn select_histogram(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(loca
     }
     let local = local_index(gid);
     if local < header.count {
-        let e = eligible(results[local], local);
+        let key = keys[local];
         let round = totals.round;
-        if e.yes && prefix_matches(e.key, ~local, round) {
-            atomicAdd(&wg_hist[key_digit(e.key, ~local, round)], 1u);
+        if key != 0u && prefix_matches(key, ~local, round) {
+            atomicAdd(&wg_hist[key_digit(key, ~local, round)], 1u);
         }
     }
     workgroupBarrier();
@@ -481,16 +487,15 @@ fn select_compact(@builtin(global_invocation_id) gid: vec3<u32>) {
     if local >= header.count {
         return;
     }
-    let r = results[local];
-    let e = eligible(r, local);
-    if !e.yes {
+    let key = keys[local];
+    if key == 0u {
         return;
     }
     let lo = ~local;
-    if e.key > totals.prefix_hi || (e.key == totals.prefix_hi && lo >= totals.prefix_lo) {
+    if key > totals.prefix_hi || (key == totals.prefix_hi && lo >= totals.prefix_lo) {
         let slot = atomicAdd(&totals.written, 1u);
         if slot < reduce_header.top_k {
-            candidates[slot] = Candidate(local, e.key, r);
+            candidates[slot] = Candidate(local, key, results[local]);
         }
     }
 }

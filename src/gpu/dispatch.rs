@@ -47,13 +47,15 @@ struct InFlight {
 }
 
 /// The device side of a run's reductions: the plan, the reducers it merges into, and its
-/// buffers (header, totals, candidates, one staging buffer per slot).
+/// buffers (header, totals, candidates, keys, one staging buffer per slot).
 struct DeviceSide<'a> {
     plan: DeviceReduction,
     reducers: &'a mut Reducers,
     header: wgpu::Buffer,
     totals: wgpu::Buffer,
     candidates: wgpu::Buffer,
+    /// Each design's top-k key (`keys` in `shaders/reduce.wgsl`), one chunk's worth.
+    keys: wgpu::Buffer,
     staging: Vec<wgpu::Buffer>,
 }
 
@@ -328,6 +330,9 @@ impl GpuEvaluator {
             layout: &ctx.pipeline(kernel, polar).layout,
             entries: &entries,
         });
+        // Designs per chunk.
+        let chunk_designs =
+            if kernel == Kernel::Forward { self.chunk.min(FORWARD_MAX_CHUNK) } else { self.chunk };
         let mut device = plan.map(|(plan, reducers)| {
             let buffer = |label, size, usage| {
                 ctx.device.create_buffer(&wgpu::BufferDescriptor {
@@ -347,6 +352,7 @@ impl GpuEvaluator {
                 ),
                 totals: buffer("reduce totals", plan.totals_bytes(), U::STORAGE | U::COPY_SRC | U::COPY_DST),
                 candidates: buffer("candidates", plan.candidates_bytes(), U::STORAGE | U::COPY_SRC),
+                keys: buffer("keys", u64::from(chunk_designs) * 4, U::STORAGE),
                 staging: (0..STAGING_BUFFERS)
                     .map(|_| buffer("reduced staging", reduced, U::MAP_READ | U::COPY_DST))
                     .collect(),
@@ -364,6 +370,7 @@ impl GpuEvaluator {
                 wgpu::BindGroupEntry { binding: 5, resource: side.header.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 6, resource: side.totals.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 7, resource: side.candidates.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 8, resource: side.keys.as_entire_binding() },
             ];
             ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("reduce"),
@@ -397,9 +404,7 @@ impl GpuEvaluator {
                 }
             }
             let ctx = &self.ctx;
-            let chunk =
-                if kernel == Kernel::Forward { self.chunk.min(FORWARD_MAX_CHUNK) } else { self.chunk };
-            let count = (range.end - first).min(u64::from(chunk)) as u32;
+            let count = (range.end - first).min(u64::from(chunk_designs)) as u32;
             sweep.digits(first, &mut digits);
             for (slot, &d) in header.base_digits.iter_mut().zip(&digits) {
                 *slot = d as u32;

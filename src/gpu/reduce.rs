@@ -128,7 +128,7 @@ pub fn candidate_size(kernel: Kernel) -> u64 {
 
 /// The compiled reduction passes of one record kind and their bind group layout
 /// (bindings 0-3 the sweep inputs, 4 the results, 5 the header, 6 the totals, 7 the
-/// candidates).
+/// candidates, 8 the designs' keys).
 pub(crate) struct ReducePipelines {
     pub(crate) layout: wgpu::BindGroupLayout,
     /// One per [`REDUCE_ENTRIES`].
@@ -167,6 +167,7 @@ impl ReducePipelines {
             entry(5, wgpu::BufferBindingType::Uniform),
             entry(6, write),
             entry(7, write),
+            entry(8, write),
         ];
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("reduce"),
