@@ -44,6 +44,17 @@ pub fn cells_file(acc: &HeatmapAccumulator) -> String {
     format!("{}_cells.csv", stem(acc))
 }
 
+/// The axes a heatmap reduces over: (position among the sweep's axes, parameter).
+fn other_axes(sweep: &Sweep, acc: &HeatmapAccumulator) -> Vec<(usize, Param)> {
+    sweep
+        .axes
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.param != acc.spec.x && a.param != acc.spec.y)
+        .map(|(pos, a)| (pos, a.param))
+        .collect()
+}
+
 /// Writes the cells table of one heatmap into `dir` (see the module doc).
 fn write_cells(
     dir: &Path,
@@ -54,13 +65,7 @@ fn write_cells(
     let (_, x_axis) = sweep.axis(acc.spec.x).expect("validated axis");
     let (_, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
     let extremum = acc.spec.reduce != Reduce::Mean;
-    let others: Vec<(usize, Param)> = sweep
-        .axes
-        .iter()
-        .enumerate()
-        .filter(|(_, a)| a.param != acc.spec.x && a.param != acc.spec.y)
-        .map(|(pos, a)| (pos, a.param))
-        .collect();
+    let others = other_axes(sweep, acc);
     let mut w = csv::Writer::from_path(dir.join(cells_file(acc)))?;
     let mut row = vec![
         acc.spec.x.key().to_string(),
@@ -127,13 +132,7 @@ pub fn write_heatmap(
     w.flush()?;
     write_cells(dir, sweep, acc, precision)?;
 
-    let others: Vec<&str> = sweep
-        .axes
-        .iter()
-        .map(|a| a.param)
-        .filter(|&p| p != acc.spec.x && p != acc.spec.y)
-        .map(|p| p.key())
-        .collect();
+    let others: Vec<&str> = other_axes(sweep, acc).iter().map(|(_, p)| p.key()).collect();
     let title = if others.is_empty() {
         format!("{} — {}", acc.spec.value, sweep.name)
     } else {
