@@ -22,10 +22,13 @@ struct PolarCoeffs {
     small_angle: bool,
 }
 
-// Lift and drag of a section at one angle of attack.
+// Lift and drag of a section at one angle of attack, with their slopes along it
+// (`dcl`, `dcd`: d/d alpha at constant Mach).
 struct SectionLoads {
     cl: f32,
     cd: f32,
+    dcl: f32,
+    dcd: f32,
     stalled: bool,
 }
 
@@ -79,25 +82,39 @@ fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
         // Textbook mode: linear lift, no stall, attached drag polar.
         let cl = a_m * (alpha_in - p.alpha0);
         let cd = p.cd0 + p.cd1 * alpha_in + p.cd2 * alpha_in * alpha_in + rise;
-        return SectionLoads(cl, cd, false);
+        return SectionLoads(cl, cd, a_m, p.cd1 + 2.0 * p.cd2 * alpha_in, false);
     }
     // Reduced to (-pi, pi] before sin/cos (WGSL bounds their error only there).
     let alpha = wrap_angle(alpha_in);
     let cl_a = a_m * (alpha - p.alpha0);
     let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
+    let dcd_a = p.cd1 + 2.0 * p.cd2 * alpha;
     let stall = stall_angles(p, a_m);
+    // `past` grows away from the stall angle: d past / d alpha is `side`.
     var past = 0.0;
+    var side = 0.0;
     if alpha > stall.alpha_hi {
         past = alpha - stall.alpha_hi;
+        side = 1.0;
     } else if alpha < stall.alpha_lo {
         past = stall.alpha_lo - alpha;
+        side = -1.0;
     }
+    // The clamp of the attached lift: flat (no slope) where it binds.
+    let cl_c = clamp(cl_a, p.cl_min, p.cl_max);
+    let dcl_c = select(0.0, a_m, cl_a >= p.cl_min && cl_a <= p.cl_max);
     let t = clamp(past / STALL_BLEND, 0.0, 1.0);
     let w = t * t * (3.0 - 2.0 * t);
+    let dw = select(0.0, 6.0 * t * (1.0 - t) * side / STALL_BLEND, t < 1.0);
     let sin_a = sin(alpha);
-    let cl_f = 2.0 * sin_a * cos(alpha);
+    let cos_a = cos(alpha);
+    let cl_f = 2.0 * sin_a * cos_a;
     let cd_f = p.cd0 + 2.0 * sin_a * sin_a;
-    let cl = (1.0 - w) * clamp(cl_a, p.cl_min, p.cl_max) + w * cl_f;
+    let dcl_f = 2.0 * (cos_a * cos_a - sin_a * sin_a);
+    let dcd_f = 2.0 * cl_f;
+    let cl = (1.0 - w) * cl_c + w * cl_f;
     let cd = (1.0 - w) * cd_a + w * cd_f + rise;
-    return SectionLoads(cl, cd, past > 0.0);
+    let dcl = (1.0 - w) * dcl_c + w * dcl_f + dw * (cl_f - cl_c);
+    let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
+    return SectionLoads(cl, cd, dcl, dcd, past > 0.0);
 }

@@ -124,7 +124,23 @@ fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
     let cd_j = tab(o_cd + j * na + i) + f * (tab(o_cd + j * na + i + 1u) - tab(o_cd + j * na + i));
     let cd_k = tab(o_cd + k * na + i) + f * (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i));
     let u = mi.f;
+    // The slope of the interval (piecewise linear in alpha), interpolated in Mach.
+    let width = tab(nm + i + 1u) - tab(nm + i);
+    var inv_width = 0.0;
+    if width > 0.0 {
+        inv_width = 1.0 / width;
+    }
+    let dcl_j = (tab(o_cl + j * na + i + 1u) - tab(o_cl + j * na + i)) * inv_width;
+    let dcl_k = (tab(o_cl + k * na + i + 1u) - tab(o_cl + k * na + i)) * inv_width;
+    let dcd_j = (tab(o_cd + j * na + i + 1u) - tab(o_cd + j * na + i)) * inv_width;
+    let dcd_k = (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i)) * inv_width;
     let lo = tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j));
     let hi = tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j));
-    return SectionLoads(cl_j + u * (cl_k - cl_j), cd_j + u * (cd_k - cd_j), alpha > hi || alpha < lo);
+    return SectionLoads(
+        cl_j + u * (cl_k - cl_j),
+        cd_j + u * (cd_k - cd_j),
+        dcl_j + u * (dcl_k - dcl_j),
+        dcd_j + u * (dcd_k - dcd_j),
+        alpha > hi || alpha < lo,
+    );
 }

@@ -9,13 +9,18 @@ pub const STALL_BLEND: f64 = 5.0 * PI / 180.0;
 /// Mach number at which Prandtl-Glauert is capped.
 pub const PG_MACH_CAP: f64 = 0.95;
 
-/// Lift and drag of a section at one angle of attack.
+/// Lift and drag of a section at one angle of attack, with their slopes along the angle
+/// of attack (at constant Mach number): what the Newton solves differentiate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectionLoads {
     /// Lift coefficient.
     pub cl: f64,
     /// Drag coefficient.
     pub cd: f64,
+    /// `d cl / d alpha` [1/rad].
+    pub dcl: f64,
+    /// `d cd / d alpha` [1/rad].
+    pub dcd: f64,
     /// Whether the angle is beyond a stall angle.
     pub stalled: bool,
 }
@@ -66,31 +71,48 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
         // Textbook mode: linear lift, no stall, attached drag polar.
         let cl = a_m * (alpha - p.alpha0);
         let cd = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha + rise;
-        return SectionLoads { cl, cd, stalled: false };
+        let dcd = p.cd1 + 2.0 * p.cd2 * alpha;
+        return SectionLoads { cl, cd, dcl: a_m, dcd, stalled: false };
     }
     let alpha = wrap_angle(alpha);
     let cl_a = a_m * (alpha - p.alpha0);
     let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
+    let dcd_a = p.cd1 + 2.0 * p.cd2 * alpha;
     let (alpha_lo, alpha_hi) = stall_angles(p, a_m);
-    let past = if alpha > alpha_hi {
-        alpha - alpha_hi
+    // `past` grows away from the stall angle: d past / d alpha is `side`.
+    let (past, side) = if alpha > alpha_hi {
+        (alpha - alpha_hi, 1.0)
     } else if alpha < alpha_lo {
-        alpha_lo - alpha
+        (alpha_lo - alpha, -1.0)
     } else {
-        0.0
+        (0.0, 0.0)
+    };
+    // The clamp of the attached lift: flat (no slope) where it binds.
+    let (cl_c, dcl_c) = if cl_a > p.cl_max {
+        (p.cl_max, 0.0)
+    } else if cl_a < p.cl_min {
+        (p.cl_min, 0.0)
+    } else {
+        (cl_a, a_m)
     };
     if past == 0.0 {
         // Attached flow: the blend weight is zero (and the flat plate is not needed).
-        return SectionLoads { cl: cl_a.clamp(p.cl_min, p.cl_max), cd: cd_a + rise, stalled: false };
+        return SectionLoads { cl: cl_c, cd: cd_a + rise, dcl: dcl_c, dcd: dcd_a, stalled: false };
     }
     let t = (past / STALL_BLEND).clamp(0.0, 1.0);
     let w = t * t * (3.0 - 2.0 * t);
+    let dw = if t < 1.0 { 6.0 * t * (1.0 - t) * side / STALL_BLEND } else { 0.0 };
     let (sin_a, cos_a) = alpha.sin_cos();
     let cl_f = 2.0 * sin_a * cos_a;
     let cd_f = p.cd0 + 2.0 * sin_a * sin_a;
-    let cl = (1.0 - w) * cl_a.clamp(p.cl_min, p.cl_max) + w * cl_f;
+    // d(sin 2a)/da = 2 cos 2a; d(2 sin^2 a)/da = 2 sin 2a.
+    let dcl_f = 2.0 * (cos_a * cos_a - sin_a * sin_a);
+    let dcd_f = 2.0 * cl_f;
+    let cl = (1.0 - w) * cl_c + w * cl_f;
     let cd = (1.0 - w) * cd_a + w * cd_f + rise;
-    SectionLoads { cl, cd, stalled: true }
+    let dcl = (1.0 - w) * dcl_c + w * dcl_f + dw * (cl_f - cl_c);
+    let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
+    SectionLoads { cl, cd, dcl, dcd, stalled: true }
 }
 
 /// Section loads of design `d`: its table when it has one, else the parametric polar.
@@ -161,11 +183,22 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
     let (j, u) = mach_interval(t, mach);
     let k = (j + 1).min(t.mach.len() - 1);
     let at = |v: &[f64], row: usize| v[row * na + i] + f * (v[row * na + i + 1] - v[row * na + i]);
+    // The slope of the interval (piecewise linear in alpha), interpolated in Mach.
+    let width = t.alpha[i + 1] - t.alpha[i];
+    let slope = |v: &[f64], row: usize| {
+        if width > 0.0 {
+            (v[row * na + i + 1] - v[row * na + i]) / width
+        } else {
+            0.0
+        }
+    };
     let cl = at(&t.cl, j) + u * (at(&t.cl, k) - at(&t.cl, j));
     let cd = at(&t.cd, j) + u * (at(&t.cd, k) - at(&t.cd, j));
+    let dcl = slope(&t.cl, j) + u * (slope(&t.cl, k) - slope(&t.cl, j));
+    let dcd = slope(&t.cd, j) + u * (slope(&t.cd, k) - slope(&t.cd, j));
     let lo = t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]);
     let hi = t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]);
-    SectionLoads { cl, cd, stalled: alpha > hi || alpha < lo }
+    SectionLoads { cl, cd, dcl, dcd, stalled: alpha > hi || alpha < lo }
 }
 
 #[cfg(test)]
@@ -220,6 +253,63 @@ mod tests {
         // Reverse flow at small positive pitch: alpha near 180 deg - small: cl = sin(2 alpha) < 0.
         let s = polar(&p, PI - 0.1, 0.0);
         assert!(s.cl < 0.0);
+    }
+
+    /// The slopes against central differences of the values, over the full circle, in
+    /// attached flow, through both blends and on the flat plate (away from the kinks of
+    /// the lift clamp and the blend ends, where the slope jumps).
+    #[test]
+    fn slopes_are_the_derivatives_of_the_values() {
+        let mut p = coeffs();
+        p.compressibility = true;
+        let h = 1e-6;
+        let (lo, hi) = stall_angles(&p, lift_slope_at(&p, 0.4));
+        let kinks = [lo, hi, lo - STALL_BLEND, hi + STALL_BLEND, PI, -PI];
+        let n = 20_000;
+        for i in 0..n {
+            let a = -PI + 2.0 * PI * (i as f64 + 0.5) / n as f64;
+            if kinks.iter().any(|k| (a - k).abs() < 1e-4) {
+                continue;
+            }
+            let s = polar(&p, a, 0.4);
+            let (up, down) = (polar(&p, a + h, 0.4), polar(&p, a - h, 0.4));
+            let (dcl, dcd) = ((up.cl - down.cl) / (2.0 * h), (up.cd - down.cd) / (2.0 * h));
+            assert!((s.dcl - dcl).abs() < 1e-6 * (1.0 + dcl.abs()), "dcl at {a}: {} vs {dcl}", s.dcl);
+            assert!((s.dcd - dcd).abs() < 1e-6 * (1.0 + dcd.abs()), "dcd at {a}: {} vs {dcd}", s.dcd);
+        }
+        p.small_angle = true;
+        let s = polar(&p, 0.1, 0.4);
+        assert_eq!(s.dcl, lift_slope_at(&p, 0.4));
+        assert!((s.dcd - (p.cd1 + 0.2 * p.cd2)).abs() < 1e-15);
+    }
+
+    /// A tabulated polar's slopes are each interval's slope, interpolated in Mach like
+    /// the values: the central difference inside an interval.
+    #[test]
+    fn table_slopes_are_the_interval_slopes() {
+        use crate::model::table::Curve;
+        let a: Vec<f64> = (-20..=20).map(|x| f64::from(x) * 1.5).collect();
+        let curve = |mach: f64, f: &dyn Fn(f64) -> f64| Curve {
+            mach,
+            alpha_deg: a.clone(),
+            values: a.iter().map(|&x| f(x)).collect(),
+        };
+        let t = PolarTable::build(
+            "t.csv".into(),
+            "csv",
+            vec![curve(0.2, &|x| 0.1 * x - 0.001 * x * x), curve(0.6, &|x| 0.12 * x)],
+            vec![curve(0.2, &|x| 0.01 + 1e-4 * x * x), curve(0.6, &|x| 0.012 + 2e-4 * x * x)],
+            0.0,
+        )
+        .unwrap();
+        let h = 1e-7;
+        for deg in [-25.3, -7.1, 0.4, 3.3, 11.9, 26.0] {
+            let x = f64::to_radians(deg);
+            let s = table_polar(&t, x, 0.45);
+            let (up, down) = (table_polar(&t, x + h, 0.45), table_polar(&t, x - h, 0.45));
+            assert!((s.dcl - (up.cl - down.cl) / (2.0 * h)).abs() < 1e-6, "dcl at {deg} deg");
+            assert!((s.dcd - (up.cd - down.cd) / (2.0 * h)).abs() < 1e-6, "dcd at {deg} deg");
+        }
     }
 
     #[test]
