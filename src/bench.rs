@@ -27,36 +27,31 @@ radial_stations = 40
 points = false
 "#;
 
-/// The forward-flight grid: the UH-60-like rotor in level flight (7,000 kg, f = 2.2 m^2),
-/// five twists x mu 0..0.4, 40 radial x 36 azimuth stations (`{DISK}` stands for the
-/// numerics: see [`builtin`]).
-const FORWARD: &str = r#"name = "UH-60-like, level flight, twist x mu 0..0.4"
+/// The forward-flight grid: the UH-60-like rotor in level flight, propulsive trim (f = 2.2
+/// m^2), `bemt` inflow, twist x weight x mu on the 40 radial x 36 azimuth disk of the
+/// shipped forward sweeps.
+const FORWARD: &str = r#"name = "UH-60-like, level flight, twist x weight x mu 0.05..0.4"
 mode = "forward"
 [rotor]
 radius_m = 8.18
 blades = 4
 root_cutout = 0.15
 tip_speed_mps = 221.0
-twist_deg = { from = -20.0, to = 0.0, steps = 5 }
+twist_deg = { from = -20.0, to = -8.0, steps = 4 }
 solidity = 0.0826
 [operating]
-weight_n = 68646.55
+weight_n = [58000.0, 68646.55, 80000.0]
 flat_plate_area_m2 = 2.2
-advance_ratio = { from = 0.0, to = 0.4, steps = 21 }
+advance_ratio = { from = 0.05, to = 0.4, steps = 8 }
+inflow = "bemt"
 [numerics]
-{DISK}
+radial_stations = 40
+azimuth_stations = 36
 [output]
 points = false
 "#;
 
-/// The forward grid's disk.
-const FINE_DISK: &str = "radial_stations = 40\nazimuth_stations = 36";
-/// A coarse disk for the forward grid: within llvmpipe's cap of 65535 loop iterations per
-/// invocation (the finer disk is refused there; see `shaders/forward.wgsl`).
-const COARSE_DISK: &str = "radial_stations = 6\nazimuth_stations = 8";
-
-/// Built-in grids: fixed-collective hover, trimmed hover, and forward flight on the fine
-/// disk and on a coarse one (the one software adapters run).
+/// Built-in grids: fixed-collective hover, trimmed hover, and forward flight.
 fn builtin() -> Vec<(String, Sweep)> {
     let fixed = format!(
         "name = \"UH-60-like, fixed collective 0..16 deg\"\n{ROTOR}[operating]\ncollective_deg = {{ from = 0.0, to = 16.0, steps = 65 }}\n"
@@ -64,18 +59,13 @@ fn builtin() -> Vec<(String, Sweep)> {
     let trimmed = format!(
         "name = \"UH-60-like, trimmed to CT 0.004..0.009\"\n{ROTOR}[operating]\nthrust_coefficient = {{ from = 0.004, to = 0.009, steps = 6 }}\n"
     );
-    [
-        ("fixed collective", fixed),
-        ("trimmed", trimmed),
-        ("forward flight, 40 x 36 disk", FORWARD.replace("{DISK}", FINE_DISK)),
-        ("forward flight, 6 x 8 disk", FORWARD.replace("{DISK}", COARSE_DISK)),
-    ]
-    .into_iter()
-    .map(|(label, text)| {
-        let s = parse::parse_str(Path::new("<built-in>"), &text).expect("built-in grid parses");
-        (label.to_string(), s)
-    })
-    .collect()
+    [("fixed collective", fixed), ("trimmed", trimmed), ("forward flight, 40 x 36 disk", FORWARD.to_string())]
+        .into_iter()
+        .map(|(label, text)| {
+            let s = parse::parse_str(Path::new("<built-in>"), &text).expect("built-in grid parses");
+            (label.to_string(), s)
+        })
+        .collect()
 }
 
 /// Evaluates `n` designs, keeping the results; returns them with designs/s.

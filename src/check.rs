@@ -1,7 +1,6 @@
 //! `rotorsweep check`: what a sweep file asks for, without running it.
 
-use crate::cpu::evaluator::evaluate_index;
-use crate::cpu::hover::Scratch;
+use crate::cpu::evaluator::{evaluate_index, DesignScratch};
 use crate::gpu::reduce::DeviceReduction;
 use crate::gpu::shader::Kernel;
 use crate::model::options::{Control, Mode};
@@ -101,7 +100,7 @@ pub fn report(s: &Sweep) -> String {
     // Time a strided sample on this machine's CPU path, one thread.
     let sample = SAMPLE.min(n);
     let stride = (n / sample.max(1)).max(1);
-    let mut scratch = Scratch::default();
+    let mut scratch = DesignScratch::default();
     let started = Instant::now();
     for k in 0..sample {
         evaluate_index(s, k * stride, &mut scratch);

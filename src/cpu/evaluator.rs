@@ -2,7 +2,7 @@
 //! independent, results are collected in index order).
 
 use crate::cpu::forward::disk::FlightCase;
-use crate::cpu::forward::evaluate_forward;
+use crate::cpu::forward::{evaluate_forward, ForwardScratch};
 use crate::cpu::hover::{evaluate_hover, Scratch};
 use crate::cpu::mission::evaluate_mission;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
@@ -23,17 +23,26 @@ pub struct CpuEvaluator {
     buffer: Vec<HoverResult>,
 }
 
+/// Per-thread working memory of every mode, reused from design to design.
+#[derive(Default)]
+pub struct DesignScratch {
+    /// Axial flight.
+    pub hover: Scratch,
+    /// Forward flight.
+    pub forward: ForwardScratch,
+}
+
 /// Evaluates one design of `sweep` by index (the single-design entry point).
-pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut Scratch) -> HoverResult {
+pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut DesignScratch) -> HoverResult {
     if let Some(m) = &sweep.mission {
         return evaluate_mission(sweep, m, index, scratch);
     }
     match sweep.options.mode {
-        Mode::Hover => evaluate_hover(&sweep.design(index), scratch),
+        Mode::Hover => evaluate_hover(&sweep.design(index), &mut scratch.hover),
         Mode::Forward(settings) => {
             let p = sweep.design_params(index);
             let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
-            evaluate_forward(&d, FlightCase::new(&p, settings), settings)
+            evaluate_forward(&d, FlightCase::new(&p, settings), settings, &mut scratch.forward)
         }
     }
 }
@@ -54,7 +63,9 @@ impl Evaluator for CpuEvaluator {
             self.buffer.clear();
             (0..(end - start) as usize)
                 .into_par_iter()
-                .map_init(Scratch::default, |scratch, i| evaluate_index(sweep, start + i as u64, scratch))
+                .map_init(DesignScratch::default, |scratch, i| {
+                    evaluate_index(sweep, start + i as u64, scratch)
+                })
                 .collect_into_vec(&mut self.buffer);
             sink(start, &self.buffer)?;
             start = end;

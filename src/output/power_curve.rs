@@ -2,8 +2,7 @@
 //! best range of every curve), `power_curve.png` and the `power_curve` object of
 //! `summary.json` for the curve of the best design.
 
-use crate::cpu::evaluator::evaluate_index;
-use crate::cpu::hover::Scratch;
+use crate::cpu::evaluator::{evaluate_index, DesignScratch};
 use crate::eval::Precision;
 use crate::model::status::FAILED;
 use crate::output::png::power_curve::{write_power_curve_png, PowerCurvePicture};
@@ -60,7 +59,7 @@ pub fn write_power_curves(
         return Ok((files, json!({ "curves": curves.endurance.len() })));
     };
     let c = curves.curve(best);
-    let mut scratch = Scratch::default();
+    let mut scratch = DesignScratch::default();
     let (mut mu, mut induced, mut profile, mut parasite, mut points) =
         (vec![], vec![], vec![], vec![], vec![]);
     let mut index_of = Vec::new();

@@ -1,6 +1,8 @@
 //! The rotor disk in forward flight: blade elements over `azimuth_stations` x
-//! `radial_stations` in the tip-path-plane (reference-plane) frame, the inflow solve
-//! and the integrated loads (physics.md, "Forward flight").
+//! `radial_stations` in the tip-path-plane (reference-plane) frame, and one pass over
+//! them that integrates the loads together with every derivative the coupled Newton
+//! solve of [`super::trim`] needs (physics.md, "Forward flight"). Twin of
+//! `shaders/forward/disk.wgsl`.
 //!
 //! Per element, non-dimensional with `Omega R`:
 //! `UT = r + mu sin psi`, `UP = lambda(r, psi) + r dbeta/dpsi + mu beta cos psi` (radial
@@ -9,24 +11,25 @@
 //! span `dFz = 1/2 sigma u^2 cn`, `dFq = 1/2 sigma u^2 cq`. Azimuth integrals are the
 //! trapezoid rule over equally spaced `psi_k = 2 pi k / N_psi` (exact for the harmonics
 //! used), radial integrals the midpoint rule of the hover path (`cpu::rotor::stations`).
+//!
+//! **Derivatives.** Each element also returns `dFz`, `dFq` with respect to `UP` (at fixed
+//! pitch) and to the pitch `theta` (at fixed `UP`), from the polar's slopes `dcl`, `dcd`
+//! (`cpu::polar::SectionLoads`). They neglect the local Mach number's dependence on `UP`
+//! (`M = M_tip u`: it moves `cl` by about `M^2/(1 - M^2) (UP/UT)` of the angle-of-attack
+//! term, a few per mille) — the Newton steps are then not exactly quadratic, never wrong:
+//! the converged state is set by the residuals alone. Every unknown of the solve moves an
+//! element through `theta`, `UP`, the flapping `beta` (in the H-force) and the inflow
+//! ratio `lambda` (in the mean inflow `lambda_bar`), so the pass chains those partials
+//! ([`Unknown::partials`]) into the derivatives of the disk sums ([`Sum`]).
 
-use crate::cpu::annulus::{prandtl, Station};
-use crate::cpu::brent::brent;
-use crate::cpu::forward::inflow::{drees, glauert_inflow, KAPPA_F};
+// Index loops keep this module comparable, line by line, to its WGSL twin.
+#![allow(clippy::needless_range_loop)]
+
+use crate::cpu::annulus::Station;
+use crate::cpu::forward::inflow::{annulus_momentum, drees, glauert_inflow};
 use crate::cpu::polar::{section, wrap_angle};
 use crate::model::design::Design;
 use crate::model::options::ForwardInflow;
-
-/// Absolute tolerance of the induced inflow solves.
-pub const LAMBDA_TOL: f64 = 1e-14;
-/// Iteration bound of each Brent inflow solve.
-pub const MAX_INFLOW_ITER: u32 = 100;
-/// Steps of the outward bracket search of an inflow solve.
-pub const MAX_INFLOW_BRACKET: u32 = 60;
-/// Iteration bound of the Drees (wake skew) fixed point.
-pub const MAX_DREES_ITER: u32 = 50;
-/// Tolerance of the Drees fixed point on `kx`.
-pub const DREES_TOL: f64 = 1e-13;
 
 /// The flight condition of one forward-flight design.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,17 +65,6 @@ pub struct State {
     pub alpha: f64,
 }
 
-/// The induced inflow over the disk: `lambda_i(r_j) (1 + kx r cos psi + ky r sin psi)`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InflowField {
-    /// Mean induced inflow of each annulus (one value repeated for the mean-inflow models).
-    pub li: Vec<f64>,
-    /// Drees' longitudinal gradient.
-    pub kx: f64,
-    /// Drees' lateral gradient.
-    pub ky: f64,
-}
-
 /// Integrated loads of the disk at one state.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct DiskLoads {
@@ -99,81 +91,516 @@ pub struct DiskLoads {
     pub stall_fraction: f64,
     /// Largest angle of attack where the flow is mostly chordwise [rad].
     pub max_alpha: f64,
-    /// Every inflow solve converged.
+    /// Every inflow balance and trim residual converged.
     pub converged: bool,
 }
 
-/// One blade element: forces per unit span and what the outputs need of it.
-#[derive(Clone, Copy, Debug)]
-struct Element {
-    fz: f64,
-    fq: f64,
-    ut: f64,
-    alpha: f64,
-    u2: f64,
-    stalled: bool,
-    /// `UT >= |UP|`: the flow is mostly chordwise (outside the edge of the reverse-flow
-    /// circle, where it is mostly normal to the blade and the dynamic pressure small).
-    chordwise: bool,
+/// One dense unknown of the coupled Newton solve ([`super::trim`]); the per-annulus
+/// induced inflows of `inflow = "bemt"` are the sparse ones. The discriminants are the
+/// kind indices of [`KindCoefficients::of`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Unknown {
+    /// Collective theta_75.
+    Theta75,
+    /// Lateral cyclic theta_1c.
+    Theta1c,
+    /// Longitudinal cyclic theta_1s.
+    Theta1s,
+    /// Coning beta0.
+    Beta0,
+    /// Flapping beta1c (fixed collective).
+    Beta1c,
+    /// Flapping beta1s (fixed collective).
+    Beta1s,
+    /// The disk angle alpha_tpp (propulsive trim).
+    DiskAngle,
+    /// Drees' longitudinal gradient kx (`bemt`, `glauert`).
+    DreesKx,
+    /// The one mean induced inflow of `glauert` and `uniform`.
+    MeanInflow,
 }
 
-/// The disk of one design: geometry, stations, azimuth table.
+/// Every kind of unknown: the dense ones ([`Unknown`], by discriminant) and, last, an
+/// annulus' own induced inflow (`bemt`).
+pub const N_KINDS: usize = 10;
+/// The kind index of an annulus' own induced inflow.
+pub const KIND_ANNULUS_INFLOW: usize = 9;
+
+/// How a kind of unknown moves the elements of one annulus, as coefficients on azimuth
+/// functions: `d theta = sum_b theta[b] f_b(psi)` with `f = (1, cos, sin)`, `d UP = sum_b
+/// up[b] g_b(psi)` with `g = (1, cos, sin, cos^2, cos sin)`, and likewise `d beta` (the
+/// flapping the H-force weights) and `d lambda` (the inflow ratio the mean inflow weights)
+/// on `f`. `UP = lambda + r dbeta/dpsi + mu beta cos psi`, `dbeta/dpsi = -beta1c sin psi +
+/// beta1s cos psi`, `lambda = lambda_0 + li (1 + kx r cos psi + ky r sin psi)`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct KindCoefficients {
+    /// On `f` for `d theta`.
+    pub theta: [f64; 3],
+    /// On `g` for `d UP`.
+    pub up: [f64; 5],
+    /// On `f` for `d beta`.
+    pub beta: [f64; 3],
+    /// On `f` for `d lambda`.
+    pub lambda: [f64; 3],
+}
+
+impl KindCoefficients {
+    /// The coefficients of kind `kind` on an annulus at radius `r` whose pitch moves by
+    /// `theta_slope` per unit theta_75, with induced inflow `li`, Drees' gradients `kx`, `ky`,
+    /// advance ratio `mu`, and `dl0_dalpha = mu / cos^2 alpha` (`lambda_0` in the disk angle).
+    pub fn of(
+        kind: usize,
+        r: f64,
+        theta_slope: f64,
+        li: f64,
+        (kx, ky): (f64, f64),
+        mu: f64,
+        dl0_dalpha: f64,
+    ) -> Self {
+        let mut c = KindCoefficients::default();
+        match kind {
+            0 => c.theta[0] = theta_slope,
+            1 => c.theta[1] = 1.0,
+            2 => c.theta[2] = 1.0,
+            3 => (c.up[1], c.beta[0]) = (mu, 1.0),
+            4 => (c.up[2], c.up[3], c.beta[1]) = (-r, mu, 1.0),
+            5 => (c.up[1], c.up[4], c.beta[2]) = (r, mu, 1.0),
+            6 => (c.up[0], c.lambda[0]) = (dl0_dalpha, dl0_dalpha),
+            7 => (c.up[1], c.lambda[1]) = (li * r, li * r),
+            // The mean inflow (`glauert`, `uniform`) and an annulus' own inflow (`bemt`).
+            _ => {
+                c.lambda = [1.0, kx * r, ky * r];
+                c.up[..3].copy_from_slice(&c.lambda);
+            }
+        }
+        c
+    }
+}
+
+/// Most dense unknowns: four controls or flapping angles, the disk angle, Drees' kx and a
+/// mean inflow cannot all occur; seven bounds every layout.
+pub const MAX_DENSE: usize = 7;
+
+/// The disk-wide sums a pass accumulates (indices into [`PassSums::sums`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sum {
+    /// `CT = sum dFz w`.
+    Ct,
+    /// `M0 = sum dFz r w / (sigma_e a)`.
+    M0,
+    /// `M1c = sum 2 dFz r w cos psi / (sigma_e a)`.
+    M1c,
+    /// `M1s = sum 2 dFz r w sin psi / (sigma_e a)`.
+    M1s,
+    /// `CH = sum (dFq sin psi - dFz beta cos psi) w`.
+    Ch,
+    /// `sum lambda |dFz| w` (the thrust-weighted mean inflow's numerator).
+    LambdaThrust,
+    /// `sum |dFz| w` (its denominator).
+    Thrust,
+    /// `sum lambda r w` (the area-weighted mean inflow's numerator, for an unloaded disk).
+    LambdaArea,
+}
+
+/// Number of [`Sum`]s.
+pub const N_SUMS: usize = 8;
+
+/// The dense unknowns of a solve, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layout {
+    /// The unknowns; the first `len` are used.
+    pub unknowns: [Unknown; MAX_DENSE],
+    /// Number of dense unknowns.
+    pub len: usize,
+    /// `inflow = "bemt"`: one sparse unknown per annulus.
+    pub per_annulus: bool,
+}
+
+/// What one pass yields: the sums and their derivatives, the sparse part of the Newton
+/// system eliminated per annulus, and the loads.
+#[derive(Clone, Copy, Debug)]
+pub struct PassSums {
+    /// The [`Sum`]s.
+    pub sums: [f64; N_SUMS],
+    /// `d sums / d dense unknowns`, through the elements (and, for `bemt`, at fixed
+    /// per-annulus inflows).
+    pub d_sums: [[f64; MAX_DENSE]; N_SUMS],
+    /// `sum_j (d sums / d li_j) (d h_j / d dense) / (d h_j / d li_j)` over the annuli
+    /// (`bemt`): the Schur complement's correction, `B D^-1 C` before the residuals' chain.
+    pub schur: [[f64; MAX_DENSE]; N_SUMS],
+    /// `sum_j (d sums / d li_j) h_j / (d h_j / d li_j)` (`bemt`): `B D^-1 h`, likewise.
+    pub schur_h: [f64; N_SUMS],
+    /// `sum_j (h_j / s_j)^2` with `s_j = 4 r_j sqrt(mu^2 + lambda_j^2)` (`bemt`): the annulus
+    /// balances in inflow units, for the line search's merit.
+    pub annulus_merit: f64,
+    /// The disk's area `sum r w` over every element (the area-weighted mean's weight).
+    pub area: f64,
+    /// The loads (outputs) at this state.
+    pub loads: DiskLoads,
+}
+
+/// One annulus' balance of `inflow = "bemt"`: `h = momentum - azimuth-mean dFz`, its
+/// derivative `d h / d li` and `d h / d dense unknowns`. The trim steps each annulus'
+/// inflow by `-(h + dense . d_dense) / d_li` after the dense solve.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct AnnulusBalance {
+    /// Residual.
+    pub h: f64,
+    /// `d h / d li` (floored positive, see [`MIN_BALANCE_SLOPE`]).
+    pub d_li: f64,
+    /// `d h / d y_m`.
+    pub d_dense: [f64; MAX_DENSE],
+}
+
+/// Floor of an annulus' balance slope `d h / d li` as a fraction of its momentum slope
+/// `4 r sqrt(mu^2 + lambda^2)`. The balance rises through its physical root (momentum
+/// grows with inflow, blade thrust falls); where stall makes the blade thrust fall faster
+/// than momentum rises the Newton step would walk away from the root, and the floor turns
+/// it into a damped step toward it. Only the steps change, never the root.
+pub const MIN_BALANCE_SLOPE: f64 = 0.1;
+
+/// The unknowns of one iterate: the state, Drees' gradients and the inflow of every annulus
+/// (all equal for the mean-inflow models).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Inflow {
+    /// Induced inflow of each annulus.
+    pub li: Vec<f64>,
+    /// Drees' longitudinal gradient.
+    pub kx: f64,
+    /// Drees' lateral gradient `-2 mu` (0 for `uniform`): not an unknown.
+    pub ky: f64,
+}
+
+/// One radial station with its per-design constants.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ring {
+    /// The station.
+    pub st: Station,
+    /// Pitch at theta_75 = 0 (the twist part of `Design::theta_at`).
+    pub theta_base: f64,
+    /// `d theta / d theta_75`.
+    pub theta_slope: f64,
+    /// Azimuth weight `dr / N_psi`.
+    pub w: f64,
+}
+
+/// The disk of one design: geometry, stations, azimuth table (reused between designs).
 pub struct Disk<'a> {
     /// The design.
     pub d: &'a Design<'a>,
-    /// Radial stations.
-    pub stations: &'a [Station],
+    /// Radial stations with their constants.
+    pub rings: &'a [Ring],
     /// The flight condition.
     pub case: FlightCase,
     /// `(sin psi_k, cos psi_k)` of every azimuth station.
-    pub trig: Vec<(f64, f64)>,
+    pub trig: &'a [(f64, f64)],
 }
 
-impl<'a> Disk<'a> {
-    /// The disk of design `d` at `azimuth_stations` equally spaced azimuths.
-    pub fn new(d: &'a Design<'a>, stations: &'a [Station], case: FlightCase, azimuth_stations: u32) -> Self {
-        let n = azimuth_stations as usize;
-        let trig = (0..n).map(|k| (2.0 * std::f64::consts::PI * k as f64 / n as f64).sin_cos()).collect();
-        Disk { d, stations, case, trig }
+/// One blade element's forces and their partial derivatives.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Element {
+    /// `dFz = 1/2 sigma u^2 cn`.
+    pub fz: f64,
+    /// `dFq = 1/2 sigma u^2 cq`.
+    pub fq: f64,
+    /// `d dFz / d UP` at fixed pitch.
+    pub fz_up: f64,
+    /// `d dFq / d UP` at fixed pitch.
+    pub fq_up: f64,
+    /// `d dFz / d theta` at fixed `UP`.
+    pub fz_theta: f64,
+    /// `d dFq / d theta` at fixed `UP`.
+    pub fq_theta: f64,
+    /// `UT`.
+    pub ut: f64,
+    /// Angle of attack [rad].
+    pub alpha: f64,
+    /// `u^2`.
+    pub u2: f64,
+    /// Beyond a stall angle.
+    pub stalled: bool,
+    /// `UT >= |UP|`: the flow is mostly chordwise (outside the edge of the reverse-flow
+    /// circle, where it is mostly normal to the blade and the dynamic pressure small).
+    pub chordwise: bool,
+}
+
+/// The constant weights of one annulus' elements: `w = dr / N_psi`, the radius and the
+/// flap moments' `sigma_e a`.
+struct AnnulusWeights {
+    w: f64,
+    r: f64,
+    a_ref: f64,
+}
+
+/// One annulus' element sums (outputs and [`Sum`]s) before its constant weights.
+#[derive(Default)]
+struct AnnulusValues {
+    fz: f64,
+    fz_cos: f64,
+    fz_sin: f64,
+    fq: f64,
+    ch: f64,
+    lambda_thrust: f64,
+    thrust: f64,
+    lambda: f64,
+    induced_thrust: f64,
+    induced: f64,
+    reverse: f64,
+    stalled_q: f64,
+    q: f64,
+    max_alpha: f64,
+}
+
+impl AnnulusValues {
+    /// Adds element `el` at azimuth `(sin, cos)` with flapping `beta`, inflow ratio
+    /// `lambda` and induced part `induced`.
+    fn add(&mut self, el: &Element, (sp, cp): (f64, f64), beta: f64, lambda: f64, induced: f64) {
+        self.fz += el.fz;
+        self.fz_cos += el.fz * cp;
+        self.fz_sin += el.fz * sp;
+        self.fq += el.fq;
+        self.ch += el.fq * sp - el.fz * beta * cp;
+        self.lambda_thrust += lambda * el.fz.abs();
+        self.thrust += el.fz.abs();
+        self.lambda += lambda;
+        self.induced_thrust += induced * el.fz;
+        self.induced += induced;
+        self.q += el.u2;
+        if el.ut < 0.0 {
+            self.reverse += 1.0;
+        } else if el.chordwise {
+            if el.stalled {
+                self.stalled_q += el.u2;
+            }
+            self.max_alpha = self.max_alpha.max(wrap_angle(el.alpha));
+        }
     }
 
+    /// Adds the annulus' weighted values to the disk's sums and loads.
+    fn accumulate(&self, g: &AnnulusWeights, sums: &mut [f64; N_SUMS], loads: &mut DiskLoads) {
+        let (w, rw) = (g.w, g.r * g.w);
+        let flap = rw / g.a_ref;
+        let values = [
+            w * self.fz,
+            flap * self.fz,
+            2.0 * flap * self.fz_cos,
+            2.0 * flap * self.fz_sin,
+            w * self.ch,
+            w * self.lambda_thrust,
+            w * self.thrust,
+            rw * self.lambda,
+        ];
+        for (sum, v) in sums.iter_mut().zip(values) {
+            *sum += v;
+        }
+        loads.cq += rw * self.fq;
+        loads.cp_induced += w * self.induced_thrust;
+        loads.lambda_i_mean += rw * self.induced;
+        loads.reverse_fraction += rw * self.reverse;
+        loads.stall_fraction += rw * self.stalled_q;
+        loads.max_alpha = loads.max_alpha.max(self.max_alpha);
+    }
+}
+
+/// Rows of an annulus' derivative sums (before its constant weights): `dFz`, `dFz cos`,
+/// `dFz sin`, the H-force's `dFq sin - dFz beta cos`, `lambda |dFz|`, `|dFz|`, `lambda`.
+const N_ROWS: usize = 7;
+/// The rows an element's force sensitivities feed (all but `lambda`).
+const N_FORCE_ROWS: usize = 6;
+
+/// One annulus' element sensitivities summed against the azimuth functions of
+/// [`KindCoefficients`]: any kind's derivative rows follow from them once per annulus, so
+/// each element costs the same whatever the number of unknowns.
+#[derive(Default)]
+struct AnnulusMoments {
+    /// The rows of `(dFz/dtheta, dFq/dtheta)` times `f_b`.
+    theta: [[f64; N_FORCE_ROWS]; 3],
+    /// The rows of `(dFz/dUP, dFq/dUP)` times `g_b`.
+    up: [[f64; N_FORCE_ROWS]; 5],
+    /// `-dFz cos psi f_b` (the H-force's explicit flapping).
+    beta: [f64; 3],
+    /// `|dFz| f_b` (the mean inflow's explicit lambda).
+    lambda_thrust: [f64; 3],
+    /// `f_b` (the area-weighted mean inflow).
+    lambda: [f64; 3],
+}
+
+impl AnnulusMoments {
+    /// Adds element `el` at azimuth `(sin, cos)` with flapping `beta`, inflow ratio `lambda`,
+    /// against the azimuth functions `basis` needs.
+    fn add(&mut self, el: &Element, (sp, cp): (f64, f64), beta: f64, lambda: f64, basis: Basis) {
+        let sign = el.fz.signum();
+        // The rows of a sensitivity pair (dFz, dFq).
+        let rows = |z: f64, q: f64| [z, cp * z, sp * z, sp * q - beta * cp * z, lambda * sign * z, sign * z];
+        let f = [1.0, cp, sp];
+        if basis.theta {
+            let th = rows(el.fz_theta, el.fq_theta);
+            for (acc, fb) in self.theta.iter_mut().zip(f) {
+                for (a, v) in acc.iter_mut().zip(th) {
+                    *a += fb * v;
+                }
+            }
+        }
+        let up = rows(el.fz_up, el.fq_up);
+        let g = [1.0, cp, sp, cp * cp, cp * sp];
+        let n_up = if basis.second_harmonic { 5 } else { 3 };
+        for (acc, gb) in self.up.iter_mut().zip(g).take(n_up) {
+            for (a, v) in acc.iter_mut().zip(up) {
+                *a += gb * v;
+            }
+        }
+        for b in 0..3 {
+            self.beta[b] -= el.fz * cp * f[b];
+            self.lambda_thrust[b] += el.fz.abs() * f[b];
+            self.lambda[b] += f[b];
+        }
+    }
+
+    /// The derivative rows of a kind with coefficients `c`.
+    fn rows(&self, c: &KindCoefficients) -> [f64; N_ROWS] {
+        let mut out = [0.0; N_ROWS];
+        for (b, &k) in c.theta.iter().enumerate().filter(|(_, k)| **k != 0.0) {
+            for (o, v) in out.iter_mut().zip(self.theta[b]) {
+                *o += k * v;
+            }
+        }
+        for (b, &k) in c.up.iter().enumerate().filter(|(_, k)| **k != 0.0) {
+            for (o, v) in out.iter_mut().zip(self.up[b]) {
+                *o += k * v;
+            }
+        }
+        for b in 0..3 {
+            out[3] += c.beta[b] * self.beta[b];
+            out[4] += c.lambda[b] * self.lambda_thrust[b];
+            out[6] += c.lambda[b] * self.lambda[b];
+        }
+        out
+    }
+}
+
+/// Which azimuth functions a layout's unknowns need ([`KindCoefficients`]): the pitch's
+/// (controls: not at fixed collective) and the second harmonics of `UP` (`beta1c`,
+/// `beta1s`: fixed collective only).
+#[derive(Clone, Copy, Debug)]
+pub struct Basis {
+    /// `d theta` moments (`theta_75`, cyclic).
+    pub theta: bool,
+    /// `cos^2`, `cos sin` moments of `d UP`.
+    pub second_harmonic: bool,
+}
+
+impl Basis {
+    /// What the unknowns of `layout` (and the per-annulus inflows) need.
+    pub fn of(layout: &Layout) -> Basis {
+        let has = |u: Unknown| layout.unknowns[..layout.len].contains(&u);
+        Basis {
+            theta: has(Unknown::Theta75) || has(Unknown::Theta1c) || has(Unknown::Theta1s),
+            second_harmonic: has(Unknown::Beta1c) || has(Unknown::Beta1s),
+        }
+    }
+}
+
+/// The derivatives of the disk's [`Sum`]s from an annulus' derivative rows `rows`.
+fn weighted(g: &AnnulusWeights, rows: &[f64; N_ROWS]) -> [f64; N_SUMS] {
+    let (w, rw) = (g.w, g.r * g.w);
+    let flap = rw / g.a_ref;
+    [
+        w * rows[0],
+        flap * rows[0],
+        2.0 * flap * rows[1],
+        2.0 * flap * rows[2],
+        w * rows[3],
+        w * rows[4],
+        w * rows[5],
+        rw * rows[6],
+    ]
+}
+
+/// Fills `rings` with the stations of `d` and their constants for `n_psi` azimuths.
+pub fn fill_rings(d: &Design, stations: &[Station], n_psi: usize, rings: &mut Vec<Ring>) {
+    rings.clear();
+    rings.extend(stations.iter().map(|&st| {
+        let theta_base = d.theta_at(0.0, st.r);
+        Ring { st, theta_base, theta_slope: d.theta_at(1.0, st.r) - theta_base, w: st.dr / n_psi as f64 }
+    }));
+}
+
+/// Fills `trig` with `(sin psi_k, cos psi_k)` of `n` equally spaced azimuths from 0.
+pub fn fill_trig(n: usize, trig: &mut Vec<(f64, f64)>) {
+    if trig.len() != n {
+        trig.clear();
+        trig.extend((0..n).map(|k| (2.0 * std::f64::consts::PI * k as f64 / n as f64).sin_cos()));
+    }
+}
+
+impl Disk<'_> {
     /// `lambda_0 = mu tan(alpha_tpp) + lambda_c`, the inflow without induction.
     pub fn lambda_0(&self, s: &State) -> f64 {
         self.case.mu * s.alpha.tan() + self.d.lambda_c
     }
 
-    /// The element at station `st`, azimuth `(sin, cos)`, state `s`, inflow ratio `lambda`.
-    fn element(&self, st: &Station, (sp, cp): (f64, f64), s: &State, lambda: f64) -> Element {
+    /// The element of ring `ring` at azimuth `(sin, cos)`, state `s`, inflow ratio `lambda`.
+    pub fn element(&self, ring: &Ring, (sp, cp): (f64, f64), s: &State, lambda: f64) -> Element {
         let d = self.d;
         let mu = self.case.mu;
-        let r = st.r;
-        let theta = d.theta_at(s.theta_75, r) + s.theta_1c * cp + s.theta_1s * sp;
+        let r = ring.st.r;
+        let sigma = ring.st.sigma;
+        let theta = ring.theta_base + ring.theta_slope * s.theta_75 + s.theta_1c * cp + s.theta_1s * sp;
         let beta = s.beta0 + s.beta1c * cp + s.beta1s * sp;
         let dbeta = -s.beta1c * sp + s.beta1s * cp;
         let ut = r + mu * sp;
         let up = lambda + r * dbeta + mu * beta * cp;
-        let (phi, u2, sin_phi, cos_phi) = if d.small_angle {
+        if d.small_angle {
             // Textbook forms: u^2 = UT^2, cos phi = 1, sin phi = phi = UP/UT.
             let ut_safe = if ut.abs() < 1e-12 { 1e-12f64.copysign(ut) } else { ut };
             let phi = up / ut_safe;
-            (phi, ut * ut, phi, 1.0)
-        } else {
-            let u2 = ut * ut + up * up;
-            let u = u2.sqrt();
-            let (sin_phi, cos_phi) = if u > 0.0 { (up / u, ut / u) } else { (0.0, 1.0) };
-            (up.atan2(ut), u2, sin_phi, cos_phi)
-        };
-        let mach = d.tip_mach() * u2.sqrt();
+            let u2 = ut * ut;
+            let alpha = theta - phi;
+            let sec = section(d, alpha, d.tip_mach() * u2.sqrt());
+            let q = 0.5 * sigma * u2;
+            let (cn, cq) = (sec.cl, sec.cl * phi + sec.cd);
+            // d alpha / d UP = -1 / UT, d phi / d UP = 1 / UT.
+            let (dcl_up, dcd_up) = (-sec.dcl / ut_safe, -sec.dcd / ut_safe);
+            return Element {
+                fz: q * cn,
+                fq: q * cq,
+                fz_up: q * dcl_up,
+                fq_up: q * (dcl_up * phi + sec.cl / ut_safe + dcd_up),
+                fz_theta: q * sec.dcl,
+                fq_theta: q * (sec.dcl * phi + sec.dcd),
+                ut,
+                alpha,
+                u2,
+                stalled: sec.stalled,
+                chordwise: ut >= up.abs(),
+            };
+        }
+        let u2 = ut * ut + up * up;
+        let u = u2.sqrt();
+        let (phi, sin_phi, cos_phi) = if u > 0.0 { (up.atan2(ut), up / u, ut / u) } else { (0.0, 0.0, 1.0) };
         let alpha = theta - phi;
-        let sec = section(d, alpha, mach);
-        let (cn, cq) = if d.small_angle {
-            (sec.cl, sec.cl * phi + sec.cd)
+        let sec = section(d, alpha, d.tip_mach() * u);
+        let cn = sec.cl * cos_phi - sec.cd * sin_phi;
+        let cq = sec.cl * sin_phi + sec.cd * cos_phi;
+        let half_sigma = 0.5 * sigma;
+        // dFz = 1/2 sigma u (cl UT - cd UP), dFq = 1/2 sigma u (cl UP + cd UT), with
+        // d alpha / d UP = -UT / u^2 and d u / d UP = UP / u.
+        let (fz_up, fq_up) = if u > 0.0 {
+            let k = -ut / u2;
+            let dp = k * (sec.dcl * ut - sec.dcd * up) - sec.cd;
+            let dq = k * (sec.dcl * up + sec.dcd * ut) + sec.cl;
+            (half_sigma * (sin_phi * u * cn + u * dp), half_sigma * (sin_phi * u * cq + u * dq))
         } else {
-            (sec.cl * cos_phi - sec.cd * sin_phi, sec.cl * sin_phi + sec.cd * cos_phi)
+            (0.0, 0.0)
         };
         Element {
-            fz: 0.5 * st.sigma * u2 * cn,
-            fq: 0.5 * st.sigma * u2 * cq,
+            fz: half_sigma * u2 * cn,
+            fq: half_sigma * u2 * cq,
+            fz_up,
+            fq_up,
+            fz_theta: half_sigma * u * (sec.dcl * ut - sec.dcd * up),
+            fq_theta: half_sigma * u * (sec.dcl * up + sec.dcd * ut),
             ut,
             alpha,
             u2,
@@ -182,213 +609,140 @@ impl<'a> Disk<'a> {
         }
     }
 
-    /// Inflow ratio at station `r`, azimuth `(sin, cos)`.
-    fn lambda_at(lambda_0: f64, li: f64, f: &InflowField, r: f64, (sp, cp): (f64, f64)) -> f64 {
-        lambda_0 + li * (1.0 + f.kx * r * cp + f.ky * r * sp)
-    }
-
-    /// Azimuth-mean thrust per unit span `mean_psi(dCT/dr)` of station `st` with annulus
-    /// induced inflow `li` and gradients of `f`.
-    fn annulus_thrust(&self, st: &Station, s: &State, lambda_0: f64, li: f64, f: &InflowField) -> f64 {
-        let sum: f64 = self
-            .trig
-            .iter()
-            .map(|&t| self.element(st, t, s, Self::lambda_at(lambda_0, li, f, st.r, t)).fz)
-            .sum();
-        sum / self.trig.len() as f64
-    }
-
-    /// Annulus momentum `4 F lambda_i sqrt(mu^2 + lambda^2) r` (Glauert per annulus), `F`
-    /// from the annulus mean inflow angle `atan(lambda / r)`.
-    fn annulus_momentum(&self, st: &Station, lambda_0: f64, li: f64) -> f64 {
-        let lambda = lambda_0 + li;
-        let mu = self.case.mu;
-        let abs_sin = if self.d.small_angle {
-            (lambda / st.r).abs()
-        } else {
-            lambda.abs() / (st.r * st.r + lambda * lambda).sqrt()
-        };
-        let loss = prandtl(st.tip_k, abs_sin) * prandtl(st.hub_k, abs_sin);
-        4.0 * loss * li * (mu * mu + lambda * lambda).sqrt() * st.r
-    }
-
-    /// Solves the induced inflow at state `s`, starting from (and updating) `field`;
-    /// returns whether every solve converged.
-    pub fn solve_inflow(&self, s: &State, field: &mut InflowField) -> bool {
-        let lambda_0 = self.lambda_0(s);
-        let mu = self.case.mu;
-        let mut converged = true;
-        match self.case.inflow {
-            ForwardInflow::Uniform => {
-                field.kx = 0.0;
-                field.ky = 0.0;
-                converged &= self.solve_mean(s, lambda_0, field);
-            }
-            ForwardInflow::Glauert | ForwardInflow::Bemt => {
-                let mut ok = false;
-                for _ in 0..MAX_DREES_ITER {
-                    let step_ok = if self.case.inflow == ForwardInflow::Bemt {
-                        self.solve_annuli(s, lambda_0, field)
-                    } else {
-                        self.solve_mean(s, lambda_0, field)
-                    };
-                    converged &= step_ok;
-                    let lambda_bar = self.integrate(s, field).lambda_bar;
-                    let (kx, ky) = drees(mu, lambda_bar);
-                    let change = (kx - field.kx).abs() + (ky - field.ky).abs();
-                    field.kx = kx;
-                    field.ky = ky;
-                    if change <= DREES_TOL {
-                        ok = true;
-                        break;
-                    }
-                }
-                converged &= ok;
-            }
-        }
-        converged
-    }
-
-    /// `inflow = "glauert"`/`"uniform"`: one induced inflow with
-    /// `lambda_i sqrt(mu^2 + lambda^2) = kappa_f CT(lambda_i) / 2`.
-    fn solve_mean(&self, s: &State, lambda_0: f64, field: &mut InflowField) -> bool {
-        let mu = self.case.mu;
-        let eval = |li: f64| {
-            let mut f = field.clone();
-            f.li.iter_mut().for_each(|v| *v = li);
-            let ct = self.integrate(s, &f).ct;
-            (li * (mu * mu + (lambda_0 + li).powi(2)).sqrt() - 0.5 * KAPPA_F * ct, ())
-        };
-        let guess = field.li.first().copied().unwrap_or(0.0);
-        let (li, ok) = walk_root(eval, guess);
-        field.li.iter_mut().for_each(|v| *v = li);
-        ok
-    }
-
-    /// `inflow = "bemt"`: each annulus' induced inflow from its own momentum balance.
-    fn solve_annuli(&self, s: &State, lambda_0: f64, field: &mut InflowField) -> bool {
-        let mut ok = true;
-        for (j, st) in self.stations.iter().enumerate() {
-            let f = &*field;
-            let eval = |li: f64| {
-                (self.annulus_momentum(st, lambda_0, li) - self.annulus_thrust(st, s, lambda_0, li, f), ())
-            };
-            let (li, conv) = walk_root(eval, field.li[j]);
-            field.li[j] = li;
-            ok &= conv;
-        }
-        ok
-    }
-
-    /// Integrates the loads at state `s` with inflow `field` (no solve).
-    pub fn integrate(&self, s: &State, field: &InflowField) -> DiskLoads {
+    /// One pass over every element at state `s` with inflow `field`: the loads, the sums and
+    /// their derivatives for the dense unknowns of `layout`, and (`bemt`) every annulus'
+    /// balance in `balances` with its part of the Newton system eliminated.
+    ///
+    /// Each element's forces move with each unknown as `dFz = dFz/dUP dUP + dFz/dtheta
+    /// dtheta` (likewise `dFq`); the element sensitivities are summed per annulus against
+    /// azimuth functions ([`AnnulusMoments`]), from which each unknown's derivatives follow
+    /// once per annulus, and weighted by the annulus' constant weights.
+    pub fn pass(
+        &self,
+        layout: &Layout,
+        s: &State,
+        field: &Inflow,
+        balances: &mut [AnnulusBalance],
+    ) -> PassSums {
         let d = self.d;
+        let mu = self.case.mu;
+        let n = layout.len;
+        let unknowns = &layout.unknowns[..n];
         let lambda_0 = self.lambda_0(s);
+        let dl0_dalpha = mu / s.alpha.cos().powi(2);
         let n_psi = self.trig.len() as f64;
         let a_ref = d.polar.lift_slope * d.solidity;
-        let mut out = DiskLoads { max_alpha: f64::NEG_INFINITY, converged: true, ..Default::default() };
-        let (mut lambda_thrust, mut thrust_abs) = (0.0, 0.0);
-        let mut lambda_area = 0.0;
-        let (mut area, mut q_area) = (0.0, 0.0);
-        for (st, &li) in self.stations.iter().zip(&field.li) {
-            let w = st.dr / n_psi;
-            let area_w = st.r * w;
-            for &(sp, cp) in &self.trig {
-                let lambda = Self::lambda_at(lambda_0, li, field, st.r, (sp, cp));
-                let el = self.element(st, (sp, cp), s, lambda);
+        let mut out = PassSums {
+            sums: [0.0; N_SUMS],
+            d_sums: [[0.0; MAX_DENSE]; N_SUMS],
+            schur: [[0.0; MAX_DENSE]; N_SUMS],
+            schur_h: [0.0; N_SUMS],
+            annulus_merit: 0.0,
+            area: 0.0,
+            loads: DiskLoads { max_alpha: f64::NEG_INFINITY, converged: true, ..Default::default() },
+        };
+        let (mut area, mut q_area) = (0.0f64, 0.0f64);
+        let basis = Basis::of(layout);
+        for (j, ring) in self.rings.iter().enumerate() {
+            let r = ring.st.r;
+            let li = field.li[j];
+            let mut a = AnnulusMoments::default();
+            let mut v = AnnulusValues { max_alpha: f64::NEG_INFINITY, ..Default::default() };
+            for &(sp, cp) in self.trig {
+                let shape = 1.0 + field.kx * r * cp + field.ky * r * sp;
+                let lambda = lambda_0 + li * shape;
+                let el = self.element(ring, (sp, cp), s, lambda);
                 let beta = s.beta0 + s.beta1c * cp + s.beta1s * sp;
-                out.ct += el.fz * w;
-                out.cq += el.fq * st.r * w;
-                out.ch += (el.fq * sp - el.fz * beta * cp) * w;
-                // M_beta(psi) = integral 1/2 u^2 (c(r)/c_e)(cn/a) r dr = integral dFz r dr / (sigma_e a).
-                let m = el.fz * st.r * w / a_ref;
-                out.flap[0] += m;
-                out.flap[1] += 2.0 * m * cp;
-                out.flap[2] += 2.0 * m * sp;
-                out.cp_induced += (lambda - lambda_0) * el.fz * w;
-                lambda_thrust += lambda * el.fz.abs() * w;
-                thrust_abs += el.fz.abs() * w;
-                lambda_area += lambda * area_w;
-                out.lambda_i_mean += (lambda - lambda_0) * area_w;
-                area += area_w;
-                q_area += el.u2 * area_w;
-                if el.ut < 0.0 {
-                    out.reverse_fraction += area_w;
-                } else if el.chordwise {
-                    if el.stalled {
-                        out.stall_fraction += el.u2 * area_w;
+                v.add(&el, (sp, cp), beta, lambda, lambda - lambda_0);
+                a.add(&el, (sp, cp), beta, lambda, basis);
+            }
+            let weights = AnnulusWeights { w: ring.w, r, a_ref };
+            v.accumulate(&weights, &mut out.sums, &mut out.loads);
+            area += r * ring.w * n_psi;
+            q_area += r * ring.w * v.q;
+            let kind = |k: usize| {
+                a.rows(&KindCoefficients::of(
+                    k,
+                    r,
+                    ring.theta_slope,
+                    li,
+                    (field.kx, field.ky),
+                    mu,
+                    dl0_dalpha,
+                ))
+            };
+            // d (sum over psi of dFz) by each dense unknown.
+            let mut thrust_dense = [0.0; MAX_DENSE];
+            for (m, u) in unknowns.iter().enumerate() {
+                let rows = kind(*u as usize);
+                thrust_dense[m] = rows[0];
+                for (q, value) in weighted(&weights, &rows).into_iter().enumerate() {
+                    out.d_sums[q][m] += value;
+                }
+            }
+            if layout.per_annulus {
+                let m = annulus_momentum(r, ring.st.tip_k, ring.st.hub_k, mu, lambda_0, li, d.small_angle);
+                let b = &mut balances[j];
+                b.h = m.value - v.fz / n_psi;
+                let scale = 4.0 * r * (mu * mu + (lambda_0 + li).powi(2)).sqrt().max(1e-12);
+                let own = kind(KIND_ANNULUS_INFLOW);
+                b.d_li = (m.d_li - own[0] / n_psi).max(MIN_BALANCE_SLOPE * scale);
+                for (k, u) in unknowns.iter().enumerate() {
+                    let explicit = if *u == Unknown::DiskAngle { m.d_lambda_0 * dl0_dalpha } else { 0.0 };
+                    b.d_dense[k] = explicit - thrust_dense[k] / n_psi;
+                }
+                out.annulus_merit += (b.h / scale).powi(2);
+                for (q, sum_li) in weighted(&weights, &own).into_iter().enumerate() {
+                    let f = sum_li / b.d_li;
+                    out.schur_h[q] += f * b.h;
+                    for k in 0..n {
+                        out.schur[q][k] += f * b.d_dense[k];
                     }
-                    out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
                 }
             }
         }
-        out.lambda_bar = if thrust_abs > 1e-12 { lambda_thrust / thrust_abs } else { lambda_area / area };
-        out.lambda_i_mean /= area;
-        out.reverse_fraction /= area;
-        out.stall_fraction /= q_area.max(1e-300);
-        if out.max_alpha == f64::NEG_INFINITY {
-            out.max_alpha = 0.0;
+        out.area = area;
+        let sums = &out.sums;
+        let loads = &mut out.loads;
+        loads.ct = sums[Sum::Ct as usize];
+        loads.ch = sums[Sum::Ch as usize];
+        loads.flap = [sums[Sum::M0 as usize], sums[Sum::M1c as usize], sums[Sum::M1s as usize]];
+        loads.lambda_bar = mean_inflow(sums, area).0;
+        loads.lambda_i_mean /= area;
+        loads.reverse_fraction /= area;
+        loads.stall_fraction /= q_area.max(1e-300);
+        if loads.max_alpha == f64::NEG_INFINITY {
+            loads.max_alpha = 0.0;
         }
         out
     }
 
-    /// Solves the inflow at state `s` (from `field`, updated) and integrates. Should a
-    /// solve ever leave a non-finite inflow, the field falls back to Glauert's mean inflow
-    /// of the disk's thrust without gradients and the loads are flagged not converged:
-    /// the outputs stay finite.
-    pub fn loads(&self, s: &State, field: &mut InflowField) -> DiskLoads {
-        let mut converged = self.solve_inflow(s, field);
-        if !(field.kx.is_finite() && field.ky.is_finite() && field.li.iter().all(|v| v.is_finite())) {
-            converged = false;
-            let zero = InflowField { li: vec![0.0; field.li.len()], kx: 0.0, ky: 0.0 };
-            let ct = self.integrate(s, &zero).ct;
-            let li = glauert_inflow(
-                if ct.is_finite() { ct } else { 0.0 },
-                self.case.mu,
-                self.lambda_0(s),
-                KAPPA_F,
-            );
-            *field = InflowField { li: vec![li; field.li.len()], kx: 0.0, ky: 0.0 };
-        }
-        let mut l = self.integrate(s, field);
-        l.converged = converged;
-        l
-    }
-
-    /// The starting inflow field: Glauert's mean inflow of `ct` everywhere, no gradients.
-    pub fn initial_field(&self, s: &State, ct: f64) -> InflowField {
-        let li = glauert_inflow(ct, self.case.mu, self.lambda_0(s), 1.0);
-        InflowField { li: vec![li; self.stations.len()], kx: 0.0, ky: 0.0 }
+    /// Sets `field` to the starting inflow: Glauert's mean inflow (`kappa` 1) of `ct` on
+    /// every annulus, with Drees' gradients of that mean inflow (none for `uniform`).
+    pub fn initial_inflow(&self, s: &State, ct: f64, field: &mut Inflow) {
+        let lambda_0 = self.lambda_0(s);
+        let mean = glauert_inflow(ct, self.case.mu, lambda_0, 1.0);
+        field.li.clear();
+        field.li.resize(self.rings.len(), mean);
+        (field.kx, field.ky) = match self.case.inflow {
+            ForwardInflow::Uniform => (0.0, 0.0),
+            _ => drees(self.case.mu, lambda_0 + mean),
+        };
     }
 }
 
-/// A root of `f` (rising through zero, as momentum minus blade-element loading does):
-/// walks from the zero-induction point `0` through `guess` with doubling steps until the
-/// sign changes, then Brent. Walking outward from zero induction lands on the root
-/// continuous with momentum theory, as in the hover path.
-fn walk_root(f: impl Fn(f64) -> (f64, ()), guess: f64) -> (f64, bool) {
-    let (f0, _) = f(0.0);
-    if f0 == 0.0 {
-        return (0.0, true);
+/// The mean inflow ratio `lambda_bar` of a pass's sums and `d lambda_bar / d sums`: thrust
+/// weighted (`LambdaThrust / Thrust`), or area weighted on an unloaded disk.
+pub fn mean_inflow(sums: &[f64; N_SUMS], area: f64) -> (f64, [f64; N_SUMS]) {
+    let mut d = [0.0; N_SUMS];
+    let thrust = sums[Sum::Thrust as usize];
+    if thrust > 1e-12 {
+        let lt = sums[Sum::LambdaThrust as usize];
+        d[Sum::LambdaThrust as usize] = 1.0 / thrust;
+        d[Sum::Thrust as usize] = -lt / (thrust * thrust);
+        (lt / thrust, d)
+    } else {
+        d[Sum::LambdaArea as usize] = 1.0 / area;
+        (sums[Sum::LambdaArea as usize] / area, d)
     }
-    // The root lies on the side where f rises to zero: above 0 when f(0) < 0.
-    let dir = -f0.signum();
-    let mut b = if guess * dir > 0.0 { 1.02 * guess } else { dir * 1e-3 };
-    let (mut a, mut fa) = (0.0, f0);
-    let (mut fb, _) = f(b);
-    let mut step = b.abs();
-    let mut steps = 0;
-    while fb.signum() == f0.signum() && fb != 0.0 {
-        if steps == MAX_INFLOW_BRACKET {
-            return (b, false);
-        }
-        a = b;
-        fa = fb;
-        step *= 2.0;
-        b += dir * step;
-        fb = f(b).0;
-        steps += 1;
-    }
-    let root = brent(&f, a, fa, (), b, fb, (), LAMBDA_TOL, MAX_INFLOW_ITER);
-    (root.x, root.converged)
 }

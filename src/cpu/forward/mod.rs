@@ -1,6 +1,7 @@
 //! Forward flight on the CPU path (physics.md, "Forward flight"): the disk of blade
-//! elements ([`disk`]), the inflow models ([`inflow`]), the trim ([`trim`]), and the
-//! outputs of one design ([`evaluate_forward`]). The GPU twin is `shaders/forward.wgsl`.
+//! elements and its pass ([`disk`]), the inflow models ([`inflow`]), the coupled trim
+//! ([`trim`]), and the outputs of one design ([`evaluate_forward`]). The GPU twins are in
+//! `shaders/forward/`.
 //!
 //! Power breakdown (coefficients; each documented in `output::columns`):
 //! - `cp_induced = integral (lambda_i + lambda_c) dCT` (induced plus climb, as in hover);
@@ -24,7 +25,7 @@ use crate::model::options::ForwardSettings;
 use crate::model::params::{Param, ParamValues};
 use crate::model::result::{ForwardResult, HoverResult};
 use crate::model::status;
-use disk::{Disk, FlightCase};
+use disk::{fill_rings, fill_trig, Disk, FlightCase, Ring};
 use inflow::glauert_inflow;
 
 impl FlightCase {
@@ -46,13 +47,31 @@ impl FlightCase {
 /// forward-flight design is flagged `stalled`.
 pub const STALL_FLAG_FRACTION: f64 = 0.01;
 
+/// Per-thread working memory of forward-flight designs, reused from design to design (no
+/// allocation per design once sized).
+#[derive(Default)]
+pub struct ForwardScratch {
+    stations: Vec<Station>,
+    rings: Vec<Ring>,
+    trig: Vec<(f64, f64)>,
+    trim: trim::Workspace,
+}
+
 /// Evaluates one forward-flight design on the CPU path.
-pub fn evaluate_forward(d: &Design, case: FlightCase, settings: ForwardSettings) -> HoverResult {
+pub fn evaluate_forward(
+    d: &Design,
+    case: FlightCase,
+    settings: ForwardSettings,
+    scratch: &mut ForwardScratch,
+) -> HoverResult {
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
-    let mut st = vec![zero; d.radial_stations as usize];
-    let n = stations(d, &mut st);
-    let disk = Disk::new(d, &st[..n], case, settings.azimuth_stations);
-    let t = trim::trim(&disk, d.ct_target);
+    scratch.stations.resize(d.radial_stations as usize, zero);
+    let n = stations(d, &mut scratch.stations);
+    let n_psi = settings.azimuth_stations as usize;
+    fill_rings(d, &scratch.stations[..n], n_psi, &mut scratch.rings);
+    fill_trig(n_psi, &mut scratch.trig);
+    let disk = Disk { d, rings: &scratch.rings, case, trig: &scratch.trig };
+    let t = trim::trim(&disk, d.ct_target, &mut scratch.trim);
     let s = t.state;
     let l = t.loads;
     let mu = case.mu;
