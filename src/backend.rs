@@ -3,7 +3,6 @@
 use crate::cpu::evaluator::CpuEvaluator;
 use crate::eval::Evaluator;
 use crate::gpu::{AdapterPolicy, GpuContext, GpuEvaluator};
-use crate::sweep::Sweep;
 
 /// The `--backend` choice.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -56,25 +55,6 @@ pub fn select(kind: BackendKind) -> anyhow::Result<Box<dyn Evaluator>> {
                 Ok(Box::new(CpuEvaluator::default()))
             }
         },
-    }
-}
-
-/// Why `sweep` runs on the CPU path only, if it does: mission mode has no GPU kernel.
-pub fn cpu_only(sweep: &Sweep) -> Option<&'static str> {
-    sweep.mission.as_ref().map(|_| "mode \"mission\" has no GPU kernel")
-}
-
-/// Builds the evaluator for `kind` and `sweep`: [`select`], except that a CPU-only sweep
-/// ([`cpu_only`]) runs on the CPU path under `auto` (with one line on stderr) and is
-/// refused under `gpu`, before wgpu is touched.
-pub fn select_for(kind: BackendKind, sweep: &Sweep) -> anyhow::Result<Box<dyn Evaluator>> {
-    match (kind, cpu_only(sweep)) {
-        (BackendKind::Auto, Some(why)) => {
-            eprintln!("rotorsweep: {why}: using the CPU path");
-            Ok(Box::new(CpuEvaluator::default()))
-        }
-        (BackendKind::Gpu, Some(why)) => anyhow::bail!("--backend gpu: {why}: use --backend cpu (or auto)"),
-        _ => select(kind),
     }
 }
 

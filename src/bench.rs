@@ -129,24 +129,13 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
         Some(p) => vec![(p.display().to_string(), parse::load(p)?)],
         None => builtin(),
     };
-    // A CPU-only sweep (mission mode) is timed on the CPU path alone; `gpu` refuses it.
-    let cpu_only = grids.iter().find_map(|(_, s)| backend::cpu_only(s));
-    if let (BackendKind::Gpu, Some(why)) = (kind, cpu_only) {
-        anyhow::bail!("--backend gpu: {why}: use --backend cpu");
-    }
-    let mut gpu = if kind == BackendKind::Cpu || cpu_only.is_some() {
-        None
-    } else {
-        backend::gpu_evaluator(kind == BackendKind::Gpu)?
-    };
+    let mut gpu =
+        if kind == BackendKind::Cpu { None } else { backend::gpu_evaluator(kind == BackendKind::Gpu)? };
     let mut cpu = CpuEvaluator::default();
     println!("rotorsweep bench ({} build)", if cfg!(debug_assertions) { "debug" } else { "release" });
     println!("CPU: {}", cpu.info().adapter);
     if let Some(g) = &gpu {
         println!("GPU: {}", g.info().adapter);
-    }
-    if let Some(why) = cpu_only {
-        println!("GPU: none ({why})");
     }
     for (label, s) in &grids {
         let n = s.len();

@@ -95,7 +95,7 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                 PathBuf::from("out")
                     .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))
             });
-            let mut evaluator = backend::select_for(backend, &s)?;
+            let mut evaluator = backend::select(backend)?;
             let interrupt = Arc::new(AtomicBool::new(false));
             let flag = interrupt.clone();
             // Ctrl-C sets the flag; the run stops after the chunk in hand, writing nothing.

@@ -1,15 +1,15 @@
-//! Forward flight on the GPU path (`shaders/forward.wgsl`) against the CPU reference
-//! (`cpu::forward`): seeded random designs and the shipped forward sweeps, design by
-//! design.
+//! Forward flight on the GPU path (`shaders/forward/`, one workgroup per design) against
+//! the CPU reference (`cpu::forward`): seeded random designs across the parameter space on
+//! the shipped 40 x 36 disk and on other disks, and every design of the shipped forward
+//! sweeps, design by design.
 //!
 //! Adapter policy as in `tests/gpu_vs_cpu.rs` (lavapipe in CI; skipped loudly without an
 //! adapter unless `ROTORSWEEP_REQUIRE_GPU=1`). Run in release mode.
 //!
 //! llvmpipe (lavapipe) caps an invocation at 65535 loop iterations in all; the kernel
-//! detects the cut and the GPU path refuses such designs with an error. The designs here
-//! use small discretizations (4-8 radial by 8-12 azimuth stations; the shipped sweeps
-//! reduced to 8 x 12 on software adapters) so that most fit; each design is evaluated
-//! alone, a refused one is counted, and at least `MIN_COMPARED_FRACTION` must compare.
+//! detects the cut (a canary loop) and the GPU path refuses such a chunk with an error.
+//! With one workgroup per design each invocation's loops stay short: no design here may be
+//! refused.
 //!
 //! Status rule: identical bits, except `stalled` where the CPU's stalled share of the
 //! dynamic pressure lies within `STALL_FLAG_EPS` of the flag's threshold (f32 sums).
@@ -19,26 +19,22 @@
 
 mod common;
 use common::gpu_context;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::cpu::forward::STALL_FLAG_FRACTION;
 use rotorsweep::eval::Evaluator;
+use rotorsweep::gpu::layout::MAX_FORWARD_STATIONS;
 use rotorsweep::gpu::GpuEvaluator;
-use rotorsweep::model::options::Mode;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED};
-use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::Sweep;
 use std::path::Path;
 
-const CP_REL: f64 = 2e-3;
+const CP_REL: f64 = 1e-3;
 const CP_FLOOR: f64 = 1e-5;
 const CT_REL: f64 = 1e-3;
-const CONTROL_DEG: f64 = 0.02;
+const CONTROL_DEG: f64 = 0.01;
 const STALL_FLAG_EPS: f64 = 2e-3;
 const MAX_EXCEPTION_FRACTION: f64 = 0.05;
-const MIN_COMPARED_FRACTION: f64 = 0.8;
 
 /// The results of design `i`, or the error.
 fn one(ev: &mut dyn Evaluator, sweep: &Sweep, i: u64) -> anyhow::Result<HoverResult> {
@@ -152,91 +148,9 @@ impl Report {
             (self.exceptions.len() as f64) <= MAX_EXCEPTION_FRACTION * self.compared.max(1) as f64,
             "too many near-boundary exceptions"
         );
-        assert!(
-            self.compared as f64 >= MIN_COMPARED_FRACTION * total as f64,
-            "only {} of {total} designs compared",
-            self.compared
-        );
+        assert_eq!(self.refused, 0, "designs refused for cut loops");
+        assert_eq!(self.compared, total, "only {} of {total} designs compared", self.compared);
     }
-}
-
-/// One random forward-flight design (a one-design sweep).
-fn random_design(seed: u64, table: Option<&Path>) -> Sweep {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let r = &mut rng;
-    let radius = r.random_range(3.0..9.0);
-    let inflow = ["bemt", "glauert", "uniform"][r.random_range(0..3)];
-    let trimmed = r.random_bool(0.7);
-    let control = if trimmed {
-        format!("thrust_coefficient = {:?}", r.random_range(0.003..0.011))
-    } else {
-        format!("collective_deg = {:?}", r.random_range(2.0..12.0))
-    };
-    // Propulsive trim balances a thrust target (fixed collective takes a disk angle).
-    let angle = if trimmed && r.random_bool(0.6) {
-        format!("flat_plate_area_m2 = {:?}", r.random_range(0.005..0.02) * radius * radius)
-    } else {
-        format!("disk_angle_deg = {:?}", r.random_range(-10.0..4.0))
-    };
-    let climb = if r.random_bool(0.8) { 0.0 } else { r.random_range(0.0..5.0) };
-    let small_angle = r.random_bool(0.15) && table.is_none();
-    let airfoil = match table {
-        Some(t) => format!("table = {:?}", t.display().to_string()),
-        None => format!(
-            "lift_slope = {:?}\nalpha0_deg = {:?}\ncd0 = {:?}\ncl_max = {:?}\nmach_crit = {:?}\ncompressibility = {}",
-            r.random_range(5.0..6.5),
-            r.random_range(-2.0..0.5),
-            r.random_range(0.007..0.014),
-            r.random_range(1.1..1.6),
-            r.random_range(0.7..0.85),
-            r.random_bool(0.5),
-        ),
-    };
-    let text = format!(
-        r#"
-name = "random forward {seed}"
-mode = "forward"
-[rotor]
-radius_m = {radius:?}
-blades = {blades}
-root_cutout = {cutout:?}
-twist_deg = {twist:?}
-twist_kind = "{twist_kind}"
-taper = {taper:?}
-solidity = {solidity:?}
-tip_speed_mps = {tip_speed:?}
-lock_number = {lock:?}
-[airfoil]
-{airfoil}
-[operating]
-altitude_m = {altitude:?}
-{control}
-advance_ratio = {mu:?}
-{angle}
-climb_speed_mps = {climb:?}
-inflow = "{inflow}"
-tip_loss = "{tip_loss}"
-[numerics]
-radial_stations = {radial}
-azimuth_stations = {azimuth}
-small_angle = {small_angle}
-"#,
-        blades = r.random_range(2..=5u32),
-        cutout = r.random_range(0.05..0.25),
-        twist = r.random_range(-20.0..0.0),
-        twist_kind = if r.random_bool(0.2) { "ideal" } else { "linear" },
-        taper = r.random_range(0.5..1.0),
-        solidity = r.random_range(0.05..0.12),
-        tip_speed = r.random_range(180.0..230.0),
-        lock = r.random_range(4.0..10.0),
-        altitude = r.random_range(0.0..3000.0),
-        mu = r.random_range(0.0..0.5),
-        tip_loss = if r.random_bool(0.7) { "prandtl" } else { "none" },
-        radial = r.random_range(4..=8u32),
-        azimuth = r.random_range(8..=12u32),
-    );
-    parse_str(Path::new(&format!("random-forward-{seed}.toml")), &text)
-        .unwrap_or_else(|e| panic!("{e}\n{text}"))
 }
 
 /// Evaluates design `i` of `sweep` on both paths and compares (a refusal for cut loops
@@ -245,7 +159,10 @@ fn compare_design(report: &mut Report, gpu: &mut GpuEvaluator, label: &str, swee
     let c = one(&mut CpuEvaluator::default(), sweep, i).expect("CPU path");
     match one(gpu, sweep, i) {
         Ok(g) => report.compare(label, &c, &g),
-        Err(e) if e.to_string().contains("loops early") => report.refused += 1,
+        Err(e) if e.to_string().contains("loops early") => {
+            eprintln!("refused: {label}");
+            report.refused += 1
+        }
         Err(e) => panic!("{label}: {e}"),
     }
 }
@@ -258,7 +175,13 @@ fn random_forward_designs_match_the_cpu() {
     let mut report = Report::default();
     let n = 120;
     for seed in 0..n {
-        let sweep = random_design(seed, (seed % 4 == 3).then_some(table.as_path()));
+        let table = (seed % 4 == 3).then_some(table.as_path());
+        // A third on the shipped 40 x 36 disk, the rest on disks of 4..40 x 8..36 stations.
+        let sweep = if seed % 3 == 0 {
+            common::random_forward_sweep(seed, table, 40..=40, 36..=36)
+        } else {
+            common::random_forward_sweep(seed, table, 4..=40, 8..=36)
+        };
         compare_design(&mut report, &mut ev, &format!("seed {seed}"), &sweep, 0);
     }
     report.check(n as usize);
@@ -267,50 +190,41 @@ fn random_forward_designs_match_the_cpu() {
 #[test]
 fn shipped_forward_sweeps_match_the_cpu() {
     let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
-    let software = ctx.is_software();
     let mut ev = GpuEvaluator::new(ctx);
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
     let mut report = Report::default();
     let mut total = 0;
     for name in ["forward_power_curve.toml", "forward_design_map.toml"] {
-        let mut sweep = rotorsweep::sweep::parse::load(&dir.join(name)).expect("shipped sweep parses");
-        // Within llvmpipe's loop cap: the same designs on a coarser disk.
-        if software {
-            sweep.options.radial_stations = 8;
-            if let Mode::Forward(f) = &mut sweep.options.mode {
-                f.azimuth_stations = 12;
-            }
-        }
-        let len = sweep.len();
-        let step = (len / 12).max(1);
-        for i in (0..len).step_by(step as usize) {
+        // The shipped 40 x 36 disk, every design: the whole sweep on each path.
+        let sweep = rotorsweep::sweep::parse::load(&dir.join(name)).expect("shipped sweep parses");
+        let cpu = common::evaluate(&sweep);
+        let gpu = all(&mut ev, &sweep).expect("GPU path");
+        for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
             total += 1;
-            compare_design(&mut report, &mut ev, &format!("{name} design {i}"), &sweep, i);
+            report.compare(&format!("{name} design {i}"), c, g);
         }
     }
     report.check(total);
 }
 
+/// Every design of `sweep` on the GPU path, in index order.
+fn all(ev: &mut dyn Evaluator, sweep: &Sweep) -> anyhow::Result<Vec<HoverResult>> {
+    let mut out = Vec::new();
+    ev.evaluate(sweep, 0..sweep.len(), &mut |_, chunk| {
+        out.extend_from_slice(chunk);
+        Ok(())
+    })?;
+    Ok(out)
+}
+
 #[test]
-fn designs_beyond_the_gpu_limits_are_refused_not_truncated() {
+fn designs_beyond_the_gpu_limits_are_refused() {
     let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
-    let software = ctx.is_software();
     let mut ev = GpuEvaluator::new(ctx);
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
     let mut sweep = rotorsweep::sweep::parse::load(&dir.join("forward_power_curve.toml")).expect("parses");
-    // The shipped 40 x 36 disk: beyond llvmpipe's loop cap, within a hardware GPU's means.
-    match (one(&mut ev, &sweep, 10), software) {
-        (Err(e), true) => assert!(e.to_string().contains("loops early"), "{e}"),
-        (Ok(g), false) => {
-            let c = one(&mut CpuEvaluator::default(), &sweep, 10).expect("CPU path");
-            let mut report = Report::default();
-            report.compare("forward_power_curve.toml design 10", &c, &g);
-            report.check(1);
-        }
-        (r, _) => panic!("software adapter {software}: {:?}", r.map(|g| g.cp)),
-    }
-    // More radial stations than the kernel's inflow arrays hold.
-    sweep.options.radial_stations = 200;
-    let e = one(&mut ev, &sweep, 0).expect_err("200 radial stations");
-    assert!(e.to_string().contains("at most 128 radial stations"), "{e}");
+    // More radial stations than the kernel's workgroup holds annuli for.
+    sweep.options.radial_stations = MAX_FORWARD_STATIONS as u32 + 1;
+    let e = one(&mut ev, &sweep, 0).expect_err("too many radial stations");
+    assert!(e.to_string().contains(&format!("at most {MAX_FORWARD_STATIONS} radial stations")), "{e}");
 }

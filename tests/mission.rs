@@ -3,11 +3,12 @@
 //! of hover-mode and forward-mode evaluations of the same rotor; the mission powers are
 //! their documented weighted means; the Pareto front and the constrained optimum are what
 //! a brute-force search over `points.csv` finds; bad `[mission]` input is one line naming
-//! the key; the GPU path refuses the mode.
+//! the key; the GPU path gives the same results and the same Pareto designs.
 
 mod common;
 use common::{evaluate, rel, sweep};
-use rotorsweep::backend::{select_for, BackendKind};
+use rotorsweep::eval::Evaluator;
+use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::status::{self, cruise_flags, status_text};
 use rotorsweep::sweep::parse::parse_str;
 use std::collections::HashMap;
@@ -397,21 +398,48 @@ fn bad_mission_input_is_one_line_naming_the_key() {
 }
 
 #[test]
-fn the_gpu_backend_refuses_mission_mode_and_auto_runs_it_on_the_cpu_path() {
-    let s = sweep(&mission_text(AXES, "cruise_advance_ratios = 0.3", ""));
-    let e = select_for(BackendKind::Gpu, &s).err().expect("--backend gpu refuses mission mode").to_string();
-    assert!(e.contains("mission") && e.contains("--backend cpu"), "{e}");
-    for kind in [BackendKind::Auto, BackendKind::Cpu] {
-        assert_eq!(select_for(kind, &s).unwrap().info().backend, "cpu");
-    }
-    let dir = scratch("gpu");
-    let (out, o) =
-        run_text(&dir, &mission_text(AXES, "cruise_advance_ratios = 0.3", ""), &["--backend", "gpu"]);
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        !o.status.success() && stderr.lines().count() == 1 && stderr.contains("--backend cpu"),
-        "{stderr}"
+fn mission_mode_on_the_gpu_path_matches_the_cpu_path_and_finds_the_same_pareto_designs() {
+    let Some(ctx) = common::gpu_context("GPU mission comparison") else { return };
+    let axes = "twist_deg = { from = -20.0, to = -8.0, steps = 4 }\nsolidity = [0.06, 0.07, 0.08]\ntaper = [1.0, 0.7]";
+    let text = mission_text(
+        axes,
+        "cruise_advance_ratios = [0.2, 0.3]\nhover_weight = 0.2\ncruise_weights = [0.5, 0.3]",
+        "",
     );
-    assert!(!out.exists());
-    let _ = std::fs::remove_dir_all(&dir);
+    let s = sweep(&text);
+    let cpu = evaluate(&s);
+    let mut gpu = Vec::new();
+    GpuEvaluator::new(ctx)
+        .evaluate(&s, 0..s.len(), &mut |_, chunk| {
+            gpu.extend_from_slice(chunk);
+            Ok(())
+        })
+        .expect("the GPU path evaluates mission sweeps");
+    assert_eq!(gpu.len(), cpu.len());
+    for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
+        assert_eq!(status_text(g.status), status_text(c.status), "design {i}");
+        let (cm, gm) = (c.mission.expect("mission outputs"), g.mission.expect("mission outputs"));
+        for (what, a, b) in [
+            ("hover power", g.power_kw, c.power_kw),
+            ("cruise power", gm.cruise_power_kw, cm.cruise_power_kw),
+            ("mission power", gm.mission_power_kw, cm.mission_power_kw),
+        ] {
+            assert!(rel(a, b) < 1e-3, "design {i}: {what} {a} (GPU) vs {b} (CPU)");
+        }
+        let (cf, gf) = (c.figure_of_merit.unwrap(), g.figure_of_merit.unwrap());
+        assert!((cf - gf).abs() < 1e-4, "design {i}: FM {gf} (GPU) vs {cf} (CPU)");
+    }
+    // Through the binary: the same Pareto designs on both paths.
+    let front = |backend: &str| {
+        let dir = scratch(&format!("pareto-{backend}"));
+        let (out, o) = run_text(&dir, &text, &["--backend", backend]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let (header, rows) = read_csv(&out.join("pareto.csv"));
+        let k = header.iter().position(|h| h == "design_index").expect("design_index column");
+        let _ = std::fs::remove_dir_all(&dir);
+        rows.iter().map(|r| r[k].clone()).collect::<Vec<_>>()
+    };
+    let (on_cpu, on_gpu) = (front("cpu"), front("gpu"));
+    assert!(!on_cpu.is_empty());
+    assert_eq!(on_gpu, on_cpu, "Pareto designs (GPU vs CPU)");
 }

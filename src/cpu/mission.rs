@@ -1,6 +1,7 @@
 //! One mission design (`model::mission`): the hover condition and every cruise point,
 //! each by the evaluator of its own mode (`evaluate_hover`, `evaluate_forward`), on the
-//! same rotor. CPU path only: there is no WGSL twin.
+//! same rotor, combined by [`crate::model::mission::Mission::combine`]. The GPU path
+//! composes the same from its hover and forward-flight kernels (`gpu::dispatch`).
 
 use crate::cpu::evaluator::DesignScratch;
 use crate::cpu::forward::disk::FlightCase;
@@ -9,13 +10,10 @@ use crate::cpu::hover::evaluate_hover;
 use crate::model::design::Design;
 use crate::model::mission::{Mission, MAX_CRUISE_POINTS};
 use crate::model::params::Param;
-use crate::model::result::{HoverResult, MissionResult};
-use crate::model::status::cruise_flags;
+use crate::model::result::HoverResult;
 use crate::sweep::Sweep;
 
-/// Evaluates design `index` of `sweep`, whose `[mission]` is `mission`: the hover outputs
-/// (trimmed to the thrust target), with the cruise points' flags added to the status and
-/// their powers in `mission`.
+/// Evaluates design `index` of `sweep`, whose `[mission]` is `mission`.
 pub fn evaluate_mission(
     sweep: &Sweep,
     mission: &Mission,
@@ -24,22 +22,13 @@ pub fn evaluate_mission(
 ) -> HoverResult {
     let p = sweep.design_params(index);
     let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
-    let mut r = evaluate_hover(&d, &mut scratch.hover);
-    let mut cruise_point_kw = [0.0; MAX_CRUISE_POINTS];
-    for (kw, c) in cruise_point_kw.iter_mut().zip(&mission.cruise) {
+    let hover = evaluate_hover(&d, &mut scratch.hover);
+    let mut cruise = [HoverResult::default(); MAX_CRUISE_POINTS];
+    for (f, c) in cruise.iter_mut().zip(&mission.cruise) {
         let mut q = p;
         q[Param::AdvanceRatio.index()] = c.advance_ratio;
-        let f =
+        *f =
             evaluate_forward(&d, FlightCase::new(&q, mission.forward), mission.forward, &mut scratch.forward);
-        r.status |= cruise_flags(f.status);
-        *kw = f.power_kw;
     }
-    let n = mission.cruise.len();
-    r.mission = Some(MissionResult {
-        cruise_points: n,
-        cruise_point_kw,
-        cruise_power_kw: mission.cruise_power_kw(&cruise_point_kw[..n]),
-        mission_power_kw: mission.mission_power_kw(r.power_kw, &cruise_point_kw[..n]),
-    });
-    r
+    mission.combine(hover, &cruise[..mission.cruise.len()])
 }

@@ -136,10 +136,11 @@ impl Pipeline {
         polar: PolarSource,
     ) -> anyhow::Result<Pipeline> {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let (name, text) = kernel.source();
+        let parts = kernel.source();
+        let name = parts[0].0;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(name),
-            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(text, polar))),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(parts, polar))),
         });
         let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
             binding,

@@ -409,7 +409,8 @@ impl GpuEvaluator {
             for (slot, &d) in header.base_digits.iter_mut().zip(&digits) {
                 *slot = d as u32;
             }
-            let wg = ctx.workgroup_size;
+            // Hover: designs per invocation; forward flight: one workgroup per design.
+            let wg = if kernel == Kernel::Forward { 1 } else { ctx.workgroup_size };
             let groups = count.div_ceil(wg);
             let gx = groups.min(max_x);
             let gy = groups.div_ceil(gx);
@@ -501,6 +502,40 @@ impl GpuEvaluator {
     }
 }
 
+impl GpuEvaluator {
+    /// Mission sweeps (`Sweep::mission_parts`): per chunk, the hover kernel at the hover
+    /// condition and the forward-flight kernel at each cruise point, over the same designs,
+    /// combined on the host by `Mission::combine` (as the CPU path combines its evaluators).
+    fn evaluate_mission(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
+        let (hover, cruise) = sweep.mission_parts().expect("a mission sweep");
+        let mission = sweep.mission.as_ref().expect("a mission sweep");
+        let chunk = u64::from(self.chunk.min(FORWARD_MAX_CHUNK));
+        let mut parts: Vec<Vec<HoverResult>> = vec![Vec::new(); 1 + cruise.len()];
+        let mut start = range.start;
+        while start < range.end {
+            let end = (start + chunk).min(range.end);
+            for (part, s) in parts.iter_mut().zip(std::iter::once(&hover).chain(&cruise)) {
+                part.clear();
+                let mut keep = |_: u64, results: &[HoverResult]| {
+                    part.extend_from_slice(results);
+                    Ok(())
+                };
+                self.run_chunks(s, start..end, None, Some(&mut keep), &mut |_| Ok(()))?;
+            }
+            let (hover_part, cruise_parts) = parts.split_first().expect("the hover part");
+            let combined: Vec<HoverResult> = (0..hover_part.len())
+                .map(|i| {
+                    let points: Vec<HoverResult> = cruise_parts.iter().map(|c| c[i]).collect();
+                    mission.combine(hover_part[i], &points)
+                })
+                .collect();
+            sink(start, &combined)?;
+            start = end;
+        }
+        Ok(())
+    }
+}
+
 /// The kernel that evaluates `sweep`'s designs.
 fn kernel_of(sweep: &Sweep) -> Kernel {
     match sweep.options.mode {
@@ -520,6 +555,9 @@ impl Evaluator for GpuEvaluator {
     }
 
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
+        if sweep.mission.is_some() {
+            return self.evaluate_mission(sweep, range, sink);
+        }
         self.run_chunks(sweep, range, None, Some(sink), &mut |_| Ok(()))
     }
 

@@ -14,9 +14,7 @@ use bytemuck::{Pod, Zeroable};
 pub const MAX_AXES: usize = 32;
 const _: () = assert!(N_PARAMS <= MAX_AXES);
 
-/// Most radial stations of a forward-flight sweep on the GPU path (the size of the
-/// kernel's private inflow arrays; see `shaders/forward.wgsl`).
-pub const MAX_FORWARD_STATIONS: usize = 128;
+pub use crate::gpu::constants::MAX_FORWARD_STATIONS;
 
 /// Default invocations per workgroup of every kernel (`@workgroup_size(WORKGROUP_SIZE)`,
 /// a pipeline-overridable constant; see [`crate::gpu::context::workgroup_size`]).
@@ -69,7 +67,6 @@ pub const PRESENT_LOOPS_CUT: u32 = 8;
 const U32_CONSTANTS: &[(&str, u32)] = &[
     ("MAX_AXES", MAX_AXES as u32),
     ("MAX_STATIONS", MAX_STATIONS as u32),
-    ("MAX_FORWARD_STATIONS", MAX_FORWARD_STATIONS as u32),
     ("OPT_IDEAL_TWIST", OPT_IDEAL_TWIST),
     ("OPT_TIP_LOSS", OPT_TIP_LOSS),
     ("OPT_HUB_LOSS", OPT_HUB_LOSS),
@@ -489,7 +486,7 @@ mod tests {
 
     #[test]
     fn wgsl_structs_match_rust_layout() {
-        let src = compose(KERNELS[0].1, PolarSource::Table);
+        let src = compose(KERNELS[0], PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed WGSL parses");
         assert_layout!(&module, TableHeader { n_alpha, n_mach, n_bins, bin_scale });
         assert_layout!(
@@ -576,7 +573,7 @@ mod tests {
         assert_eq!(members, rust, "members and offsets of ReduceTotals");
         let (span, _) = wgsl_struct(&module, "Candidate");
         assert_eq!(span as usize, 8 + size_of::<ForwardRecord>(), "size of Candidate");
-        let src = compose(KERNELS[1].1, PolarSource::Table);
+        let src = compose(KERNELS[1], PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed forward WGSL parses");
         assert_layout!(
             &module,

@@ -4,6 +4,7 @@
 //!   adapter including software ones), the `devices` listing, and [`GpuContext`], built
 //!   once (device, pipeline, bind group layout, chunk buffers).
 //! - [`dispatch`]: [`GpuEvaluator`], the [`crate::eval::Evaluator`] of this path.
+//! - [`constants`]: the model constants shared with WGSL (generated into the prelude).
 //! - [`layout`]: the buffer structs shared with WGSL and the generated option constants.
 //! - [`reduce`]: the reductions on the device (`shaders/reduce.wgsl`) and the merge of
 //!   each chunk's reduced data into the host's reducers.
@@ -19,6 +20,7 @@
 //! # anyhow::Ok(())
 //! ```
 
+pub mod constants;
 pub mod context;
 pub mod dispatch;
 pub mod layout;

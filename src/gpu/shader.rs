@@ -9,7 +9,7 @@
 //! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `PRESENT_*`,
 //! `MAX_AXES`, `MAX_STATIONS`, `WORKGROUP_SIZE`). See `shaders/README.md`.
 
-use crate::gpu::layout;
+use crate::gpu::{constants, layout};
 use crate::model::{params::Param, status};
 
 /// The shared snippets, in concatenation order, with their file names.
@@ -56,8 +56,8 @@ pub enum Kernel {
 }
 
 impl Kernel {
-    /// File name and text of the kernel.
-    pub fn source(self) -> (&'static str, &'static str) {
+    /// File names and texts of the kernel's parts, in concatenation order.
+    pub fn source(self) -> &'static [(&'static str, &'static str)] {
         KERNELS[self as usize]
     }
 
@@ -70,10 +70,16 @@ impl Kernel {
     }
 }
 
-/// Every kernel: file name and text (indexed by [`Kernel`]).
-pub const KERNELS: &[(&str, &str)] = &[
-    ("hover.wgsl", include_str!("../../shaders/hover.wgsl")),
-    ("forward.wgsl", include_str!("../../shaders/forward.wgsl")),
+/// Every kernel: the file names and texts of its parts (indexed by [`Kernel`]). The forward
+/// kernel is one file per CPU module of `src/cpu/forward/`.
+pub const KERNELS: &[&[(&str, &str)]] = &[
+    &[("hover.wgsl", include_str!("../../shaders/hover.wgsl"))],
+    &[
+        ("forward/inflow.wgsl", include_str!("../../shaders/forward/inflow.wgsl")),
+        ("forward/disk.wgsl", include_str!("../../shaders/forward/disk.wgsl")),
+        ("forward/trim.wgsl", include_str!("../../shaders/forward/trim.wgsl")),
+        ("forward/main.wgsl", include_str!("../../shaders/forward/main.wgsl")),
+    ],
 ];
 
 /// Entry point of the hover kernel.
@@ -87,19 +93,18 @@ pub fn prelude() -> String {
     s.push_str(&Param::wgsl_constants());
     s.push_str(&status::wgsl_constants());
     s.push_str(&layout::wgsl_constants());
+    s.push_str(&constants::wgsl_constants());
     s
 }
 
-/// The full WGSL source of `kernel` (the text of one of [`KERNELS`]) with the section
+/// The full WGSL source of a kernel (the parts of one of [`KERNELS`]) with the section
 /// polar of `polar`.
-pub fn compose(kernel: &str, polar: PolarSource) -> String {
+pub fn compose(kernel: &[(&str, &str)], polar: PolarSource) -> String {
     let mut s = prelude();
-    for (name, text) in COMMON.iter().chain([polar.snippet()].iter()) {
+    for (name, text) in COMMON.iter().chain([polar.snippet()].iter()).chain(kernel) {
         s.push_str(&format!("\n// ---- {name} ----\n"));
         s.push_str(text);
     }
-    s.push_str("\n// ---- kernel ----\n");
-    s.push_str(kernel);
     s
 }
 
@@ -133,10 +138,10 @@ mod tests {
 
     #[test]
     fn every_kernel_parses_validates_and_writes_spirv() {
-        for ((name, text), polar) in
+        for (parts, polar) in
             KERNELS.iter().flat_map(|k| [PolarSource::Parametric, PolarSource::Table].map(|p| (k, p)))
         {
-            assert_valid_spirv(&compose(text, polar), &format!("{name} ({polar:?})"));
+            assert_valid_spirv(&compose(parts, polar), &format!("{} ({polar:?})", parts[0].0));
         }
     }
 }

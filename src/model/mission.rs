@@ -13,6 +13,8 @@
 //! `mission_power_kw` times the mission's duration.
 
 use crate::model::options::ForwardSettings;
+use crate::model::result::{HoverResult, MissionResult};
+use crate::model::status::cruise_flags;
 
 /// Most cruise points a mission may have (each adds a `cruiseK_power_kw` column).
 pub const MAX_CRUISE_POINTS: usize = 4;
@@ -46,6 +48,26 @@ impl Mission {
             .zip(cruise_kw)
             .fold((0.0, 0.0), |(s, w), (c, p)| (s + c.weight * p, w + c.weight));
         sum / weights
+    }
+
+    /// A mission design's result from its hover condition `hover` and its cruise points
+    /// `cruise` (one forward-flight result per entry of [`Mission::cruise`], in order): the
+    /// hover outputs, with the cruise points' flags added to the status and their powers and
+    /// the weighted means in `mission`. Both evaluation paths combine their results here.
+    pub fn combine(&self, mut hover: HoverResult, cruise: &[HoverResult]) -> HoverResult {
+        let mut cruise_point_kw = [0.0; MAX_CRUISE_POINTS];
+        for (kw, f) in cruise_point_kw.iter_mut().zip(cruise) {
+            hover.status |= cruise_flags(f.status);
+            *kw = f.power_kw;
+        }
+        let n = self.cruise.len();
+        hover.mission = Some(MissionResult {
+            cruise_points: n,
+            cruise_point_kw,
+            cruise_power_kw: self.cruise_power_kw(&cruise_point_kw[..n]),
+            mission_power_kw: self.mission_power_kw(hover.power_kw, &cruise_point_kw[..n]),
+        });
+        hover
     }
 
     /// The time-weighted mean power of the mission: hover at `hover_kw`, the cruise points

@@ -104,8 +104,7 @@ pub struct Sweep {
     /// The tabulated polar of `[airfoil] table`, shared by every design.
     pub table: Option<Arc<PolarTable>>,
     /// `mode = "mission"`: the cruise points and weights. `options.mode` is then
-    /// [`Mode::Hover`], the hover condition, which the hover columns hold. Only the CPU
-    /// path evaluates missions (`backend::select_for` keeps them off the GPU path).
+    /// [`Mode::Hover`], the hover condition, which the hover columns hold.
     pub mission: Option<Mission>,
 }
 
@@ -152,6 +151,26 @@ impl Sweep {
     /// Design `index`, with the sweep's tabulated polar when it has one.
     pub fn design(&self, index: u64) -> Design<'_> {
         Design::new(&self.design_params(index), &self.options).with_table(self.table.as_deref())
+    }
+
+    /// The parts of a mission sweep, each a sweep of the same grid: its hover condition (the
+    /// sweep in hover mode), then each cruise point's level flight (forward mode with the
+    /// mission's settings, `advance_ratio` set to the cruise point's). `None` outside mission
+    /// mode.
+    pub fn mission_parts(&self) -> Option<(Sweep, Vec<Sweep>)> {
+        let mission = self.mission.as_ref()?;
+        let hover = Sweep { mission: None, ..self.clone() };
+        let cruise = mission
+            .cruise
+            .iter()
+            .map(|c| {
+                let mut s = hover.clone();
+                s.options.mode = Mode::Forward(mission.forward);
+                s.base[Param::AdvanceRatio.index()] = c.advance_ratio;
+                s
+            })
+            .collect();
+        Some((hover, cruise))
     }
 
     /// Parameter values of design `index`.

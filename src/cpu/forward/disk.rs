@@ -121,6 +121,36 @@ pub enum Unknown {
     MeanInflow,
 }
 
+impl Unknown {
+    /// Every dense unknown, in discriminant order.
+    pub const ALL: &'static [Unknown] = &[
+        Unknown::Theta75,
+        Unknown::Theta1c,
+        Unknown::Theta1s,
+        Unknown::Beta0,
+        Unknown::Beta1c,
+        Unknown::Beta1s,
+        Unknown::DiskAngle,
+        Unknown::DreesKx,
+        Unknown::MeanInflow,
+    ];
+
+    /// The name of its `KIND_*` constant in the WGSL prelude.
+    pub fn wgsl_name(self) -> &'static str {
+        match self {
+            Unknown::Theta75 => "THETA75",
+            Unknown::Theta1c => "THETA1C",
+            Unknown::Theta1s => "THETA1S",
+            Unknown::Beta0 => "BETA0",
+            Unknown::Beta1c => "BETA1C",
+            Unknown::Beta1s => "BETA1S",
+            Unknown::DiskAngle => "DISK_ANGLE",
+            Unknown::DreesKx => "DREES_KX",
+            Unknown::MeanInflow => "MEAN_INFLOW",
+        }
+    }
+}
+
 /// Every kind of unknown: the dense ones ([`Unknown`], by discriminant) and, last, an
 /// annulus' own induced inflow (`bemt`).
 pub const N_KINDS: usize = 10;
@@ -205,6 +235,26 @@ pub enum Sum {
 
 /// Number of [`Sum`]s.
 pub const N_SUMS: usize = 8;
+
+impl Sum {
+    /// Every sum, in index order.
+    pub const ALL: &'static [Sum] =
+        &[Sum::Ct, Sum::M0, Sum::M1c, Sum::M1s, Sum::Ch, Sum::LambdaThrust, Sum::Thrust, Sum::LambdaArea];
+
+    /// The name of its `SUM_*` constant in the WGSL prelude.
+    pub fn wgsl_name(self) -> &'static str {
+        match self {
+            Sum::Ct => "CT",
+            Sum::M0 => "M0",
+            Sum::M1c => "M1C",
+            Sum::M1s => "M1S",
+            Sum::Ch => "CH",
+            Sum::LambdaThrust => "LAMBDA_THRUST",
+            Sum::Thrust => "THRUST",
+            Sum::LambdaArea => "LAMBDA_AREA",
+        }
+    }
+}
 
 /// The dense unknowns of a solve, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -418,9 +468,9 @@ struct AnnulusMoments {
     theta: [[f64; N_FORCE_ROWS]; 3],
     /// The rows of `(dFz/dUP, dFq/dUP)` times `g_b`.
     up: [[f64; N_FORCE_ROWS]; 5],
-    /// `-dFz cos psi f_b` (the H-force's explicit flapping).
+    /// `-dFz cos psi f_b` (the H-force's direct flapping).
     beta: [f64; 3],
-    /// `|dFz| f_b` (the mean inflow's explicit lambda).
+    /// `|dFz| f_b` (the mean inflow's direct lambda).
     lambda_thrust: [f64; 3],
     /// `f_b` (the area-weighted mean inflow).
     lambda: [f64; 3],
@@ -688,8 +738,8 @@ impl Disk<'_> {
                 let own = kind(KIND_ANNULUS_INFLOW);
                 b.d_li = (m.d_li - own[0] / n_psi).max(MIN_BALANCE_SLOPE * scale);
                 for (k, u) in unknowns.iter().enumerate() {
-                    let explicit = if *u == Unknown::DiskAngle { m.d_lambda_0 * dl0_dalpha } else { 0.0 };
-                    b.d_dense[k] = explicit - thrust_dense[k] / n_psi;
+                    let direct = if *u == Unknown::DiskAngle { m.d_lambda_0 * dl0_dalpha } else { 0.0 };
+                    b.d_dense[k] = direct - thrust_dense[k] / n_psi;
                 }
                 out.annulus_merit += (b.h / scale).powi(2);
                 for (q, sum_li) in weighted(&weights, &own).into_iter().enumerate() {

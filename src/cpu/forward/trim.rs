@@ -60,6 +60,11 @@ pub const LAMBDA_TOL: f64 = 1e-14;
 pub const DREES_TOL: f64 = 1e-13;
 /// Iteration bound of the Newton solve.
 pub const MAX_NEWTON_ITER: u32 = 40;
+/// Bound of the passes over the disk of one solve (the first, every trial point of every
+/// step): a design that needs more is `not_converged`. Seeded random designs that trim
+/// need at most 60 (99 % within 20); the bound keeps a hopeless solve's cost, on either
+/// path, at a few times a typical one's.
+pub const MAX_PASSES: u32 = 100;
 /// Largest Newton step in any angle [rad] (the damping of far-off steps).
 pub const MAX_STEP: f64 = 0.1;
 /// Largest Newton step in any induced inflow ratio.
@@ -204,11 +209,11 @@ fn set(u: Unknown, v: f64, s: &mut State, field: &mut Inflow) {
 }
 
 /// The dense residuals of a pass with their derivatives: `d_sums` through the pass's sums,
-/// `explicit` directly in the dense unknowns.
+/// `direct` directly in the dense unknowns.
 struct Residuals {
     r: [f64; MAX_DENSE],
     d_sums: [[f64; N_SUMS]; MAX_DENSE],
-    explicit: [[f64; MAX_DENSE]; MAX_DENSE],
+    direct: [[f64; MAX_DENSE]; MAX_DENSE],
     /// Largest |trim residual| (thrust, flapping, propulsive); infinite if any is not finite.
     trim_norm: f64,
     /// Sum of squared scaled residuals (dense and per-annulus).
@@ -218,18 +223,18 @@ struct Residuals {
     inflow_merit: f64,
 }
 
-/// One equation: the residual with its derivatives through the sums and explicit in the
+/// One equation: the residual with its derivatives through the sums and direct in the
 /// dense unknowns (by unknown), and its merit weight (1, or the scale to inflow units).
 struct Row {
     r: f64,
     d_sums: [f64; N_SUMS],
-    explicit: [(Unknown, f64); 2],
+    direct: [(Unknown, f64); 2],
     weight: f64,
 }
 
 impl Row {
     fn new(r: f64) -> Row {
-        Row { r, d_sums: [0.0; N_SUMS], explicit: [(Unknown::Theta75, 0.0); 2], weight: 1.0 }
+        Row { r, d_sums: [0.0; N_SUMS], direct: [(Unknown::Theta75, 0.0); 2], weight: 1.0 }
     }
 }
 
@@ -251,7 +256,7 @@ fn row(disk: &Disk, u: Unknown, ct_target: Option<f64>, s: &State, field: &Inflo
         Unknown::Beta0 => {
             let mut row = Row::new(s.beta0 - gamma * sum(Sum::M0));
             row.d_sums[Sum::M0 as usize] = -gamma;
-            row.explicit[0] = (Unknown::Beta0, 1.0);
+            row.direct[0] = (Unknown::Beta0, 1.0);
             row
         }
         Unknown::Theta1c | Unknown::Beta1c => {
@@ -276,7 +281,7 @@ fn row(disk: &Disk, u: Unknown, ct_target: Option<f64>, s: &State, field: &Inflo
             row.d_sums[Sum::Ch as usize] = -1.0 / w;
             row.d_sums[Sum::Ct as usize] = dw_ct * force / (w * w);
             // d drag / d alpha = (f/A) mu^2 tan / cos^2.
-            row.explicit[0] = (Unknown::DiskAngle, sec2 - f_over_a * mu * mu * tan * sec2 / w);
+            row.direct[0] = (Unknown::DiskAngle, sec2 - f_over_a * mu * mu * tan * sec2 / w);
             row
         }
         Unknown::DreesKx => {
@@ -286,7 +291,7 @@ fn row(disk: &Disk, u: Unknown, ct_target: Option<f64>, s: &State, field: &Inflo
             for (d, b) in row.d_sums.iter_mut().zip(d_bar) {
                 *d = -dkx * b;
             }
-            row.explicit[0] = (Unknown::DreesKx, 1.0);
+            row.direct[0] = (Unknown::DreesKx, 1.0);
             row
         }
         Unknown::MeanInflow => {
@@ -297,7 +302,7 @@ fn row(disk: &Disk, u: Unknown, ct_target: Option<f64>, s: &State, field: &Inflo
             let dq = if q > 0.0 { lambda / q } else { 0.0 };
             let mut row = Row::new(li * q - 0.5 * KAPPA_F * sum(Sum::Ct));
             row.d_sums[Sum::Ct as usize] = -0.5 * KAPPA_F;
-            row.explicit = [
+            row.direct = [
                 (Unknown::MeanInflow, q + li * dq),
                 (Unknown::DiskAngle, li * dq * mu / s.alpha.cos().powi(2)),
             ];
@@ -327,7 +332,7 @@ fn residuals(
     let mut out = Residuals {
         r: [0.0; MAX_DENSE],
         d_sums: [[0.0; N_SUMS]; MAX_DENSE],
-        explicit: [[0.0; MAX_DENSE]; MAX_DENSE],
+        direct: [[0.0; MAX_DENSE]; MAX_DENSE],
         trim_norm: 0.0,
         merit: p.annulus_merit,
         inflow_merit: p.annulus_merit,
@@ -336,9 +341,9 @@ fn residuals(
         let row = row(disk, u, ct_target, s, field, p);
         out.r[i] = row.r;
         out.d_sums[i] = row.d_sums;
-        for (v, d) in row.explicit {
+        for (v, d) in row.direct {
             if let Some(k) = unknowns.iter().position(|&w| w == v) {
-                out.explicit[i][k] += d;
+                out.direct[i][k] += d;
             }
         }
         let square = (row.r * row.weight).powi(2);
@@ -372,7 +377,7 @@ fn dense_step(
             b[i] += res.d_sums[i][q] * p.schur_h[q];
         }
         for k in (0..n).filter(|&k| active[k]) {
-            let mut v = res.explicit[i][k];
+            let mut v = res.direct[i][k];
             for q in 0..N_SUMS {
                 v += res.d_sums[i][q] * (p.d_sums[q][k] - p.schur[q][k]);
             }
@@ -489,6 +494,9 @@ fn newton(
             for (m, &u) in unknowns.iter().enumerate() {
                 let v = get(u, &trial_state, &ws.trial) + t * dy[m];
                 set(u, v, &mut trial_state, &mut ws.trial);
+            }
+            if out.passes + 1 >= MAX_PASSES {
+                return out;
             }
             let p = disk.pass(layout, &trial_state, &ws.trial, &mut ws.trial_balances);
             out.passes += 1;
