@@ -27,29 +27,9 @@ radial_stations = 40
 points = false
 "#;
 
-/// The forward-flight grid: the UH-60-like rotor in level flight, propulsive trim (f = 2.2
-/// m^2), `bemt` inflow, twist x weight x mu on the 40 radial x 36 azimuth disk of the
-/// shipped forward sweeps.
-const FORWARD: &str = r#"name = "UH-60-like, level flight, twist x weight x mu 0.05..0.4"
-mode = "forward"
-[rotor]
-radius_m = 8.18
-blades = 4
-root_cutout = 0.15
-tip_speed_mps = 221.0
-twist_deg = { from = -20.0, to = -8.0, steps = 4 }
-solidity = 0.0826
-[operating]
-weight_n = [58000.0, 68646.55, 80000.0]
-flat_plate_area_m2 = 2.2
-advance_ratio = { from = 0.05, to = 0.4, steps = 8 }
-inflow = "bemt"
-[numerics]
-radial_stations = 40
-azimuth_stations = 36
-[output]
-points = false
-"#;
+/// The forward-flight grid (`sweeps/bench_forward.toml`): the UH-60-like rotor in level
+/// flight, propulsive trim, `bemt` inflow, twist x weight x mu on the 40 x 36 disk.
+const FORWARD: &str = include_str!("../sweeps/bench_forward.toml");
 
 /// Built-in grids: fixed-collective hover, trimmed hover, and forward flight.
 fn builtin() -> Vec<(String, Sweep)> {

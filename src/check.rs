@@ -13,17 +13,29 @@ use std::time::Instant;
 /// Designs timed to estimate the CPU path's cost.
 const SAMPLE: u64 = 64;
 
+/// The note that a forward-flight (or mission) sweep has more radial stations than the GPU
+/// path's forward kernel takes; empty otherwise.
+fn gpu_forward_limit(s: &Sweep) -> String {
+    let max = crate::gpu::layout::MAX_FORWARD_STATIONS;
+    if s.options.radial_stations as usize > max {
+        format!("; CPU path only (the GPU path takes at most {max} radial stations in forward flight)")
+    } else {
+        String::new()
+    }
+}
+
 /// A human-readable account of the sweep: grid size, axes, control, estimated work.
 pub fn report(s: &Sweep) -> String {
     let mut t = String::new();
     let n = s.len();
     let mode = match (s.options.mode, &s.mission) {
         (Mode::Hover, Some(m)) => format!(
-            "mode mission: hover and {} cruise point(s) at mu {}, inflow {}, {} azimuth stations, propulsive trim; CPU path only",
+            "mode mission: hover and {} cruise point(s) at mu {}, inflow {}, {} azimuth stations, propulsive trim{}",
             m.cruise.len(),
             m.cruise.iter().map(|c| c.advance_ratio.to_string()).collect::<Vec<_>>().join(", "),
             m.forward.inflow.name(),
-            m.forward.azimuth_stations
+            m.forward.azimuth_stations,
+            gpu_forward_limit(s)
         ),
         (Mode::Hover, None) => "mode hover".to_string(),
         (Mode::Forward(f), _) => format!(
@@ -31,11 +43,7 @@ pub fn report(s: &Sweep) -> String {
             f.inflow.name(),
             f.azimuth_stations,
             if f.propulsive { "propulsive trim" } else { "disk angle given" },
-            if s.options.radial_stations as usize > crate::gpu::layout::MAX_FORWARD_STATIONS {
-                "; CPU path only (the GPU path takes at most 128 radial stations in forward flight)"
-            } else {
-                ""
-            }
+            gpu_forward_limit(s)
         ),
     };
     let _ = writeln!(t, "{}: \"{}\" ({mode}), valid", s.path.display(), s.name);

@@ -257,9 +257,9 @@ impl HoverRecord {
     }
 }
 
-/// One evaluated forward-flight design as `shaders/forward.wgsl` writes it: the hover
+/// One evaluated forward-flight design as `shaders/forward/main.wgsl` writes it: the hover
 /// outputs and the f32 twin of [`crate::model::result::ForwardResult`]. WGSL twin:
-/// `struct ForwardRecord` in `shaders/forward.wgsl`.
+/// `struct ForwardRecord` in `shaders/common/layout.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct ForwardRecord {

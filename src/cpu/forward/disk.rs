@@ -635,11 +635,14 @@ impl Disk<'_> {
         let cq = sec.cl * sin_phi + sec.cd * cos_phi;
         let half_sigma = 0.5 * sigma;
         // dFz = 1/2 sigma u (cl UT - cd UP), dFq = 1/2 sigma u (cl UP + cd UT), with
-        // d alpha / d UP = -UT / u^2 and d u / d UP = UP / u.
+        // d alpha / d UP = -UT / u^2 and d u / d UP = UP / u; `slope_z`, `slope_q` are the
+        // brackets' derivatives along alpha.
+        let slope_z = sec.dcl * ut - sec.dcd * up;
+        let slope_q = sec.dcl * up + sec.dcd * ut;
         let (fz_up, fq_up) = if u > 0.0 {
             let k = -ut / u2;
-            let dp = k * (sec.dcl * ut - sec.dcd * up) - sec.cd;
-            let dq = k * (sec.dcl * up + sec.dcd * ut) + sec.cl;
+            let dp = k * slope_z - sec.cd;
+            let dq = k * slope_q + sec.cl;
             (half_sigma * (sin_phi * u * cn + u * dp), half_sigma * (sin_phi * u * cq + u * dq))
         } else {
             (0.0, 0.0)
@@ -649,8 +652,8 @@ impl Disk<'_> {
             fq: half_sigma * u2 * cq,
             fz_up,
             fq_up,
-            fz_theta: half_sigma * u * (sec.dcl * ut - sec.dcd * up),
-            fq_theta: half_sigma * u * (sec.dcl * up + sec.dcd * ut),
+            fz_theta: half_sigma * u * slope_z,
+            fq_theta: half_sigma * u * slope_q,
             ut,
             alpha,
             u2,

@@ -209,7 +209,7 @@ fn set(u: Unknown, v: f64, s: &mut State, field: &mut Inflow) {
 }
 
 /// The dense residuals of a pass with their derivatives: `d_sums` through the pass's sums,
-/// `direct` directly in the dense unknowns.
+/// `direct` in the dense unknowns themselves.
 struct Residuals {
     r: [f64; MAX_DENSE],
     d_sums: [[f64; N_SUMS]; MAX_DENSE],
@@ -223,7 +223,7 @@ struct Residuals {
     inflow_merit: f64,
 }
 
-/// One equation: the residual with its derivatives through the sums and direct in the
+/// One equation: the residual with its derivatives through the sums and directly in the
 /// dense unknowns (by unknown), and its merit weight (1, or the scale to inflow units).
 struct Row {
     r: f64,
