@@ -163,3 +163,108 @@ fn points_limit_names_the_key_to_raise() {
     );
     assert_bad("max_points", &text, "output.max_points", None);
 }
+
+#[test]
+fn values_past_the_documented_bounds_have_their_own_message() {
+    // Each used to panic (`unreachable!` past an undocumented 1e30 cap) or say "> 0".
+    let op = |extra: &str| {
+        replace("thrust_coefficient = 0.0065", &format!("thrust_coefficient = 0.0065\n{extra}"))
+    };
+    let airfoil = |extra: &str| replace("[operating]", &format!("[airfoil]\n{extra}\n[operating]"));
+    assert_bad("climb_huge", &op("climb_speed_mps = 1e31"), "operating.climb_speed_mps", Some(12));
+    let (_, stderr, _, _) = run_text("radius_huge", &replace("radius_m = 8.18", "radius_m = 1e31"));
+    assert!(stderr.contains("must be >= 0.001 and <= 1000"), "{stderr}");
+    assert_bad("cd1", &airfoil("cd1 = -1e300"), "airfoil.cd1", Some(11));
+    assert_bad(
+        "sound",
+        &op("density_kgm3 = 1.2\nsound_speed_mps = 1e-75"),
+        "operating.sound_speed_mps",
+        Some(13),
+    );
+    // Across keys: a climb of more than 10 tip speeds, a weight that is CT > 1.
+    let (_, stderr, _, _) = run_text("climb_tips", &op("climb_speed_mps = -2500.0"));
+    assert!(stderr.contains("10 tip speeds") && stderr.contains("operating.climb_speed_mps"), "{stderr}");
+    let heavy = replace("thrust_coefficient = 0.0065", "weight_n = 1e9");
+    assert_bad("weight", &heavy, "operating.weight_n", Some(11));
+    let (_, stderr, _, _) = run_text("weight_ct", &heavy);
+    assert!(stderr.contains("thrust coefficient"), "{stderr}");
+    // Negative drag from the parametric polar.
+    assert_bad("cd0_zero", &airfoil("cd0 = 0.0"), "airfoil.cd0", Some(11));
+}
+
+#[test]
+fn a_range_of_one_step_must_not_span() {
+    assert_bad("one_step", &replace("steps = 3", "steps = 1"), "rotor.twist_deg.steps", Some(7));
+    let (ok, stderr, _, _) = run_text(
+        "one_step_ok",
+        &replace("blades = 4", "blades = 4\ntaper = { from = 0.8, to = 0.8, steps = 1 }"),
+    );
+    assert!(ok, "{stderr}");
+}
+
+#[test]
+fn mission_weights_are_bounded() {
+    let text = "mode = \"mission\"\n[rotor]\nradius_m = 8.0\nblades = 4\nsolidity = 0.08\ntip_speed_mps = 220.0\n\
+                [operating]\nweight_n = 70000.0\nflat_plate_area_m2 = 2.0\n[numerics]\nradial_stations = 6\nazimuth_stations = 8\n\
+                [mission]\ncruise_advance_ratios = [0.2, 0.3]\ncruise_weights = [1e308, 1e308]\n";
+    assert_bad("weights", text, "mission.cruise_weights", Some(15));
+}
+
+/// A sweep on the polar table `table` (written beside it as `polar.csv` unless `None`).
+fn table_sweep(name: &str, table: Option<&[u8]>, extra: &str) -> (PathBuf, PathBuf) {
+    let dir = scratch_dir(name);
+    if let Some(t) = table {
+        std::fs::write(dir.join("polar.csv"), t).unwrap();
+    }
+    let text =
+        GOOD.replacen("[operating]", &format!("[airfoil]\ntable = \"polar.csv\"\n{extra}[operating]"), 1);
+    let file = dir.join("sweep.toml");
+    std::fs::write(&file, text).unwrap();
+    (dir, file)
+}
+
+/// Runs `table_sweep`'s sweep; asserts a one-line failure containing `needles`, nothing written.
+fn assert_table_refused(dir: &Path, file: &Path, needles: &[&str]) {
+    let out = dir.join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
+        .args(["run", file.to_str().unwrap(), "--backend", "cpu", "--quiet", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && !out.exists(), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    for n in needles {
+        assert!(stderr.contains(n), "{n}: {stderr}");
+    }
+}
+
+const TABLE: &str = "alpha_deg,cl,cd\n-10,-1.0,0.02\n0,0.0,0.01\n10,1.0,0.02\n";
+
+#[test]
+fn polar_tables_bad_and_odd() {
+    // A byte-order mark is accepted.
+    let (dir, file) = table_sweep("bom", Some(format!("\u{feff}{TABLE}").as_bytes()), "");
+    let o = Command::new(env!("CARGO_BIN_EXE_rotorsweep"))
+        .args(["run", file.to_str().unwrap(), "--backend", "cpu", "--quiet", "--out"])
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Negative drag, in the table or from cd_offset: the table's line.
+    let (dir, file) = table_sweep("neg_cd", Some(TABLE.replace("0,0.0,0.01", "0,0.0,-0.01").as_bytes()), "");
+    assert_table_refused(&dir, &file, &["polar.csv:3:", "cd -0.01 is negative"]);
+    let (dir, file) = table_sweep("offset", Some(TABLE.as_bytes()), "cd_offset = -1\n");
+    assert_table_refused(&dir, &file, &["polar.csv:2:", "with cd_offset = -1"]);
+    let (dir, file) = table_sweep("offset_range", Some(TABLE.as_bytes()), "cd_offset = -2\n");
+    assert_table_refused(&dir, &file, &["sweep.toml:12:", "airfoil.cd_offset"]);
+    // A C81 header with an absurd count: refused before allocating (it aborted).
+    let (dir, file) = table_sweep("c81", Some(b"T 2 999999999999999 2 3\n0.3 0.6\n-180 0 0\n"), "");
+    assert_table_refused(&dir, &file, &["polar.csv:1:", "C81 header", "the file has 2 lines"]);
+    // A folder or a FIFO is reported as what it is, not as missing.
+    let (dir, file) = table_sweep("dir", None, "");
+    std::fs::create_dir(dir.join("polar.csv")).unwrap();
+    assert_table_refused(&dir, &file, &["sweep.toml:11:", "airfoil.table", "is a folder"]);
+    let (dir, file) = table_sweep("fifo", None, "");
+    assert!(Command::new("mkfifo").arg(dir.join("polar.csv")).status().unwrap().success());
+    assert_table_refused(&dir, &file, &["sweep.toml:11:", "airfoil.table", "FIFO"]);
+}

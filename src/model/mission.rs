@@ -17,6 +17,10 @@ use crate::model::options::ForwardSettings;
 /// Most cruise points a mission may have (each adds a `cruiseK_power_kw` column).
 pub const MAX_CRUISE_POINTS: usize = 4;
 
+/// Largest time weight (`hover_weight`, each of `cruise_weights`): the weighted sums stay
+/// far from overflow whatever the powers.
+pub const MAX_WEIGHT: f64 = 1e6;
+
 /// One cruise condition of a mission.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CruisePoint {

@@ -42,46 +42,40 @@ pub struct Range {
 }
 
 impl Range {
-    const fn any() -> Self {
-        Range { min: -1e30, max: 1e30, min_exclusive: false, max_exclusive: false, integer: false }
-    }
-    const fn positive() -> Self {
-        Range { min: 0.0, max: 1e30, min_exclusive: true, max_exclusive: false, integer: false }
-    }
-    const fn non_negative() -> Self {
-        Range { min: 0.0, max: 1e30, min_exclusive: false, max_exclusive: false, integer: false }
-    }
-    const fn between(min: f64, max: f64) -> Self {
+    /// `min <= v <= max`.
+    const fn closed(min: f64, max: f64) -> Self {
         Range { min, max, min_exclusive: false, max_exclusive: false, integer: false }
+    }
+    /// `min < v <= max`.
+    const fn above(min: f64, max: f64) -> Self {
+        Range { min, max, min_exclusive: true, max_exclusive: false, integer: false }
+    }
+    /// `min <= v < max`.
+    const fn below(min: f64, max: f64) -> Self {
+        Range { min, max, min_exclusive: false, max_exclusive: true, integer: false }
+    }
+    /// Whole numbers `min ..= max`.
+    const fn whole(min: f64, max: f64) -> Self {
+        Range { min, max, min_exclusive: false, max_exclusive: false, integer: true }
+    }
+
+    /// The allowed values in words: `>= 0.001 and <= 1000` (what completes "must be ...").
+    pub fn phrase(&self) -> String {
+        let lo = if self.min_exclusive { ">" } else { ">=" };
+        let hi = if self.max_exclusive { "<" } else { "<=" };
+        let whole = if self.integer { "a whole number " } else { "" };
+        format!("{whole}{lo} {} and {hi} {}", self.min, self.max)
     }
 
     /// Checks a value; on failure returns the phrase that completes "must be ...".
     pub fn check(&self, v: f64) -> Result<(), String> {
-        let below = if self.min_exclusive { v <= self.min } else { v < self.min };
-        let above = if self.max_exclusive { v >= self.max } else { v > self.max };
         if !v.is_finite() {
             return Err("a finite number".into());
         }
-        if self.integer && v.fract() != 0.0 {
-            return Err("a whole number".into());
-        }
-        if below || above {
-            let lo = if self.min <= -1e29 {
-                None
-            } else {
-                Some(format!("{} {}", if self.min_exclusive { ">" } else { ">=" }, self.min))
-            };
-            let hi = if self.max >= 1e29 {
-                None
-            } else {
-                Some(format!("{} {}", if self.max_exclusive { "<" } else { "<=" }, self.max))
-            };
-            return Err(match (lo, hi) {
-                (Some(l), Some(h)) => format!("{l} and {h}"),
-                (Some(l), None) => l,
-                (None, Some(h)) => h,
-                (None, None) => unreachable!("an unbounded range accepts every finite value"),
-            });
+        let below = if self.min_exclusive { v <= self.min } else { v < self.min };
+        let above = if self.max_exclusive { v >= self.max } else { v > self.max };
+        if below || above || (self.integer && v.fract() != 0.0) {
+            return Err(self.phrase());
         }
         Ok(())
     }
@@ -129,33 +123,33 @@ macro_rules! params {
 }
 
 params! {
-    RadiusM => "radius_m", Rotor, None, Range::positive(), "Rotor radius R [m].";
-    Blades => "blades", Rotor, None, Range { min: 1.0, max: 64.0, min_exclusive: false, max_exclusive: false, integer: true }, "Number of blades N [-].";
-    RootCutout => "root_cutout", Rotor, Some(0.0), Range { min: 0.0, max: 1.0, min_exclusive: false, max_exclusive: true, integer: false }, "Root cut-out r0 = y/R where the blade starts [-].";
-    TwistDeg => "twist_deg", Rotor, Some(0.0), Range::between(-90.0, 90.0), "Linear twist theta_tw, tip minus axis [deg per radius]; for ideal twist ignored.";
-    Taper => "taper", Rotor, Some(1.0), Range { min: 0.0, max: 10.0, min_exclusive: true, max_exclusive: false, integer: false }, "Taper ratio c(1)/c(0) of the linear chord [-].";
-    Solidity => "solidity", Rotor, None, Range { min: 0.0, max: 1.0, min_exclusive: true, max_exclusive: false, integer: false }, "Thrust-weighted solidity sigma_e [-].";
-    TipSpeedMps => "tip_speed_mps", Rotor, None, Range::positive(), "Tip speed Omega R [m/s].";
-    LockNumber => "lock_number", Rotor, Some(8.0), Range::positive(), "Lock number gamma [-] (forward flight).";
-    LiftSlope => "lift_slope", Airfoil, Some(5.73), Range::positive(), "Lift-curve slope a [1/rad].";
-    Alpha0Deg => "alpha0_deg", Airfoil, Some(0.0), Range::between(-20.0, 20.0), "Zero-lift angle of attack [deg].";
-    Cd0 => "cd0", Airfoil, Some(0.011), Range::non_negative(), "Profile drag coefficient at zero angle [-].";
-    Cd1 => "cd1", Airfoil, Some(-0.025), Range::any(), "Linear drag coefficient [1/rad].";
-    Cd2 => "cd2", Airfoil, Some(0.65), Range::non_negative(), "Quadratic drag coefficient [1/rad^2].";
-    ClMax => "cl_max", Airfoil, Some(1.4), Range { min: 0.0, max: 5.0, min_exclusive: true, max_exclusive: false, integer: false }, "Maximum lift coefficient (positive stall) [-].";
-    ClMin => "cl_min", Airfoil, Some(-1.2), Range { min: -5.0, max: 0.0, min_exclusive: false, max_exclusive: true, integer: false }, "Minimum lift coefficient (negative stall) [-].";
-    MachCrit => "mach_crit", Airfoil, Some(0.72), Range { min: 0.0, max: 1.0, min_exclusive: true, max_exclusive: false, integer: false }, "Drag-divergence Mach number [-].";
-    AltitudeM => "altitude_m", Operating, Some(0.0), Range::between(-500.0, 11000.0), "Pressure altitude for the ISA troposphere [m].";
-    DensityKgm3 => "density_kgm3", Operating, None, Range::positive(), "Air density, instead of altitude_m [kg/m^3].";
-    SoundSpeedMps => "sound_speed_mps", Operating, None, Range::positive(), "Speed of sound, with density_kgm3 [m/s].";
-    ThrustCoefficient => "thrust_coefficient", Operating, None, Range::positive(), "Trim target CT [-].";
-    WeightN => "weight_n", Operating, None, Range::positive(), "Trim target thrust [N].";
-    DiskLoadingNm2 => "disk_loading_nm2", Operating, None, Range::positive(), "Trim target disk loading T/A [N/m^2].";
-    CollectiveDeg => "collective_deg", Operating, None, Range::between(-90.0, 90.0), "Fixed collective theta_75 [deg] (no trim).";
-    ClimbSpeedMps => "climb_speed_mps", Operating, Some(0.0), Range::any(), "Axial climb speed Vc, negative in descent [m/s].";
-    AdvanceRatio => "advance_ratio", Operating, Some(0.0), Range::between(0.0, 1.0), "Advance ratio mu [-] (forward flight).";
-    FlatPlateAreaM2 => "flat_plate_area_m2", Operating, None, Range::non_negative(), "Airframe equivalent flat-plate area f [m^2] (forward flight).";
-    DiskAngleDeg => "disk_angle_deg", Operating, None, Range::between(-30.0, 30.0), "Tip-path-plane angle, positive forward [deg] (forward flight).";
+    RadiusM => "radius_m", Rotor, None, Range::closed(0.001, 1000.0), "Rotor radius R [m].";
+    Blades => "blades", Rotor, None, Range::whole(1.0, 64.0), "Number of blades N [-].";
+    RootCutout => "root_cutout", Rotor, Some(0.0), Range::closed(0.0, 0.95), "Root cut-out r0 = y/R where the blade starts [-].";
+    TwistDeg => "twist_deg", Rotor, Some(0.0), Range::closed(-60.0, 60.0), "Linear twist theta_tw, tip minus axis [deg per radius]; for ideal twist ignored.";
+    Taper => "taper", Rotor, Some(1.0), Range::closed(0.01, 10.0), "Taper ratio c(1)/c(0) of the linear chord [-].";
+    Solidity => "solidity", Rotor, None, Range::closed(1e-4, 1.0), "Thrust-weighted solidity sigma_e [-].";
+    TipSpeedMps => "tip_speed_mps", Rotor, None, Range::closed(0.1, 2000.0), "Tip speed Omega R [m/s].";
+    LockNumber => "lock_number", Rotor, Some(8.0), Range::closed(0.1, 50.0), "Lock number gamma [-] (forward flight).";
+    LiftSlope => "lift_slope", Airfoil, Some(5.73), Range::closed(0.1, 20.0), "Lift-curve slope a [1/rad].";
+    Alpha0Deg => "alpha0_deg", Airfoil, Some(0.0), Range::closed(-20.0, 20.0), "Zero-lift angle of attack [deg].";
+    Cd0 => "cd0", Airfoil, Some(0.011), Range::closed(0.0, 1.0), "Profile drag coefficient at zero angle [-].";
+    Cd1 => "cd1", Airfoil, Some(-0.025), Range::closed(-1.0, 1.0), "Linear drag coefficient [1/rad].";
+    Cd2 => "cd2", Airfoil, Some(0.65), Range::closed(0.0, 10.0), "Quadratic drag coefficient [1/rad^2].";
+    ClMax => "cl_max", Airfoil, Some(1.4), Range::above(0.0, 5.0), "Maximum lift coefficient (positive stall) [-].";
+    ClMin => "cl_min", Airfoil, Some(-1.2), Range::below(-5.0, 0.0), "Minimum lift coefficient (negative stall) [-].";
+    MachCrit => "mach_crit", Airfoil, Some(0.72), Range::above(0.0, 1.0), "Drag-divergence Mach number [-].";
+    AltitudeM => "altitude_m", Operating, Some(0.0), Range::closed(-500.0, 11000.0), "Pressure altitude for the ISA troposphere [m].";
+    DensityKgm3 => "density_kgm3", Operating, None, Range::closed(1e-4, 1500.0), "Air density, instead of altitude_m [kg/m^3].";
+    SoundSpeedMps => "sound_speed_mps", Operating, None, Range::closed(50.0, 5000.0), "Speed of sound, with density_kgm3 [m/s].";
+    ThrustCoefficient => "thrust_coefficient", Operating, None, Range::closed(1e-4, 1.0), "Trim target CT [-].";
+    WeightN => "weight_n", Operating, None, Range::closed(1e-3, 1e9), "Trim target thrust [N].";
+    DiskLoadingNm2 => "disk_loading_nm2", Operating, None, Range::closed(1e-3, 1e6), "Trim target disk loading T/A [N/m^2].";
+    CollectiveDeg => "collective_deg", Operating, None, Range::closed(-90.0, 90.0), "Fixed collective theta_75 [deg] (no trim).";
+    ClimbSpeedMps => "climb_speed_mps", Operating, Some(0.0), Range::closed(-20000.0, 20000.0), "Axial climb speed Vc, negative in descent [m/s].";
+    AdvanceRatio => "advance_ratio", Operating, Some(0.0), Range::closed(0.0, 1.0), "Advance ratio mu [-] (forward flight).";
+    FlatPlateAreaM2 => "flat_plate_area_m2", Operating, None, Range::closed(0.0, 10000.0), "Airframe equivalent flat-plate area f [m^2] (forward flight).";
+    DiskAngleDeg => "disk_angle_deg", Operating, None, Range::closed(-30.0, 30.0), "Tip-path-plane angle, positive forward [deg] (forward flight).";
 }
 
 /// Number of numeric parameters (length of a design's parameter array).

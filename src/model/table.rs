@@ -28,6 +28,12 @@ pub const EXTENSION_STEP_DEG: f64 = 1.0;
 pub const STALL_WINDOW_DEG: f64 = 30.0;
 /// Largest number of Mach numbers of a table.
 pub const MAX_TABLE_MACHS: usize = 64;
+/// Largest Mach number of a table.
+pub const TABLE_MACH_MAX: f64 = 10.0;
+/// Largest |cl| of a table.
+pub const TABLE_CL_MAX: f64 = 10.0;
+/// Largest cd of a table (cd >= 0: negative drag is refused, `cd_offset` included).
+pub const TABLE_CD_MAX: f64 = 10.0;
 /// Largest number of grid values (alpha nodes times Mach numbers) of a table.
 pub const MAX_TABLE_VALUES: usize = 1 << 20;
 

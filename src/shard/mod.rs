@@ -33,6 +33,8 @@ pub const MANIFEST: &str = "shard.json";
 pub const MARKER: &str = "COMPLETE";
 /// The copy of the sweep file.
 pub const SWEEP_COPY: &str = "sweep.toml";
+/// Most shards of a sweep (the N of `--shard I/N`).
+pub const MAX_SHARDS: u64 = 1 << 20;
 
 /// Shard `index` of `count` (0-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -52,12 +54,16 @@ impl ShardSpec {
         if count == 0 || index >= count {
             return Err(format!("--shard {text}: need 0 <= I < N"));
         }
+        if count > MAX_SHARDS {
+            return Err(format!("--shard {text}: at most {MAX_SHARDS} shards"));
+        }
         Ok(ShardSpec { index, count })
     }
 
     /// Block size of the assignment for a grid of `len` designs.
     pub fn block(&self, len: u64) -> u64 {
-        (len / (BLOCKS_PER_SHARD * self.count)).clamp(1, MAX_BLOCK)
+        // 64 N overflows only where it exceeds every grid: one design per block then.
+        BLOCKS_PER_SHARD.checked_mul(self.count).map_or(1, |d| (len / d.max(1)).clamp(1, MAX_BLOCK))
     }
 
     /// This shard's design ranges, in increasing order.
@@ -105,5 +111,18 @@ mod tests {
         assert_eq!(ShardSpec::parse("2/7"), Ok(ShardSpec { index: 2, count: 7 }));
         assert!(ShardSpec::parse("7/7").is_err());
         assert!(ShardSpec::parse("x").is_err());
+        assert!(ShardSpec::parse("0/288230376151711744").unwrap_err().contains("at most"));
+    }
+
+    #[test]
+    fn block_sizes_never_overflow() {
+        for count in [1, 3, MAX_SHARDS, 1 << 58, u64::MAX] {
+            let s = ShardSpec { index: 0, count };
+            for len in [0, 1, 12, 1 << 53] {
+                assert!((1..=MAX_BLOCK).contains(&s.block(len)), "{count} {len}");
+            }
+        }
+        let r = ShardSpec { index: 0, count: u64::MAX }.ranges(12);
+        assert_eq!(r, vec![0..1]);
     }
 }

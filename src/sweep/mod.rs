@@ -6,6 +6,7 @@
 //! the axis indices; designs are decoded from it and never stored.
 
 pub mod axis;
+pub mod files;
 pub mod parse;
 pub mod table;
 
@@ -84,6 +85,19 @@ pub struct OutputSpec {
     pub heatmaps: Vec<HeatmapSpec>,
 }
 
+/// A file the sweep file names (a polar table), as it was read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InputFile {
+    /// The key naming it (`airfoil.table`).
+    pub key: String,
+    /// The path as the sweep file gives it.
+    pub given: String,
+    /// Where it was read.
+    pub path: PathBuf,
+    /// SHA-256 of its bytes, hex.
+    pub sha256: String,
+}
+
 /// A parsed, validated sweep file.
 #[derive(Clone, Debug)]
 pub struct Sweep {
@@ -107,6 +121,8 @@ pub struct Sweep {
     /// [`Mode::Hover`], the hover condition, which the hover columns hold. Only the CPU
     /// path evaluates missions (`backend::select_for` keeps them off the GPU path).
     pub mission: Option<Mission>,
+    /// Every file the sweep read besides itself (its polar tables), in the order read.
+    pub inputs: Vec<InputFile>,
 }
 
 impl Sweep {

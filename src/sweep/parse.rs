@@ -7,15 +7,19 @@ use crate::model::options::{
 };
 use crate::model::params::{Param, ParamValues, Section, N_PARAMS};
 use crate::output::columns;
-use crate::sweep::axis::{range_values, Axis, Spacing};
+use crate::sweep::axis::Axis;
+use crate::sweep::files::{read_limited, sha256_hex, text, MAX_SWEEP_BYTES};
 use crate::sweep::{Constraint, HeatmapSpec, OutputSpec, Reduce, Sweep};
-use sha2::{Digest, Sha256};
+use std::cell::Cell;
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
+mod limits;
 mod mission;
+mod range;
+mod tables;
 
 /// Largest number of designs a sweep may hold.
 pub const MAX_DESIGNS: u64 = 1 << 53;
@@ -27,34 +31,44 @@ type Item<'i> = Spanned<DeValue<'i>>;
 
 /// Reads, parses and validates the sweep file at `path`.
 pub fn load(path: &Path) -> Result<Sweep, InputError> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| InputError::file(path, format!("cannot read the sweep file: {e}")))?;
-    let text = String::from_utf8(bytes.clone())
-        .map_err(|_| InputError::file(path, "the sweep file is not UTF-8 text"))?;
+    let bytes = read_limited(path, MAX_SWEEP_BYTES, true)
+        .map_err(|why| InputError::file(path, format!("cannot read the sweep file: {why}")))?;
+    let sha256 = sha256_hex(&bytes);
+    let text = text(bytes).ok_or_else(|| InputError::file(path, "the sweep file is not UTF-8 text"))?;
     let mut sweep = parse_str(path, &text)?;
-    sweep.sha256 = hex(&Sha256::digest(&bytes));
+    sweep.sha256 = sha256;
     if let Some(notice) = sweep.table.as_ref().and_then(|t| t.extension_notice()) {
         eprintln!("{notice}");
     }
     Ok(sweep)
 }
 
-fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
+/// Parses sweep-file text (`path` names it in errors; tables are read beside it).
+pub fn parse_str(path: &Path, text: &str) -> Result<Sweep, InputError> {
+    parse_with(path, text, None)
 }
 
-/// Parses sweep-file text (`path` names it in errors).
-pub fn parse_str(path: &Path, text: &str) -> Result<Sweep, InputError> {
+/// Parses sweep-file text whose `table` files are at `tables` (by the name the sweep
+/// file gives), e.g. the copies in a shard folder, instead of beside `path`.
+pub fn parse_with(
+    path: &Path,
+    text: &str,
+    tables: Option<&BTreeMap<String, PathBuf>>,
+) -> Result<Sweep, InputError> {
     let root = DeTable::parse(text).map_err(|e| {
         let offset = e.span().map_or(0, |s| s.start);
         InputError::at(path, text, offset, None, format!("TOML syntax error: {}", e.message().trim()))
     })?;
-    Parser { path, text }.sweep(root.get_ref())
+    Parser { path, text, tables, designs: Cell::new(1) }.sweep(root.get_ref())
 }
 
 struct Parser<'a> {
     path: &'a Path,
     text: &'a str,
+    /// Where each `table` file is (a shard folder's copies), instead of beside `path`.
+    tables: Option<&'a BTreeMap<String, PathBuf>>,
+    /// The size of the grid so far (axes counted as they are read).
+    designs: Cell<u64>,
 }
 
 /// What decides the output columns while the sweep is parsed: the mode, and in mission
@@ -374,6 +388,8 @@ impl<'a> Parser<'a> {
         // A tabulated polar replaces the parametric one: its keys are refused beside it,
         // and the nominal lift slope, zero-lift angle and stall lift of the table stand in
         // for them (the closed-form starting guesses of the solvers use them).
+        self.check_limits(&gathered, &base, table_key.is_some())?;
+        let mut inputs = Vec::new();
         let table = match &table_key {
             None => {
                 if let Some((_, at)) = cd_offset {
@@ -405,16 +421,8 @@ impl<'a> Parser<'a> {
                         "the textbook small-angle mode needs the parametric polar, not `table`",
                     ));
                 }
-                let dir = self.path.parent().unwrap_or(Path::new(""));
-                let path = dir.join(file);
-                if !path.is_file() {
-                    return Err(self.err(
-                        *at,
-                        "airfoil.table",
-                        format!("cannot read the polar table {}: no such file", path.display()),
-                    ));
-                }
-                let t = crate::sweep::table::read_table(&path, cd_offset.map_or(0.0, |c| c.0))?;
+                let (t, input) = self.polar_table(file, *at, cd_offset)?;
+                inputs.push(input);
                 base[Param::LiftSlope.index()] = t.nominal.lift_slope;
                 base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
                 base[Param::ClMax.index()] = t.nominal.cl_max;
@@ -435,15 +443,6 @@ impl<'a> Parser<'a> {
             small_angle,
             radial_stations,
         };
-        let len = axes
-            .iter()
-            .try_fold(1u64, |acc, a| acc.checked_mul(a.values.len() as u64).filter(|&n| n <= MAX_DESIGNS));
-        if len.is_none() {
-            return Err(InputError::file(
-                self.path,
-                format!("the grid holds more than {MAX_DESIGNS} designs"),
-            ));
-        }
         let scope = Scope { mode, cruise_points: mission.as_ref().map(|m| m.cruise.len()) };
         let output = self.output(output_item, &axes, scope)?;
         let name = name.unwrap_or_else(|| {
@@ -459,6 +458,7 @@ impl<'a> Parser<'a> {
             output,
             table,
             mission,
+            inputs,
         })
     }
 
@@ -583,6 +583,7 @@ impl<'a> Parser<'a> {
                         ));
                     };
                     for h in list.iter() {
+                        self.check_map_count(spec.heatmaps.len(), h.span().start)?;
                         spec.heatmaps.push(self.heatmap(h, axes, scope)?);
                     }
                 }
@@ -652,6 +653,7 @@ impl<'a> Parser<'a> {
         if x == y {
             return Err(self.err(y_at, "output.heatmap.y", "x and y must be different axes"));
         }
+        self.check_map_cells(axes, x, y, y_at)?;
         let value = value.ok_or_else(|| self.err(start, "output.heatmap.value", "missing key `value`"))?;
         Ok(HeatmapSpec { x, y, value, reduce })
     }
@@ -750,8 +752,11 @@ impl<'a> Parser<'a> {
 
     fn number(&self, item: &Item, key: &str) -> Result<f64, InputError> {
         let v = match item.get_ref() {
+            // Past i64 a decimal integer is still a number (refused by its bounds).
             DeValue::Integer(i) => {
-                i64::from_str_radix(&i.as_str().replace('_', ""), i.radix()).map(|v| v as f64).ok()
+                let digits = i.as_str().replace('_', "");
+                let wide = || (i.radix() == 10).then(|| digits.parse::<f64>().ok()).flatten();
+                i64::from_str_radix(&digits, i.radix()).map(|v| v as f64).ok().or_else(wide)
             }
             DeValue::Float(f) => f.as_str().replace('_', "").parse::<f64>().ok(),
             other => {
@@ -810,62 +815,10 @@ impl<'a> Parser<'a> {
                         format!("more than {MAX_AXIS_VALUES} values"),
                     ));
                 }
+                self.count_axis(list.len(), item.span().start, key)?;
                 list.iter().map(|v| checked(self.number(v, key)?, v.span().start)).collect()
             }
-            DeValue::Table(t) => {
-                let (mut from, mut to, mut steps, mut spacing) = (None, None, None, Spacing::Linear);
-                for (k, v) in t.iter() {
-                    let name = k.get_ref().as_ref();
-                    let sub = format!("{key}.{name}");
-                    match name {
-                        "from" => from = Some((self.number(v, &sub)?, v.span().start)),
-                        "to" => to = Some((self.number(v, &sub)?, v.span().start)),
-                        "steps" => {
-                            steps = Some(self.integer(v, &sub, 1, MAX_AXIS_VALUES as i64).map_err(|e| {
-                                if matches!(v.get_ref(), DeValue::Integer(_)) {
-                                    InputError {
-                                        message: format!(
-                                            "steps must be at least 1 (and at most {MAX_AXIS_VALUES})"
-                                        ),
-                                        ..e
-                                    }
-                                } else {
-                                    e
-                                }
-                            })? as usize)
-                        }
-                        "spacing" => {
-                            spacing = match self.string(v, &sub)? {
-                                "linear" => Spacing::Linear,
-                                "log" => Spacing::Log,
-                                other => {
-                                    return Err(self.err(
-                                        v.span().start,
-                                        &sub,
-                                        format!(
-                                            "unknown spacing \"{other}\"; expected \"linear\" or \"log\""
-                                        ),
-                                    ))
-                                }
-                            }
-                        }
-                        _ => return Err(self.unknown(k, &sub, "from, to, steps, spacing")),
-                    }
-                }
-                let start = item.span().start;
-                let (from, from_at) =
-                    from.ok_or_else(|| self.err(start, &format!("{key}.from"), "a range needs `from`"))?;
-                let (to, to_at) =
-                    to.ok_or_else(|| self.err(start, &format!("{key}.to"), "a range needs `to`"))?;
-                let steps =
-                    steps.ok_or_else(|| self.err(start, &format!("{key}.steps"), "a range needs `steps`"))?;
-                checked(from, from_at)?;
-                checked(to, to_at)?;
-                if spacing == Spacing::Log && (from <= 0.0 || to <= 0.0) {
-                    return Err(self.err(from_at, key, "log spacing needs from > 0 and to > 0"));
-                }
-                range_values(from, to, steps, spacing).into_iter().map(|v| checked(v, start)).collect()
-            }
+            DeValue::Table(t) => self.range_table(item, t, key, &checked),
             other => Err(self.err(
                 item.span().start,
                 key,

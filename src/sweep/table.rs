@@ -15,14 +15,19 @@
 //! - **Text** (anything else), the format of CCBlade's airfoil files: a name line, a
 //!   Reynolds number line, a Mach number line, then rows `alpha_deg cl cd [cm ...]`.
 //!
-//! Angles are in degrees, strictly increasing within each Mach number, within -180..180.
+//! Angles are in degrees, strictly increasing within each Mach number, within -180..180;
+//! Mach numbers within 0..10, |cl| <= 10, and 0 <= cd <= 10 with `cd_offset` added
+//! (negative drag is refused). Header counts (C81) beyond the file's length are refused
+//! before anything is allocated for them.
 
 use crate::error::InputError;
-use crate::model::table::{Curve, PolarTable};
+use crate::model::table::{Curve, PolarTable, MAX_TABLE_MACHS, TABLE_CD_MAX, TABLE_CL_MAX, TABLE_MACH_MAX};
 use std::path::Path;
 
 struct Reader<'a> {
     path: &'a Path,
+    /// `[airfoil] cd_offset`, added to every drag value.
+    cd_offset: f64,
 }
 
 impl Reader<'_> {
@@ -44,6 +49,31 @@ impl Reader<'_> {
         Ok(v)
     }
 
+    /// The bounds of a row's Mach number, lift and drag (drag with `cd_offset` added).
+    fn check_values(&self, line: usize, mach: Option<f64>, cl: &[f64], cd: &[f64]) -> Result<(), InputError> {
+        if let Some(m) = mach.filter(|m| !(0.0..=TABLE_MACH_MAX).contains(m)) {
+            return Err(self.err(line, format!("Mach number {m} is outside 0..{TABLE_MACH_MAX}")));
+        }
+        if let Some(c) = cl.iter().find(|c| c.abs() > TABLE_CL_MAX) {
+            return Err(self.err(line, format!("cl {c} is outside -{TABLE_CL_MAX}..{TABLE_CL_MAX}")));
+        }
+        for &c in cd {
+            let with = c + self.cd_offset;
+            if with < 0.0 {
+                let offset = if self.cd_offset != 0.0 {
+                    format!(" with cd_offset = {} ({with})", self.cd_offset)
+                } else {
+                    String::new()
+                };
+                return Err(self.err(line, format!("cd {c} is negative{offset}: drag must be >= 0")));
+            }
+            if with > TABLE_CD_MAX {
+                return Err(self.err(line, format!("cd {with} is above {TABLE_CD_MAX}")));
+            }
+        }
+        Ok(())
+    }
+
     fn check_alpha(&self, line: usize, a: f64, prev: Option<(f64, usize)>) -> Result<(), InputError> {
         if !(-180.0..=180.0).contains(&a) {
             return Err(self.err(line, format!("alpha {a} deg is outside -180..180")));
@@ -57,18 +87,9 @@ impl Reader<'_> {
     }
 }
 
-/// Reads the polar table at `path`; `cd_offset` is added to every drag value.
-pub fn read_table(path: &Path, cd_offset: f64) -> Result<PolarTable, InputError> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| InputError::file(path, format!("cannot read the polar table: {e}")))?;
-    let text =
-        String::from_utf8(bytes).map_err(|_| InputError::file(path, "the polar table is not UTF-8 text"))?;
-    parse_table(path, &text, cd_offset)
-}
-
 /// Parses polar-table text (`path` names it in errors).
 pub fn parse_table(path: &Path, text: &str, cd_offset: f64) -> Result<PolarTable, InputError> {
-    let r = Reader { path };
+    let r = Reader { path, cd_offset };
     let lines: Vec<&str> = text.lines().collect();
     let first = lines
         .iter()
@@ -129,6 +150,7 @@ fn add_row(
     };
     let prev = groups[k].2.last().map(|x| (x.1, x.0));
     r.check_alpha(line, a, prev)?;
+    r.check_values(line, Some(mach), &[cl], &[cd])?;
     groups[k].2.push((line, a, cl, cd));
     Ok(())
 }
@@ -256,6 +278,11 @@ fn c81(
         if nm < 1 || na < 2 {
             return Err(r.err(first + 1, format!("C81 header: the {coef} block needs at least one Mach number and two angles, found {nm} and {na}")));
         }
+        // Each alpha row takes a line at least: counts beyond the file are refused
+        // before anything is allocated for them.
+        if nm > MAX_TABLE_MACHS || na > lines.len().saturating_sub(k) {
+            return Err(r.err(first + 1, format!("C81 header: the {coef} block says {nm} Mach numbers and {na} angles; the file has {} lines after line {k} (and at most {MAX_TABLE_MACHS} Mach numbers)", lines.len().saturating_sub(k))));
+        }
         // `want` values from one line and its continuation lines (after a full line).
         let mut read = |want: usize, full: usize, what: String| -> Result<(usize, Vec<f64>), InputError> {
             while k < lines.len() && lines[k].trim().is_empty() {
@@ -286,6 +313,9 @@ fn c81(
                 ),
             ));
         }
+        for &m in &machs {
+            r.check_values(line, Some(m), &[], &[])?;
+        }
         if let Some(w) = machs.windows(2).find(|w| w[1] <= w[0]) {
             return Err(r.err(
                 line,
@@ -301,6 +331,8 @@ fn c81(
                 return Err(r.err(line, format!("C81 {coef} block: alpha row {} holds {} values, expected alpha and {nm} (header counts)", row + 1, v.len())));
             }
             r.check_alpha(line, v[0], prev)?;
+            let (cl, cd): (&[f64], &[f64]) = if coef == "CL" { (&v[1..], &[]) } else { (&[], &v[1..]) };
+            r.check_values(line, None, cl, cd)?;
             prev = Some((v[0], line));
             alpha.push(v[0]);
             for (c, &x) in cols.iter_mut().zip(&v[1..]) {
@@ -401,18 +433,18 @@ mod tests {
         let f7 = |v: &[f64]| v.iter().map(|x| format!("{x:7.4}")).collect::<String>();
         let mut text = format!("{:<30}{:>2}{:>2}{:>2}{:>2}\n", "NACA 0012 C81", 2, 3, 2, 3);
         text += &format!("       {}\n", f7(&[0.3, 0.6]));
-        for row in [[-180.0, 0.0, 0.0], [0.0, 0.1, 0.2], [180.0, 0.0, 0.0]] {
+        for row in [[-180.0, -0.0123, -0.0456], [0.0, 0.1, 0.2], [180.0, 0.0, 0.0]] {
             text += &format!("{:7.1}{}\n", row[0], f7(&row[1..]));
         }
         text += &format!("       {}\n", f7(&[0.3, 0.6]));
-        for row in [[-180.0, -0.0123, -0.0456], [0.0, 0.01, 0.02], [180.0, 0.02, 0.03]] {
+        for row in [[-180.0, 0.0123, 0.0456], [0.0, 0.01, 0.02], [180.0, 0.02, 0.03]] {
             text += &format!("{:7.1}{}\n", row[0], f7(&row[1..]));
         }
         let t = parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
         assert_eq!(t.format, "C81");
         // (-180 deg wraps to +180: just above it.)
         let s = table_polar(&t, -std::f64::consts::PI + 1e-12, 0.6);
-        assert!((s.cd + 0.0456).abs() < 1e-9, "{s:?}");
+        assert!((s.cl + 0.0456).abs() < 1e-9 && (s.cd - 0.0456).abs() < 1e-9, "{s:?}");
     }
 
     #[test]
@@ -443,8 +475,15 @@ mod tests {
         // A C81 block with the wrong count: the header says 3 rows of CL, the file has 2.
         fault("T 2 3 2 3\n0.3 0.6\n-180 0.0 0.0\n180 0.0 0.0\n0.3 0.6\n", 5, "C81 CL block");
         fault("T 2 2 2 2\n0.3 0.6\n-180 0.0 0.0\n180 0.0\n", 4, "alpha row 2 holds 2 values");
-        let e = read_table(Path::new("/nonexistent/polar.csv"), 0.0).unwrap_err().to_string();
-        assert!(e.starts_with("/nonexistent/polar.csv: cannot read"), "{e}");
+        // Counts beyond the file's length, negative or absurd values.
+        fault("T 2 99999999999 2 3\n0.3 0.6\n-180 0.0 0.0\n", 1, "the file has 2 lines");
+        fault("T 100 3 2 3\n0.3 0.6\n", 1, "at most 64 Mach numbers");
+        fault("alpha_deg,cl,cd\n0,0.0,-0.01\n5,0.5,0.02\n", 2, "cd -0.01 is negative");
+        fault("alpha_deg,cl,cd\n0,0.0,0.01\n5,1e6,0.02\n", 3, "cl 1000000 is outside");
+        fault("alpha_deg,cl,cd,mach\n0,0.0,0.01,-1\n5,0.5,0.02,-1\n", 2, "Mach number -1");
+        fault("T 1 2 1 2\n0.3\n-180 0.0\n180 0.0\n0.3\n-180 -0.02\n180 0.0\n", 6, "cd -0.02 is negative");
+        let e = parse_table(Path::new("polar.dat"), CSV, -0.015).unwrap_err().to_string();
+        assert!(e.starts_with("polar.dat:3:") && e.contains("with cd_offset = -0.015"), "{e}");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use super::{Gathered, Item, Parser};
 use crate::error::InputError;
-use crate::model::mission::{CruisePoint, Mission, MAX_CRUISE_POINTS};
+use crate::model::mission::{CruisePoint, Mission, MAX_CRUISE_POINTS, MAX_WEIGHT};
 use crate::model::options::{Control, ForwardInflow, ForwardSettings};
 use crate::model::params::Param;
 use toml::de::DeValue;
@@ -77,9 +77,7 @@ impl Parser<'_> {
                 "cruise_weights" => {
                     let list = self.number_list(value, &full)?;
                     for (w, off) in &list {
-                        if *w < 0.0 {
-                            return Err(self.err(*off, &full, format!("weight {w} must be >= 0 (a time)")));
-                        }
+                        self.check_weight(*w, *off, &full)?;
                     }
                     weights = Some((list, value.span().start));
                 }
@@ -151,12 +149,21 @@ impl Parser<'_> {
         }
     }
 
-    /// A time weight: a number >= 0.
+    /// A time weight: a number in `0..=MAX_WEIGHT`.
     fn weight(&self, item: &Item, key: &str) -> Result<f64, InputError> {
         let w = self.number(item, key)?;
-        if w < 0.0 {
-            return Err(self.err(item.span().start, key, format!("weight {w} must be >= 0 (a time)")));
-        }
+        self.check_weight(w, item.span().start, key)?;
         Ok(w)
+    }
+
+    fn check_weight(&self, w: f64, at: usize, key: &str) -> Result<(), InputError> {
+        if !(0.0..=MAX_WEIGHT).contains(&w) {
+            return Err(self.err(
+                at,
+                key,
+                format!("weight {w} out of range: must be >= 0 and <= {MAX_WEIGHT:e} (a time)"),
+            ));
+        }
+        Ok(())
     }
 }
