@@ -1,14 +1,13 @@
-//! The command line: `run`, `check`, `devices`, `bench`.
+//! The command line: `run`, `merge`, `check`, `devices`, `bench`.
 
 use crate::backend::{self, BackendKind};
 use crate::bench;
+use crate::output::folder::StagedFolder;
 use crate::shard::ShardSpec;
 use crate::sweep::parse;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
+use std::path::{Path, PathBuf};
 
 /// Rotor design sweeps by blade element momentum theory, on the GPU or the CPU.
 #[derive(Parser, Debug)]
@@ -33,9 +32,13 @@ enum Command {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
-        /// CPU threads [default: all cores].
+        /// CPU threads [default, or 0: all cores].
         #[arg(long)]
         threads: Option<usize>,
+        /// Replace whatever `--out` names, even a file or a folder that is not a
+        /// rotorsweep output folder.
+        #[arg(long)]
+        force: bool,
         /// Evaluate only shard I of N (0-based, block-cyclic) and write a shard folder
         /// for `merge` [default out: out/<stem>.shard-I-of-N/].
         #[arg(long, value_name = "I/N", value_parser = parse_shard)]
@@ -46,6 +49,10 @@ enum Command {
         /// Output folder.
         #[arg(long)]
         out: PathBuf,
+        /// Replace whatever `--out` names, even a file or a folder that is not a
+        /// rotorsweep output folder.
+        #[arg(long)]
+        force: bool,
         /// Shard folders (each of 0..N exactly once).
         #[arg(required = true)]
         shards: Vec<PathBuf>,
@@ -67,7 +74,7 @@ enum Command {
         /// Designs measured on the CPU path (the GPU path runs the whole grid).
         #[arg(long)]
         cpu_designs: Option<u64>,
-        /// CPU threads [default: all cores].
+        /// CPU threads [default, or 0: all cores].
         #[arg(long)]
         threads: Option<usize>,
     },
@@ -84,10 +91,12 @@ fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs the command line; errors are reported by `main` on one line.
+/// Runs the command line; errors are reported by `main` on one line. SIGINT, SIGTERM
+/// and SIGHUP stop it cleanly (`crate::signals`).
 pub fn main_with(cli: Cli) -> anyhow::Result<()> {
+    let interrupt = crate::signals::install()?;
     match cli.command {
-        Command::Run { sweep, out, backend, quiet, threads, shard } => {
+        Command::Run { sweep, out, backend, quiet, threads, force, shard } => {
             set_threads(threads)?;
             let s = parse::load(&sweep)?;
             crate::run::check_points_limit(&s)?;
@@ -95,11 +104,11 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                 PathBuf::from("out")
                     .join(sweep.file_stem().map_or_else(|| "sweep".into(), |n| n.to_os_string()))
             });
+            // The output's place is checked, locked and staged before any work.
+            let reads: Vec<&Path> =
+                std::iter::once(sweep.as_path()).chain(s.inputs.iter().map(|i| i.path.as_path())).collect();
+            let folder = StagedFolder::create(&out, force, &reads)?;
             let mut evaluator = backend::select_for(backend, &s)?;
-            let interrupt = Arc::new(AtomicBool::new(false));
-            let flag = interrupt.clone();
-            // Ctrl-C sets the flag; the run stops after the chunk in hand, writing nothing.
-            let _ = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed));
             let info = evaluator.info();
             if !quiet {
                 eprintln!(
@@ -110,7 +119,7 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
                     info.adapter
                 );
             }
-            let outcome = crate::run::run(&s, &out, evaluator.as_mut(), !quiet, interrupt, shard)?;
+            let outcome = crate::run::run(&s, folder, evaluator.as_mut(), !quiet, interrupt, shard)?;
             if !quiet {
                 eprintln!(
                     "rotorsweep: {} designs in {:.2} s ({:.0} designs/s); {} feasible in optimum.csv; output in {}",
@@ -123,8 +132,10 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
             }
             Ok(())
         }
-        Command::Merge { out, shards } => {
-            let designs = crate::shard::merge(&out, &shards)?;
+        Command::Merge { out, force, shards } => {
+            let reads: Vec<&Path> = shards.iter().map(PathBuf::as_path).collect();
+            let folder = StagedFolder::create(&out, force, &reads)?;
+            let designs = crate::shard::merge(folder, &shards)?;
             eprintln!(
                 "rotorsweep: merged {} shards ({designs} designs) into {}",
                 shards.len(),

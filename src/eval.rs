@@ -1,6 +1,8 @@
 //! The evaluator interface both paths implement: designs of a sweep in, results out,
 //! in design-index order, in chunks of bounded size.
 
+pub mod chunk;
+
 use crate::model::result::HoverResult;
 use crate::reduce::Reducers;
 use crate::sweep::Sweep;

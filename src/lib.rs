@@ -17,4 +17,5 @@ pub mod output;
 pub mod reduce;
 pub mod run;
 pub mod shard;
+pub mod signals;
 pub mod sweep;

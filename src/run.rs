@@ -22,7 +22,6 @@ use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
@@ -96,11 +95,12 @@ fn progress_bar(total: u64, progress: bool) -> ProgressBar {
     b
 }
 
-/// Runs `sweep` (or its shard `shard`) on `evaluator` into `out`. `interrupt` stops the
-/// run cleanly (nothing is written); `progress` shows a bar on stderr when it is a terminal.
+/// Runs `sweep` (or its shard `shard`) on `evaluator` into the staged `folder`.
+/// `interrupt` stops the run cleanly (nothing is written); `progress` shows a bar on
+/// stderr when it is a terminal.
 pub fn run(
     sweep: &Sweep,
-    out: &Path,
+    folder: StagedFolder,
     evaluator: &mut dyn Evaluator,
     progress: bool,
     interrupt: Arc<AtomicBool>,
@@ -108,22 +108,50 @@ pub fn run(
 ) -> anyhow::Result<RunOutcome> {
     check_points_limit(sweep)?;
     let started = Instant::now();
-    let folder = StagedFolder::create(out)?;
-    let info = evaluator.info();
     let n = sweep.len();
     let ranges = match shard {
         Some(s) => s.ranges(n),
         None => std::iter::once(0..n).collect(),
     };
     let designs: u64 = ranges.iter().map(|r| r.end - r.start).sum();
+    let bar = progress_bar(designs, progress);
+    let reduced = evaluate(sweep, &folder, evaluator, (ranges, shard.is_none()), &bar, &interrupt);
+    bar.finish_and_clear();
+    let (reduced, points_written) = reduced?;
+    let info = evaluator.info();
+    let wall_time_s = started.elapsed().as_secs_f64();
+    match shard {
+        Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
+        None => write_outputs(&folder, sweep, &info, &reduced, points_written, wall_time_s)?,
+    }
+    if interrupt.load(Ordering::Relaxed) {
+        bail!("interrupted: no output written");
+    }
+    folder.commit()?;
+    Ok(RunOutcome { designs, wall_time_s, optimum_rows: reduced.candidates.len() })
+}
+
+/// Evaluates `ranges` (`whole`: the whole grid, unsharded) into reducers (and
+/// `points.csv` in `folder`, when enabled), ticking `bar`; stops at the first chunk
+/// after `interrupt` is set. Returns the reduced results and whether `points.csv` was
+/// written.
+fn evaluate(
+    sweep: &Sweep,
+    folder: &StagedFolder,
+    evaluator: &mut dyn Evaluator,
+    (ranges, whole): (Vec<std::ops::Range<u64>>, bool),
+    bar: &ProgressBar,
+    interrupt: &AtomicBool,
+) -> anyhow::Result<(Reduced, bool)> {
+    let info = evaluator.info();
     let mut points = if sweep.output.points {
-        let f = File::create(folder.file("points.csv")).context("creating points.csv")?;
+        let path = folder.file("points.csv");
+        let f = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
         Some(RowWriter::new(BufWriter::new(f), sweep, info.precision)?)
     } else {
         None
     };
-    let mut reducers = Reducers::new(sweep, shard.is_none(), MAX_CURVES);
-    let bar = progress_bar(designs, progress);
+    let mut reducers = Reducers::new(sweep, whole, MAX_CURVES);
     let mut progress = |n: u64| {
         if interrupt.load(Ordering::Relaxed) {
             bail!("interrupted: no output written");
@@ -135,7 +163,8 @@ pub fn run(
         let mut write_rows = |first: u64, results: &[HoverResult]| -> anyhow::Result<()> {
             if let Some(p) = &mut points {
                 for (k, r) in results.iter().enumerate() {
-                    p.write(sweep, first + k as u64, r)?;
+                    p.write(sweep, first + k as u64, r)
+                        .with_context(|| format!("writing {}", folder.file("points.csv").display()))?;
                 }
             }
             Ok(())
@@ -143,10 +172,9 @@ pub fn run(
         let rows: Option<&mut Sink> = if sweep.output.points { Some(&mut write_rows) } else { None };
         evaluator.evaluate_reduced(sweep, range, &mut reducers, rows, &mut progress)?;
     }
-    bar.finish_and_clear();
     let points_written = match points {
         Some(p) => {
-            p.finish()?;
+            p.finish().with_context(|| format!("writing {}", folder.file("points.csv").display()))?;
             true
         }
         None => false,
@@ -167,17 +195,7 @@ pub fn run(
         })
         .collect();
     let pareto = pareto.map(|p| format_front(sweep, p.front(), info.precision));
-    let reduced = Reduced { counts, candidates, maps, curves, pareto };
-    let wall_time_s = started.elapsed().as_secs_f64();
-    match shard {
-        Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
-        None => write_outputs(&folder, sweep, &info, &reduced, points_written, wall_time_s)?,
-    }
-    if interrupt.load(Ordering::Relaxed) {
-        bail!("interrupted: no output written");
-    }
-    folder.commit()?;
-    Ok(RunOutcome { designs, wall_time_s, optimum_rows: reduced.candidates.len() })
+    Ok((Reduced { counts, candidates, maps, curves, pareto }, points_written))
 }
 
 /// Writes `optimum.csv`, the heatmaps and `summary.json` of reduced results into the
@@ -194,12 +212,15 @@ pub fn write_outputs(
     if points_written {
         files.push("points.csv".to_string());
     }
-    let mut opt =
-        RowWriter::new(BufWriter::new(File::create(folder.file("optimum.csv"))?), sweep, info.precision)?;
-    for c in &reduced.candidates {
-        opt.write_fields(&c.fields)?;
-    }
-    opt.finish()?;
+    let path = folder.file("optimum.csv");
+    let write = || -> anyhow::Result<()> {
+        let mut opt = RowWriter::new(BufWriter::new(File::create(&path)?), sweep, info.precision)?;
+        for c in &reduced.candidates {
+            opt.write_fields(&c.fields)?;
+        }
+        opt.finish().map(drop)
+    };
+    write().with_context(|| format!("writing {}", path.display()))?;
     files.push("optimum.csv".into());
     let best = reduced.candidates.first();
     for m in &reduced.maps {
@@ -237,6 +258,7 @@ pub fn write_outputs(
         power_curve: power_curve.as_ref(),
         pareto: pareto.as_ref(),
     });
-    std::fs::write(folder.file("summary.json"), json)?;
+    let path = folder.file("summary.json");
+    std::fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;
     Ok(())
 }

@@ -5,6 +5,7 @@ use crate::cpu::forward::disk::FlightCase;
 use crate::cpu::forward::evaluate_forward;
 use crate::cpu::hover::{evaluate_hover, Scratch};
 use crate::cpu::mission::evaluate_mission;
+use crate::eval::chunk::ChunkSizer;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
 use crate::model::design::Design;
 use crate::model::options::Mode;
@@ -12,15 +13,34 @@ use crate::model::result::HoverResult;
 use crate::sweep::Sweep;
 use rayon::prelude::*;
 use std::ops::Range;
+use std::time::Duration;
 
-/// Designs evaluated per chunk handed to the sink.
+/// Most designs per chunk handed to the sink (chunks are sized by work, `ChunkSizer`).
 pub const CPU_CHUNK: u64 = 1 << 14;
+/// Wall time each chunk aims at: the interrupt flag and the progress bar are looked at
+/// between chunks.
+pub const CPU_CHUNK_TARGET: Duration = Duration::from_millis(100);
 
 /// The CPU reference evaluator.
-#[derive(Default)]
 pub struct CpuEvaluator {
     /// Reused result buffer of one chunk.
     buffer: Vec<HoverResult>,
+    /// Most designs per chunk.
+    most: u64,
+}
+
+impl Default for CpuEvaluator {
+    fn default() -> Self {
+        CpuEvaluator { buffer: Vec::new(), most: CPU_CHUNK }
+    }
+}
+
+impl CpuEvaluator {
+    /// An evaluator with chunks of at most `most` designs (at least 1): for tests of the
+    /// chunking.
+    pub fn with_max_chunk(most: u64) -> CpuEvaluator {
+        CpuEvaluator { buffer: Vec::new(), most: most.max(1) }
+    }
 }
 
 /// Evaluates one design of `sweep` by index (the single-design entry point).
@@ -48,15 +68,19 @@ impl Evaluator for CpuEvaluator {
     }
 
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
+        // A first chunk of one design per thread, then sized by the throughput.
+        let threads = rayon::current_num_threads() as u64;
+        let sizer = ChunkSizer::new(CPU_CHUNK_TARGET, threads, 1, self.most);
         let mut start = range.start;
         while start < range.end {
-            let end = (start + CPU_CHUNK).min(range.end);
+            let end = start + sizer.next(range.end - start);
             self.buffer.clear();
             (0..(end - start) as usize)
                 .into_par_iter()
                 .map_init(Scratch::default, |scratch, i| evaluate_index(sweep, start + i as u64, scratch))
                 .collect_into_vec(&mut self.buffer);
             sink(start, &self.buffer)?;
+            sizer.done(end - start);
             start = end;
         }
         Ok(())

@@ -3,6 +3,7 @@
 //! on in index order.
 
 use crate::cpu::rotor::MAX_STATIONS;
+use crate::eval::chunk::ChunkSizer;
 use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, Sink};
 use crate::gpu::context::{GpuContext, STAGING_BUFFERS};
 use crate::gpu::layout::{
@@ -23,6 +24,7 @@ use crate::sweep::Sweep;
 use std::collections::VecDeque;
 use std::ops::Range;
 use std::sync::mpsc;
+use std::time::Duration;
 use wgpu::util::DeviceExt;
 
 /// The GPU evaluator (f32 kernels).
@@ -64,6 +66,18 @@ struct DeviceSide<'a> {
 /// short (driver watchdogs, progress).
 pub const FORWARD_MAX_CHUNK: u32 = 1 << 14;
 
+/// Wall time each chunk aims at (three are in flight at once): the interrupt flag and the
+/// progress bar are looked at between chunks.
+pub const GPU_CHUNK_TARGET: Duration = Duration::from_millis(100);
+
+/// The chunk sizes of a run of at most `most` designs a chunk: by work (`ChunkSizer`),
+/// from one workgroup of designs up, or all of `most` when `fixed` (the chunk size a test
+/// asked for, `GpuEvaluator::with_chunk_size`).
+fn chunk_sizer(most: u32, workgroup: u32, fixed: bool) -> ChunkSizer {
+    let first = if fixed { most } else { workgroup.min(most) };
+    ChunkSizer::new(GPU_CHUNK_TARGET, u64::from(first), u64::from(first), u64::from(most))
+}
+
 /// Maps `buffer`'s first `bytes` for reading; the receiver hears when it is done.
 fn map_read(buffer: &wgpu::Buffer, bytes: u64) -> mpsc::Receiver<Result<(), wgpu::BufferAsyncError>> {
     let (tx, rx) = mpsc::channel();
@@ -96,8 +110,8 @@ impl GpuEvaluator {
         GpuEvaluator { ctx, chunk, buffer: Vec::new() }
     }
 
-    /// An evaluator with chunks of at most `chunk` designs (at least 1, at most the
-    /// context's capacity): for tests of the chunking.
+    /// An evaluator with chunks of `chunk` designs (at least 1; below the context's
+    /// capacity, a fixed size rather than one sized by work): for tests of the chunking.
     pub fn with_chunk_size(ctx: GpuContext, chunk: u32) -> GpuEvaluator {
         let chunk = chunk.clamp(1, ctx.chunk_capacity);
         GpuEvaluator { ctx, chunk, buffer: Vec::new() }
@@ -390,6 +404,11 @@ impl GpuEvaluator {
             base_digits: [0; MAX_AXES],
         };
         let max_x = ctx.device.limits().max_compute_workgroups_per_dimension;
+        let sizer = chunk_sizer(chunk_designs, ctx.workgroup_size, self.chunk < ctx.chunk_capacity);
+        let progress: &mut Progress = &mut |n: u64| {
+            sizer.done(n);
+            progress(n)
+        };
         let mut digits = vec![0usize; sweep.axes.len()];
         let mut pending: VecDeque<InFlight> = VecDeque::new();
         let mut first = range.start;
@@ -404,7 +423,7 @@ impl GpuEvaluator {
                 }
             }
             let ctx = &self.ctx;
-            let count = (range.end - first).min(u64::from(chunk_designs)) as u32;
+            let count = sizer.next(range.end - first) as u32;
             sweep.digits(first, &mut digits);
             for (slot, &d) in header.base_digits.iter_mut().zip(&digits) {
                 *slot = d as u32;

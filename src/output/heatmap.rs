@@ -14,6 +14,7 @@ use crate::output::png::{write_heatmap_png, HeatmapPicture};
 use crate::output::rows::format_number;
 use crate::reduce::heatmap::HeatmapAccumulator;
 use crate::sweep::{Reduce, Sweep};
+use anyhow::Context;
 use std::path::Path;
 
 /// File stem of a heatmap: `heatmap_<value>_<x>_<y>`.
@@ -66,41 +67,48 @@ fn write_cells(
     let (_, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
     let extremum = acc.spec.reduce != Reduce::Mean;
     let others = other_axes(sweep, acc);
-    let mut w = csv::Writer::from_path(dir.join(cells_file(acc)))?;
-    let mut row = vec![
-        acc.spec.x.key().to_string(),
-        acc.spec.y.key().to_string(),
-        format!("{}_{}", acc.spec.reduce.name(), acc.spec.value),
-        "designs".to_string(),
-    ];
-    if extremum {
-        row.push("design_index".into());
-        row.extend(others.iter().map(|(_, p)| p.key().to_string()));
-    }
-    w.write_record(&row)?;
-    for (iy, y) in y_axis.values.iter().enumerate() {
-        for (ix, x) in x_axis.values.iter().enumerate() {
-            let cell = acc.cells()[iy * acc.nx + ix];
-            row.clear();
-            row.push(format!("{x}"));
-            row.push(format!("{y}"));
-            row.push(acc.value(ix, iy).map_or_else(String::new, |v| format_number(v, precision)));
-            row.push(cell.count.to_string());
-            if extremum {
-                if cell.count == 0 {
-                    row.extend(std::iter::repeat_n(String::new(), 1 + others.len()));
-                } else {
-                    row.push(cell.index.to_string());
-                    for (pos, _) in &others {
-                        row.push(format!("{}", sweep.axes[*pos].values[sweep.axis_digit(cell.index, *pos)]));
+    let path = dir.join(cells_file(acc));
+    let write = || -> anyhow::Result<()> {
+        let mut w = csv::Writer::from_path(&path)?;
+        let mut row = vec![
+            acc.spec.x.key().to_string(),
+            acc.spec.y.key().to_string(),
+            format!("{}_{}", acc.spec.reduce.name(), acc.spec.value),
+            "designs".to_string(),
+        ];
+        if extremum {
+            row.push("design_index".into());
+            row.extend(others.iter().map(|(_, p)| p.key().to_string()));
+        }
+        w.write_record(&row)?;
+        for (iy, y) in y_axis.values.iter().enumerate() {
+            for (ix, x) in x_axis.values.iter().enumerate() {
+                let cell = acc.cells()[iy * acc.nx + ix];
+                row.clear();
+                row.push(format!("{x}"));
+                row.push(format!("{y}"));
+                row.push(acc.value(ix, iy).map_or_else(String::new, |v| format_number(v, precision)));
+                row.push(cell.count.to_string());
+                if extremum {
+                    if cell.count == 0 {
+                        row.extend(std::iter::repeat_n(String::new(), 1 + others.len()));
+                    } else {
+                        row.push(cell.index.to_string());
+                        for (pos, _) in &others {
+                            row.push(format!(
+                                "{}",
+                                sweep.axes[*pos].values[sweep.axis_digit(cell.index, *pos)]
+                            ));
+                        }
                     }
                 }
+                w.write_record(&row)?;
             }
-            w.write_record(&row)?;
         }
-    }
-    w.flush()?;
-    Ok(())
+        w.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", path.display()))
 }
 
 /// Writes the CSVs and PNG of one heatmap into `dir`; `marker` is the optimum design.
@@ -114,22 +122,27 @@ pub fn write_heatmap(
     let (x_pos, x_axis) = sweep.axis(acc.spec.x).expect("validated axis");
     let (y_pos, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
     let stem = stem(acc);
-    let mut w = csv::Writer::from_path(dir.join(format!("{stem}.csv")))?;
-    let mut row = vec![format!("{} \\ {}", acc.spec.y.key(), acc.spec.x.key())];
-    row.extend(x_axis.values.iter().map(|v| format!("{v}")));
-    w.write_record(&row)?;
+    let path = dir.join(format!("{stem}.csv"));
     let mut cells = Vec::with_capacity(acc.nx * acc.ny);
-    for (iy, y) in y_axis.values.iter().enumerate() {
-        row.clear();
-        row.push(format!("{y}"));
-        for ix in 0..acc.nx {
-            let v = acc.value(ix, iy);
-            cells.push(v);
-            row.push(v.map_or_else(String::new, |v| format_number(v, precision)));
-        }
+    let mut write = || -> anyhow::Result<()> {
+        let mut w = csv::Writer::from_path(&path)?;
+        let mut row = vec![format!("{} \\ {}", acc.spec.y.key(), acc.spec.x.key())];
+        row.extend(x_axis.values.iter().map(|v| format!("{v}")));
         w.write_record(&row)?;
-    }
-    w.flush()?;
+        for (iy, y) in y_axis.values.iter().enumerate() {
+            row.clear();
+            row.push(format!("{y}"));
+            for ix in 0..acc.nx {
+                let v = acc.value(ix, iy);
+                cells.push(v);
+                row.push(v.map_or_else(String::new, |v| format_number(v, precision)));
+            }
+            w.write_record(&row)?;
+        }
+        w.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", path.display()))?;
     write_cells(dir, sweep, acc, precision)?;
 
     let others: Vec<&str> = other_axes(sweep, acc).iter().map(|(_, p)| p.key()).collect();

@@ -1,8 +1,10 @@
-//! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into.
+//! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into (with
+//! its lock).
 
 pub mod columns;
 pub mod folder;
 pub mod heatmap;
+pub mod lock;
 pub mod pareto;
 pub mod png;
 pub mod power_curve;

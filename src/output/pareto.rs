@@ -9,6 +9,7 @@ use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::design_json;
 use crate::reduce::pareto::ParetoFront;
 use crate::sweep::Sweep;
+use anyhow::Context;
 use serde_json::{json, Value};
 use std::fs::File;
 use std::io::BufWriter;
@@ -47,11 +48,16 @@ pub fn write_pareto(
     precision: Precision,
 ) -> anyhow::Result<(Vec<String>, Value)> {
     let mut files = vec!["pareto.csv".to_string()];
-    let mut w = RowWriter::new(BufWriter::new(File::create(dir.join("pareto.csv"))?), sweep, precision)?;
-    for p in front.points() {
-        w.write_fields(&p.item.fields)?;
-    }
-    w.finish()?;
+    let path = dir.join("pareto.csv");
+    let write = || -> anyhow::Result<()> {
+        let mut w = RowWriter::new(BufWriter::new(File::create(&path)?), sweep, precision)?;
+        for p in front.points() {
+            w.write_fields(&p.item.fields)?;
+        }
+        w.finish()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", path.display()))?;
     let points: Vec<(f64, f64, u64)> =
         front.points().iter().map(|p| (p.cruise_power_kw, p.figure_of_merit, p.index)).collect();
     if !points.is_empty() {

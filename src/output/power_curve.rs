@@ -10,6 +10,7 @@ use crate::output::png::power_curve::{write_power_curve_png, PowerCurvePicture};
 use crate::output::rows::format_number;
 use crate::reduce::power_curve::PowerCurves;
 use crate::sweep::Sweep;
+use anyhow::Context;
 use serde_json::{json, Value};
 use std::path::Path;
 
@@ -24,38 +25,45 @@ pub fn write_power_curves(
     precision: Precision,
 ) -> anyhow::Result<(Vec<String>, Value)> {
     let mut files = vec!["power_curves.csv".to_string()];
-    let mut w = csv::Writer::from_path(dir.join("power_curves.csv"))?;
-    let others: Vec<usize> = (0..sweep.axes.len()).filter(|&p| p != curves.axis).collect();
-    let mut header: Vec<String> = others.iter().map(|&p| sweep.axes[p].param.key().to_string()).collect();
-    header.extend(
-        [
-            "best_endurance_mu",
-            "min_power_kw",
-            "best_endurance_design_index",
-            "best_range_mu",
-            "best_range_cp_over_mu",
-            "best_range_design_index",
-        ]
-        .map(String::from),
-    );
-    w.write_record(&header)?;
-    for c in 0..curves.endurance.len() {
-        let first = curves.design(c, 0);
-        let mut row: Vec<String> =
-            others.iter().map(|&p| format!("{}", sweep.axes[p].values[sweep.axis_digit(first, p)])).collect();
-        for best in [curves.endurance[c], curves.range[c]] {
-            match best {
-                Some(b) => {
-                    row.push(format!("{}", curves.mu_of(sweep, b.index)));
-                    row.push(format_number(b.value, precision));
-                    row.push(b.index.to_string());
+    let path = dir.join("power_curves.csv");
+    let write = || -> anyhow::Result<()> {
+        let mut w = csv::Writer::from_path(&path)?;
+        let others: Vec<usize> = (0..sweep.axes.len()).filter(|&p| p != curves.axis).collect();
+        let mut header: Vec<String> = others.iter().map(|&p| sweep.axes[p].param.key().to_string()).collect();
+        header.extend(
+            [
+                "best_endurance_mu",
+                "min_power_kw",
+                "best_endurance_design_index",
+                "best_range_mu",
+                "best_range_cp_over_mu",
+                "best_range_design_index",
+            ]
+            .map(String::from),
+        );
+        w.write_record(&header)?;
+        for c in 0..curves.endurance.len() {
+            let first = curves.design(c, 0);
+            let mut row: Vec<String> = others
+                .iter()
+                .map(|&p| format!("{}", sweep.axes[p].values[sweep.axis_digit(first, p)]))
+                .collect();
+            for best in [curves.endurance[c], curves.range[c]] {
+                match best {
+                    Some(b) => {
+                        row.push(format!("{}", curves.mu_of(sweep, b.index)));
+                        row.push(format_number(b.value, precision));
+                        row.push(b.index.to_string());
+                    }
+                    None => row.extend([String::new(), String::new(), String::new()]),
                 }
-                None => row.extend([String::new(), String::new(), String::new()]),
             }
+            w.write_record(&row)?;
         }
-        w.write_record(&row)?;
-    }
-    w.flush()?;
+        w.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", path.display()))?;
     let Some(best) = best else {
         return Ok((files, json!({ "curves": curves.endurance.len() })));
     };

@@ -72,8 +72,11 @@ impl<W: Write> RowWriter<W> {
         Ok(())
     }
 
-    /// Flushes and returns the underlying writer.
+    /// Flushes (the underlying writer too, so that no error is left for its drop to
+    /// swallow) and returns the underlying writer.
     pub fn finish(self) -> anyhow::Result<W> {
-        self.out.into_inner().map_err(|e| anyhow::anyhow!("writing CSV: {}", e.error()))
+        let mut w = self.out.into_inner().map_err(|e| anyhow::anyhow!("writing CSV: {}", e.error()))?;
+        w.flush()?;
+        Ok(w)
     }
 }

@@ -194,9 +194,9 @@ fn merge_points(shards: &[ShardIn], out: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Merges complete shard folders `dirs` into the outputs of a single run in `out`.
-/// Returns the number of designs.
-pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
+/// Merges complete shard folders `dirs` into the outputs of a single run in the staged
+/// `folder`. Returns the number of designs.
+pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     if dirs.is_empty() {
         bail!("merge: no shard folders given");
     }
@@ -255,7 +255,6 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> anyhow::Result<u64> {
         ),
         precision,
     };
-    let folder = StagedFolder::create(out)?;
     let points = field(first, "points")?.as_bool().unwrap_or(false);
     if points {
         merge_points(&shards, &folder.file("points.csv"))?;
