@@ -121,7 +121,10 @@ pub fn run(
     let info = evaluator.info();
     let wall_time_s = started.elapsed().as_secs_f64();
     match shard {
-        Some(spec) => shard::write_shard(&folder, sweep, &info, &reduced, spec, wall_time_s)?,
+        Some(spec) => {
+            let rows = points_written.then_some(designs);
+            shard::write_shard(&folder, sweep, &info, &reduced, spec, (rows, wall_time_s))?
+        }
         None => write_outputs(&folder, sweep, &info, &reduced, points_written, wall_time_s)?,
     }
     if interrupt.load(Ordering::Relaxed) {

@@ -1,7 +1,12 @@
 //! `rotorsweep merge`: shard folders in, the outputs of a single run out.
 //!
-//! Every shard is checked first (complete, same sweep file and version, each of
-//! `0..N` exactly once); any fault is a one-line error and nothing is written.
+//! Every shard is checked first (`shard::verify`: complete, every file against its
+//! checksum, same sweep file, tables and version, each of `0..N` exactly once, design
+//! ranges that add up to the sweep's grid); the rows are checked as they are read
+//! (counts, design indices of the shard's own ranges, finite values). Any fault is a
+//! one-line error naming the shard folder and file, and nothing is written. The sweep is
+//! parsed from the first shard's copy, with the shard's copies of its tables: never the
+//! user's files, whatever the working directory.
 
 use crate::eval::{BackendInfo, Precision};
 use crate::output::folder::StagedFolder;
@@ -11,109 +16,94 @@ use crate::reduce::heatmap::{Cell, HeatmapAccumulator};
 use crate::reduce::pareto::{FrontPoint, ParetoFront};
 use crate::run::{write_outputs, Candidate, Reduced};
 use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS};
-use crate::shard::{MANIFEST, MARKER, SWEEP_COPY};
-use crate::sweep::parse::parse_str;
-use anyhow::{anyhow, bail, Context};
+use crate::shard::verify::{
+    check_listing, check_ranges, check_set, check_sums, holds, listed_rows, read_shard, ShardIn,
+};
+use crate::shard::{ShardSpec, SWEEP_COPY};
+use crate::sweep::parse::parse_with;
+use crate::sweep::Sweep;
+use anyhow::{bail, Context};
 use serde_json::Value;
-use sha2::{Digest, Sha256};
 use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::collections::{BTreeMap, BinaryHeap};
+use std::io::{BufRead, BufReader, BufWriter, Lines, Write};
 use std::path::{Path, PathBuf};
 
-/// One shard folder's manifest.
-struct ShardIn {
-    dir: PathBuf,
-    manifest: Value,
-    index: u64,
-    of: u64,
+/// The sweep of the set, from the first shard's copies of the sweep file and tables.
+fn sweep_of(s: &ShardIn) -> anyhow::Result<Sweep> {
+    let copy = s.file(SWEEP_COPY);
+    let text = std::fs::read_to_string(&copy).with_context(|| format!("{}", copy.display()))?;
+    let tables: BTreeMap<String, PathBuf> =
+        s.manifest.tables.iter().map(|t| (t.given.clone(), s.file(&t.copy))).collect();
+    let mut sweep = parse_with(&copy, &text, Some(&tables)).map_err(|e| s.fault(SWEEP_COPY, e))?;
+    sweep.sha256 = s.manifest.sweep_sha256.clone();
+    sweep.path = PathBuf::from(&s.manifest.sweep_file);
+    Ok(sweep)
 }
 
-fn field<'a>(s: &'a ShardIn, key: &str) -> anyhow::Result<&'a Value> {
-    s.manifest.get(key).ok_or_else(|| anyhow!("{}: {MANIFEST} lacks `{key}`", s.dir.display()))
+/// A number of field `i` of a CSV row of `name` (line `line`).
+fn field<T: std::str::FromStr>(
+    s: &ShardIn,
+    name: &str,
+    row: &csv::StringRecord,
+    i: usize,
+) -> anyhow::Result<T> {
+    let line = row.position().map_or(0, |p| p.line());
+    let text = row.get(i).ok_or_else(|| s.fault(name, format!("line {line}: a short row")))?;
+    text.parse()
+        .map_err(|_| s.fault(name, format!("line {line}: `{text}` is not a number of the right kind")))
 }
 
-fn text(s: &ShardIn, key: &str) -> anyhow::Result<String> {
-    Ok(field(s, key)?.as_str().unwrap_or_default().to_string())
-}
-
-fn read_shard(dir: &Path) -> anyhow::Result<ShardIn> {
-    let path = dir.join(MANIFEST);
-    let raw = std::fs::read_to_string(&path)
-        .map_err(|_| anyhow!("{}: not a shard folder (no {MANIFEST})", dir.display()))?;
-    let manifest: Value =
-        serde_json::from_str(&raw).map_err(|e| anyhow!("{}: unreadable manifest: {e}", path.display()))?;
-    let num = |k: &str| manifest.get(k).and_then(Value::as_u64);
-    let (Some(index), Some(of)) = (num("shard"), num("of")) else {
-        bail!("{}: manifest lacks shard/of", path.display());
-    };
-    if !dir.join(MARKER).exists() {
-        bail!("{}: incomplete shard {index}/{of} (no {MARKER} marker): run it again", dir.display());
+/// The data rows of CSV file `name`, checked against the manifest's row count.
+fn csv_rows(s: &ShardIn, name: &str) -> anyhow::Result<Vec<csv::StringRecord>> {
+    let mut r = csv::Reader::from_path(s.file(name)).map_err(|e| s.fault(name, e))?;
+    let rows = r.records().collect::<Result<Vec<_>, _>>().map_err(|e| s.fault(name, e))?;
+    let listed = listed_rows(s, name)?;
+    if rows.len() as u64 != listed {
+        bail!(s.fault(name, format!("{} rows, the manifest says {listed}", rows.len())));
     }
-    Ok(ShardIn { dir: dir.to_path_buf(), manifest, index, of })
+    Ok(rows)
 }
 
-/// Checks the set: same version, sweep file and shard count; each index exactly once.
-fn check_set(shards: &[ShardIn]) -> anyhow::Result<()> {
-    let first = &shards[0];
-    let (version, sha) = (text(first, "rotorsweep_version")?, text(first, "sweep_sha256")?);
-    let mut seen: Vec<Option<&Path>> = vec![None; first.of as usize];
-    for s in shards {
-        if text(s, "rotorsweep_version")? != version {
-            bail!(
-                "{}: foreign shard: made by rotorsweep {}, {} by {version}",
-                s.dir.display(),
-                text(s, "rotorsweep_version")?,
-                first.dir.display()
-            );
-        }
-        if text(s, "sweep_sha256")? != sha || s.of != first.of {
-            bail!(
-                "{}: foreign shard: shard {}/{} of sweep {}, but {} is shard {}/{} of sweep {}",
-                s.dir.display(),
-                s.index,
-                s.of,
-                &text(s, "sweep_sha256")?[..12.min(text(s, "sweep_sha256")?.len())],
-                first.dir.display(),
-                first.index,
-                first.of,
-                &sha[..12.min(sha.len())]
-            );
-        }
-        let slot = &mut seen[s.index as usize];
-        if let Some(other) = slot {
-            bail!("{}: duplicate shard {}/{} (also {})", s.dir.display(), s.index, s.of, other.display());
-        }
-        *slot = Some(&s.dir);
+/// The entries of JSON list `name`, as many as `rows` (the CSV beside it).
+fn json_list(s: &ShardIn, name: &str, rows: usize) -> anyhow::Result<Vec<Value>> {
+    let text = std::fs::read_to_string(s.file(name)).map_err(|e| s.fault(name, e))?;
+    let list: Vec<Value> = serde_json::from_str(&text).map_err(|e| s.fault(name, e))?;
+    if list.len() != rows || list.len() as u64 != listed_rows(s, name)? {
+        bail!(s.fault(name, format!("{} entries, for {rows} rows", list.len())));
     }
-    let missing: Vec<String> = seen
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| s.is_none())
-        .map(|(i, _)| format!("{i}/{}", first.of))
-        .collect();
-    if !missing.is_empty() {
-        bail!(
-            "missing shard(s) {}: merge needs every shard 0..{} exactly once",
-            missing.join(", "),
-            first.of
-        );
-    }
-    Ok(())
+    Ok(list)
 }
 
-fn read_candidates(s: &ShardIn) -> anyhow::Result<Vec<Candidate>> {
-    let json: Vec<Value> = serde_json::from_str(&std::fs::read_to_string(s.dir.join("candidates.json"))?)
-        .with_context(|| format!("{}: candidates.json", s.dir.display()))?;
-    let mut rows = csv::Reader::from_path(s.dir.join("candidates.csv"))?;
+/// A number of a JSON entry: finite, or a design index of this shard.
+fn number(s: &ShardIn, name: &str, v: &Value, key: &str) -> anyhow::Result<f64> {
+    v[key]
+        .as_f64()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| s.fault(name, format!("an entry has no finite `{key}`")))
+}
+
+fn index(s: &ShardIn, name: &str, v: &Value, len: u64) -> anyhow::Result<u64> {
+    match v["index"].as_u64() {
+        Some(i) if holds(&s.manifest, i, len) => Ok(i),
+        _ => Err(s.fault(name, format!("an entry's `index` {} is not a design of this shard", v["index"]))),
+    }
+}
+
+fn read_candidates(s: &ShardIn, sweep: &Sweep) -> anyhow::Result<Vec<Candidate>> {
+    let rows = csv_rows(s, "candidates.csv")?;
+    if rows.len() > sweep.output.top {
+        bail!(s.fault(
+            "candidates.csv",
+            format!("{} rows, more than output.top = {}", rows.len(), sweep.output.top)
+        ));
+    }
+    let json = json_list(s, "candidates.json", rows.len())?;
     let mut out = Vec::new();
-    for (j, row) in json.into_iter().zip(rows.records()) {
-        let row = row?;
+    for (j, row) in json.into_iter().zip(rows) {
         out.push(Candidate {
-            objective: j["objective"]
-                .as_f64()
-                .ok_or_else(|| anyhow!("{}: bad candidate", s.dir.display()))?,
-            index: j["index"].as_u64().ok_or_else(|| anyhow!("{}: bad candidate", s.dir.display()))?,
+            objective: number(s, "candidates.json", &j, "objective")?,
+            index: index(s, "candidates.json", &j, sweep.len())?,
             fields: row.iter().map(str::to_string).collect(),
             design: j["design"].clone(),
         });
@@ -122,75 +112,122 @@ fn read_candidates(s: &ShardIn) -> anyhow::Result<Vec<Candidate>> {
 }
 
 /// Folds a shard's Pareto front into `front`.
-fn merge_front(s: &ShardIn, front: &mut ParetoFront<FrontRow>) -> anyhow::Result<()> {
-    let bad = || anyhow!("{}: bad point in {FRONT_POINTS}", s.dir.display());
-    let json: Vec<Value> = serde_json::from_str(&std::fs::read_to_string(s.dir.join(FRONT_POINTS))?)
-        .with_context(|| format!("{}: {FRONT_POINTS}", s.dir.display()))?;
-    let mut rows = csv::Reader::from_path(s.dir.join(FRONT_ROWS))?;
-    for (j, row) in json.into_iter().zip(rows.records()) {
+fn merge_front(s: &ShardIn, sweep: &Sweep, front: &mut ParetoFront<FrontRow>) -> anyhow::Result<()> {
+    let rows = csv_rows(s, FRONT_ROWS)?;
+    let json = json_list(s, FRONT_POINTS, rows.len())?;
+    for (j, row) in json.into_iter().zip(rows) {
         front.insert(FrontPoint {
-            figure_of_merit: j["figure_of_merit"].as_f64().ok_or_else(bad)?,
-            cruise_power_kw: j["cruise_power_kw"].as_f64().ok_or_else(bad)?,
-            index: j["index"].as_u64().ok_or_else(bad)?,
-            item: FrontRow { fields: row?.iter().map(str::to_string).collect(), design: j["design"].clone() },
+            figure_of_merit: number(s, FRONT_POINTS, &j, "figure_of_merit")?,
+            cruise_power_kw: number(s, FRONT_POINTS, &j, "cruise_power_kw")?,
+            index: index(s, FRONT_POINTS, &j, sweep.len())?,
+            item: FrontRow { fields: row.iter().map(str::to_string).collect(), design: j["design"].clone() },
         });
     }
     Ok(())
 }
 
-fn merge_cells(s: &ShardIn, k: usize, acc: &mut HeatmapAccumulator) -> anyhow::Result<()> {
-    let path = s.dir.join(cells_file(k));
-    let mut r = csv::Reader::from_path(&path).with_context(|| format!("{}", path.display()))?;
+fn merge_cells(s: &ShardIn, sweep: &Sweep, k: usize, acc: &mut HeatmapAccumulator) -> anyhow::Result<()> {
+    let name = cells_file(k);
     let (nx, ny, reduce) = (acc.nx, acc.ny, acc.spec.reduce);
-    for row in r.records() {
-        let row = row?;
-        let num = |i: usize| row.get(i).ok_or_else(|| anyhow!("{}: short row", path.display()));
-        let (ix, iy): (usize, usize) = (num(0)?.parse()?, num(1)?.parse()?);
+    for row in csv_rows(s, &name)? {
+        let line = row.position().map_or(0, |p| p.line());
+        let (ix, iy): (usize, usize) = (field(s, &name, &row, 0)?, field(s, &name, &row, 1)?);
         if ix >= nx || iy >= ny {
-            bail!("{}: cell ({ix}, {iy}) outside the {nx} x {ny} map", path.display());
+            bail!(s.fault(&name, format!("line {line}: cell ({ix}, {iy}) outside the {nx} x {ny} map")));
         }
         let cell = Cell {
-            value: num(2)?.parse()?,
-            sum: num(3)?.parse()?,
-            index: num(4)?.parse()?,
-            count: num(5)?.parse()?,
+            value: field(s, &name, &row, 2)?,
+            sum: field(s, &name, &row, 3)?,
+            index: field(s, &name, &row, 4)?,
+            count: field(s, &name, &row, 5)?,
         };
+        if !cell.value.is_finite() || cell.count == 0 || cell.count > s.manifest.designs {
+            bail!(s.fault(
+                &name,
+                format!("line {line}: a cell of {} designs, value {}", cell.count, cell.value)
+            ));
+        }
+        if !holds(&s.manifest, cell.index, sweep.len()) {
+            bail!(s.fault(&name, format!("line {line}: design {} is not one of this shard", cell.index)));
+        }
         acc.cells_mut()[iy * nx + ix].merge(&cell, reduce);
     }
     Ok(())
 }
 
-/// Interleaves the shards' `points.csv` rows by design index (each file is in order).
-fn merge_points(shards: &[ShardIn], out: &Path) -> anyhow::Result<()> {
-    let mut readers = Vec::new();
-    let mut header = None;
-    for s in shards {
-        let mut lines = BufReader::new(std::fs::File::open(s.dir.join("points.csv"))?).lines();
-        let h = lines.next().transpose()?.unwrap_or_default();
-        header.get_or_insert(h);
-        readers.push(lines);
+/// One shard's `points.csv` as it is read: its rows must be its designs, in order.
+struct PointRows<'a> {
+    shard: &'a ShardIn,
+    lines: Lines<BufReader<std::fs::File>>,
+    /// The shard's designs, in order.
+    designs: Box<dyn Iterator<Item = u64>>,
+    line: u64,
+}
+
+impl PointRows<'_> {
+    /// The next row and its design index, checked.
+    fn next(&mut self) -> anyhow::Result<Option<(u64, String)>> {
+        let name = "points.csv";
+        let row = self.lines.next().transpose().map_err(|e| self.shard.fault(name, e))?;
+        self.line += 1;
+        let want = self.designs.next();
+        match (row, want) {
+            (None, None) => Ok(None),
+            (Some(row), Some(want)) => {
+                let got = row.rsplit(',').next().unwrap_or_default().trim();
+                if got != want.to_string() {
+                    bail!(self
+                        .shard
+                        .fault(name, format!("line {}: design `{got}`, expected {want}", self.line)));
+                }
+                Ok(Some((want, row)))
+            }
+            (None, Some(want)) => {
+                bail!(self.shard.fault(name, format!("ends at line {} before design {want}", self.line - 1)))
+            }
+            (Some(_), None) => bail!(self
+                .shard
+                .fault(name, format!("line {}: a row past the shard's last design", self.line))),
+        }
     }
-    let index_of = |line: &str| -> anyhow::Result<u64> {
-        Ok(line.rsplit(',').next().unwrap_or_default().trim().parse()?)
-    };
-    let mut w = BufWriter::new(std::fs::File::create(out)?);
-    writeln!(w, "{}", header.unwrap_or_default())?;
+}
+
+/// Interleaves the shards' `points.csv` rows by design index, checking each shard's rows
+/// against its own designs.
+fn merge_points(shards: &[ShardIn], len: u64, out: &Path) -> anyhow::Result<()> {
+    let mut readers = Vec::new();
+    let mut header: Option<String> = None;
+    for s in shards {
+        let file = std::fs::File::open(s.file("points.csv")).map_err(|e| s.fault("points.csv", e))?;
+        let mut lines = BufReader::new(file).lines();
+        let h = lines.next().transpose().map_err(|e| s.fault("points.csv", e))?.unwrap_or_default();
+        if header.get_or_insert_with(|| h.clone()) != &h {
+            bail!(s.fault("points.csv", "its header differs from the other shards'"));
+        }
+        let spec = ShardSpec { index: s.manifest.shard, count: s.manifest.of };
+        let designs = Box::new(spec.ranges(len).into_iter().flatten());
+        readers.push(PointRows { shard: s, lines, designs, line: 1 });
+    }
+    let path = out.display().to_string();
+    let mut w = BufWriter::new(std::fs::File::create(out).with_context(|| format!("creating {path}"))?);
+    writeln!(w, "{}", header.unwrap_or_default()).with_context(|| format!("writing {path}"))?;
     let mut heads = BinaryHeap::new();
     let mut pending: Vec<Option<String>> = vec![None; readers.len()];
     for (k, r) in readers.iter_mut().enumerate() {
-        if let Some(line) = r.next().transpose()? {
-            heads.push(Reverse((index_of(&line)?, k)));
+        if let Some((i, line)) = r.next()? {
+            heads.push(Reverse((i, k)));
             pending[k] = Some(line);
         }
     }
     while let Some(Reverse((_, k))) = heads.pop() {
-        writeln!(w, "{}", pending[k].take().expect("a pending line"))?;
-        if let Some(line) = readers[k].next().transpose()? {
-            heads.push(Reverse((index_of(&line)?, k)));
+        writeln!(w, "{}", pending[k].take().expect("a pending line"))
+            .with_context(|| format!("writing {path}"))?;
+        if let Some((i, line)) = readers[k].next()? {
+            heads.push(Reverse((i, k)));
             pending[k] = Some(line);
         }
     }
-    w.flush()?;
+    w.flush().with_context(|| format!("writing {path}"))?;
     Ok(())
 }
 
@@ -203,17 +240,20 @@ pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     let started = std::time::Instant::now();
     let shards = dirs.iter().map(|d| read_shard(d)).collect::<anyhow::Result<Vec<_>>>()?;
     check_set(&shards)?;
-    let first = &shards[0];
-    let copy = first.dir.join(SWEEP_COPY);
-    let bytes = std::fs::read(&copy).with_context(|| format!("{}", copy.display()))?;
-    let sha: String = Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect();
-    if sha != text(first, "sweep_sha256")? {
-        bail!("{}: the sweep copy does not match the manifest's SHA-256", copy.display());
+    for s in &shards {
+        check_sums(s)?;
     }
-    let original = PathBuf::from(text(first, "sweep_file")?);
-    let mut sweep = parse_str(&original, std::str::from_utf8(&bytes)?).map_err(|e| anyhow!("{e}"))?;
-    sweep.sha256 = sha;
-
+    let sweep = sweep_of(&shards[0])?;
+    let len = sweep.len();
+    let mut total = 0u64;
+    for s in &shards {
+        check_listing(s, &sweep)?;
+        check_ranges(s, len)?;
+        total += s.manifest.designs;
+    }
+    if total != len {
+        bail!("the shards hold {total} designs, the sweep {len}: the design ranges do not add up");
+    }
     let mut counts = Counts::default();
     let mut candidates = Vec::new();
     let mut maps: Vec<HeatmapAccumulator> =
@@ -221,17 +261,15 @@ pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     let mut pareto = sweep.mission.as_ref().map(|_| ParetoFront::default());
     let mut wall: f64 = 0.0;
     for s in &shards {
-        let c: Counts = serde_json::from_value(field(s, "counts")?.clone())
-            .with_context(|| format!("{}: counts", s.dir.display()))?;
-        counts.merge(&c);
-        candidates.extend(read_candidates(s)?);
+        counts.merge(&s.manifest.counts);
+        candidates.extend(read_candidates(s, &sweep)?);
         for (k, m) in maps.iter_mut().enumerate() {
-            merge_cells(s, k, m)?;
+            merge_cells(s, &sweep, k, m)?;
         }
         if let Some(front) = &mut pareto {
-            merge_front(s, front)?;
+            merge_front(s, &sweep, front)?;
         }
-        wall = wall.max(field(s, "wall_time_s")?.as_f64().unwrap_or(0.0));
+        wall = wall.max(s.manifest.wall_time_s);
     }
     let maximize = sweep.output.maximize;
     candidates.sort_by(|a, b| {
@@ -240,24 +278,26 @@ pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
         by_objective.then(a.index.cmp(&b.index))
     });
     candidates.truncate(sweep.output.top);
-
-    let same = |k: &str| -> anyhow::Result<Option<String>> {
-        let v = text(first, k)?;
-        Ok(shards.iter().all(|s| text(s, k).is_ok_and(|x| x == v)).then_some(v))
+    let first = &shards[0].manifest;
+    let same = |f: fn(&crate::shard::manifest::Manifest) -> &String| {
+        shards.iter().all(|s| f(&s.manifest) == f(first)).then(|| f(first).clone())
     };
     let precision =
-        if same("precision")?.as_deref() == Some("f64") { Precision::F64 } else { Precision::F32 };
+        if same(|m| &m.precision).as_deref() == Some("f64") { Precision::F64 } else { Precision::F32 };
     let info = BackendInfo {
-        backend: same("backend")?.unwrap_or_else(|| "mixed".into()),
-        adapter: same("adapter")?.map_or_else(
+        backend: same(|m| &m.backend).unwrap_or_else(|| "mixed".into()),
+        adapter: same(|m| &m.adapter).map_or_else(
             || "mixed (see the shard manifests)".into(),
             |a| format!("{a}; merged from {} shards", shards.len()),
         ),
         precision,
     };
-    let points = field(first, "points")?.as_bool().unwrap_or(false);
+    let points = shards.iter().all(|s| s.manifest.points);
+    if points != shards.iter().any(|s| s.manifest.points) {
+        bail!("some shards wrote points.csv and some did not: run them with the same sweep file");
+    }
     if points {
-        merge_points(&shards, &folder.file("points.csv"))?;
+        merge_points(&shards, len, &folder.file("points.csv"))?;
     }
     let designs = counts.total;
     let reduced = Reduced { counts, candidates, maps, curves: None, pareto };

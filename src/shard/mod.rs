@@ -7,16 +7,21 @@
 //! (stall, descent, unreachable targets, which cluster along the axes) are shared out
 //! evenly, while blocks stay long enough to fill a GPU chunk.
 //!
-//! **Shard folder.** `shard.json` (manifest: version, the sweep file's SHA-256, I, N, B,
-//! counts and ranges, backend), `sweep.toml` (the sweep file itself), `candidates.csv`
-//! and `candidates.json` (the shard's top designs, as rows and as JSON), `cells_<k>.csv`
+//! **Shard folder.** `shard.json` (manifest, `manifest::Manifest`: layout version,
+//! rotorsweep version, the sweep file's SHA-256, I, N, B, the design ranges and their
+//! count, status counts and column ranges, backend, the copies of the tables, and every
+//! other file with its SHA-256, size and row count), `sweep.toml` (the sweep file
+//! itself), `tables/` (a copy of every table the sweep read), `candidates.csv` and
+//! `candidates.json` (the shard's top designs, as rows and as JSON), `cells_<k>.csv`
 //! (heatmap `k`'s envelope cells with the design achieving each), for mission sweeps
 //! `pareto.csv` and `pareto.json` (the shard's Pareto front, as rows and as points),
 //! `points.csv` (its rows, when enabled) and, written last, the completion marker
-//! `COMPLETE`.
+//! `COMPLETE` holding the manifest's SHA-256. `merge` checks all of it (`verify`).
 
 mod folder;
+mod manifest;
 mod merge;
+mod verify;
 
 pub use folder::write_shard;
 pub use merge::merge;
