@@ -1,5 +1,5 @@
 # Merges the shard folders written by sweep-indexed-job.yaml (apply it once that Job is
-# complete). merge refuses a missing, duplicated, incomplete or foreign shard.
+# complete). merge refuses a missing, duplicated, incomplete, damaged or foreign shard.
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -11,7 +11,7 @@ spec:
       restartPolicy: Never
       containers:
         - name: merge
-          image: IMAGE
+          image: IMAGE               # built from deploy/kubernetes/Containerfile
           command: ["/bin/sh", "-c"]
           args: ["rotorsweep merge --out /work/run/merged /work/run/shard-*"]
           volumeMounts:

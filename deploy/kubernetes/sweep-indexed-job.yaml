@@ -1,4 +1,7 @@
 # One shard of a rotorsweep sweep per completion index, one GPU each, then a merge Job.
+# IMAGE: build it with deploy/kubernetes/Containerfile (the binary, the Vulkan loader,
+# NVIDIA_DRIVER_CAPABILITIES=compute,graphics; the shipped sweeps in /opt/rotorsweep/sweeps).
+# A pod stopped (SIGTERM) leaves no partial shard folder: its index is simply run again.
 # Edit IMAGE, the sweep path and the volume, then:
 #   kubectl apply -f deploy/kubernetes/sweep-indexed-job.yaml
 #   kubectl wait --for=condition=complete job/rotorsweep-shards --timeout=24h
@@ -18,7 +21,7 @@ spec:
       restartPolicy: Never
       containers:
         - name: shard
-          image: IMAGE               # an image with the rotorsweep binary and the Vulkan loader
+          image: IMAGE               # built from deploy/kubernetes/Containerfile
           command: ["/bin/sh", "-c"]
           args:
             - >-

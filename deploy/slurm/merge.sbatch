@@ -8,5 +8,6 @@
 set -euo pipefail
 work=${1:?shared output folder}
 bin=${ROTORSWEEP:-rotorsweep}
-# merge refuses a missing, duplicated, incomplete or foreign shard and writes nothing then.
+# merge refuses a missing, duplicated, incomplete, damaged or foreign shard (every file
+# is checked against its shard's checksums) and writes nothing then.
 "$bin" merge --out "$work/merged" "$work"/shard-*

@@ -1,5 +1,7 @@
 #!/bin/bash
-# One shard of a rotorsweep sweep per array task, one GPU each.
+# One shard of a rotorsweep sweep per array task, one GPU each (on nodes without GPUs:
+# submit.sh --gres none, or sbatch --gres=none). A task that Slurm stops (scancel, time
+# limit: SIGTERM) exits 143 and leaves no partial shard folder.
 # Submit with deploy/slurm/submit.sh (it adds the dependent merge job), or by hand:
 #   sbatch --array=0-15 deploy/slurm/sweep-array.sbatch sweeps/bench_10m_trimmed.toml /scratch/$USER/run1
 #SBATCH --job-name=rotorsweep-shard
