@@ -25,3 +25,15 @@ fn every_shipped_sweep_parses() {
     }
     assert!(n >= 3);
 }
+
+#[test]
+fn readme_lists_the_bounds_of_every_key() {
+    use rotorsweep::model::params::Param;
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let missing: Vec<String> = Param::ALL
+        .iter()
+        .map(|p| format!("| `{}.{}` | {} | {} |", p.section().name(), p.key(), p.range().phrase(), p.doc()))
+        .filter(|row| !readme.contains(row.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "README misses the rows:\n{}", missing.join("\n"));
+}

@@ -797,7 +797,11 @@ impl<'a> Parser<'a> {
     fn values(&self, item: &Item, key: &str, param: Param) -> Result<Vec<f64>, InputError> {
         let checked = |v: f64, at: usize| -> Result<f64, InputError> {
             param.range().check(v).map(|_| v).map_err(|must| {
-                self.err(at, key, format!("value {v} out of range: {} must be {must}", param.key()))
+                self.err(
+                    at,
+                    key,
+                    format!("value {} out of range: {} must be {must}", limits::shown(v), param.key()),
+                )
             })
         };
         match item.get_ref() {

@@ -27,6 +27,15 @@ pub const MAX_HEATMAPS: usize = 64;
 /// Most cells of one heatmap (x values times y values).
 pub const MAX_MAP_CELLS: usize = 1 << 22;
 
+/// A value as a message shows it: plain, or in exponent form when very large or small.
+pub fn shown(v: f64) -> String {
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// The values a key takes over the grid (its default when not given).
 fn values(gathered: &Gathered, base: &ParamValues, p: Param) -> Vec<f64> {
     gathered.values.get(&p).map_or_else(|| vec![base[p.index()]], |v| v.0.clone())
@@ -86,7 +95,8 @@ impl Parser<'_> {
                 at(Param::ClimbSpeedMps),
                 "operating.climb_speed_mps",
                 format!(
-                    "climb speed {fastest} m/s out of range: |climb_speed_mps| must be <= {MAX_CLIMB_TIP_SPEEDS} tip speeds ({} m/s at tip_speed_mps = {tip})",
+                    "climb speed {} m/s out of range: |climb_speed_mps| must be <= {MAX_CLIMB_TIP_SPEEDS} tip speeds ({} m/s at tip_speed_mps = {tip})",
+                    shown(fastest),
                     MAX_CLIMB_TIP_SPEEDS * tip
                 ),
             ));
