@@ -15,6 +15,7 @@
 
 use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 use std::collections::BTreeMap;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -25,6 +26,15 @@ pub const GRACE: Duration = Duration::from_millis(750);
 
 /// The first signal received (0: none).
 static SIGNAL: AtomicI32 = AtomicI32::new(0);
+
+/// Whether an output folder was committed (moved into place, complete).
+static COMMITTED: AtomicBool = AtomicBool::new(false);
+
+/// Records that an output folder is in place, complete (called under the registry, by
+/// the commit): a signal after it no longer means "no output written".
+pub fn set_committed() {
+    COMMITTED.store(true, Ordering::SeqCst);
+}
 
 /// What a registry entry is, and so how it is removed.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -145,7 +155,13 @@ pub fn name(signal: i32) -> &'static str {
 pub fn terminate(signal: i32) -> ! {
     let mut registry = cleanup();
     registry.remove_all();
-    eprintln!("Error: interrupted: no output written ({})", name(signal));
+    // Clear the progress bar's line first, when there is one.
+    let clear = if std::io::stderr().is_terminal() { "\r\x1b[2K" } else { "" };
+    if COMMITTED.load(Ordering::SeqCst) {
+        eprintln!("{clear}Error: interrupted ({}) after the output was complete and in place", name(signal));
+    } else {
+        eprintln!("{clear}Error: interrupted: no output written ({})", name(signal));
+    }
     signal_hook::low_level::exit(128 + signal)
 }
 

@@ -134,7 +134,7 @@ fn damaged_files_are_refused_by_their_checksums() {
 fn consistent_but_wrong_manifests_are_refused() {
     let dir = setup("manifests", SWEEP);
     type Edit = fn(&mut Value);
-    let cases: [(Edit, &str); 7] = [
+    let cases: [(Edit, &str); 8] = [
         (|m| m["shard"] = 7.into(), "shard 7 of 3"),
         (|m| m["of"] = serde_json::json!(1e15), "unreadable manifest"),
         (|m| m["of"] = 1_000_000_000_000_000u64.into(), "of <= 1048576"),
@@ -144,6 +144,10 @@ fn consistent_but_wrong_manifests_are_refused() {
         (
             |m| m["files"].as_object_mut().unwrap().remove("cells_0.csv").map(drop).unwrap(),
             "lists no checksum of cells_0.csv",
+        ),
+        (
+            |m| m["files"]["../../sweep.toml"] = m["files"]["sweep.toml"].clone(),
+            "not a file of the shard folder",
         ),
     ];
     for (edit, needle) in cases {

@@ -196,11 +196,6 @@ impl StagedFolder {
         self.staging.join(name)
     }
 
-    /// The folder it becomes.
-    pub fn target(&self) -> &Path {
-        &self.target
-    }
-
     /// Moves the finished folder into place, replacing an existing one.
     pub fn commit(mut self) -> anyhow::Result<()> {
         let mut registry = signals::cleanup();
@@ -232,6 +227,7 @@ impl StagedFolder {
             registry.forget(id);
         }
         self.committed = true;
+        signals::set_committed();
         if let Some(id) = aside_id {
             registry.remove(id);
         }

@@ -7,7 +7,7 @@
 use crate::model::status::FLAGS;
 use crate::output::columns::all_columns;
 use crate::reduce::counts::Counts;
-use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS};
+use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS, TABLES};
 use crate::shard::manifest::{file_sum, marker_sha256, Manifest, Ranges, FORMAT};
 use crate::shard::{ShardSpec, MANIFEST, MARKER, MAX_SHARDS, SWEEP_COPY};
 use crate::sweep::files::{read_limited, sha256_hex};
@@ -141,8 +141,19 @@ pub fn check_set(shards: &[ShardIn]) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Whether `name` is a file of the shard folder itself: a plain name, or one in `tables/`.
+fn own_name(name: &str) -> bool {
+    let plain = |n: &str| !n.is_empty() && n != "." && n != ".." && !n.contains('/') && !n.contains('\\');
+    plain(name) || name.strip_prefix(&format!("{TABLES}/")).is_some_and(plain)
+}
+
 /// Checks every file the manifest lists against its checksum and size.
 pub fn check_sums(s: &ShardIn) -> anyhow::Result<()> {
+    if let Some(name) =
+        s.manifest.files.keys().chain(s.manifest.tables.iter().map(|t| &t.copy)).find(|n| !own_name(n))
+    {
+        return Err(s.fault(MANIFEST, format!("lists `{name}`, which is not a file of the shard folder")));
+    }
     for (name, want) in &s.manifest.files {
         let (sha256, bytes) =
             file_sum(&s.file(name)).map_err(|e| s.fault(name, format!("cannot read it: {e}")))?;

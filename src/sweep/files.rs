@@ -43,7 +43,11 @@ pub fn read_limited(path: &Path, limit: u64, pipes: bool) -> Result<Vec<u8>, Str
     let mut bytes = Vec::new();
     file.take(limit + 1).read_to_end(&mut bytes).map_err(|e| e.to_string())?;
     if bytes.len() as u64 > limit {
-        return Err(format!("larger than {} MiB", limit >> 20));
+        return Err(if limit >= 1 << 20 {
+            format!("larger than {} MiB", limit >> 20)
+        } else {
+            format!("larger than {limit} bytes")
+        });
     }
     Ok(bytes)
 }
