@@ -15,17 +15,28 @@ pub enum BackendKind {
     Cpu,
 }
 
+/// Prints a notice about the path chosen on stderr, unless `quiet`.
+fn notice(quiet: bool, text: &str) {
+    if !quiet {
+        eprintln!("rotorsweep: {text}");
+    }
+}
+
 /// A GPU evaluator: a hardware adapter, or any adapter when `allow_software` (with a
-/// notice on stderr for a software one). `None` when `allow_software` is false and there
-/// is no hardware adapter; an error when `allow_software` and there is no adapter at all.
-pub fn gpu_evaluator(allow_software: bool) -> anyhow::Result<Option<Box<dyn Evaluator>>> {
+/// notice on stderr for a software one, unless `quiet`). `None` when `allow_software` is
+/// false and there is no hardware adapter; an error when `allow_software` and there is no
+/// adapter at all.
+pub fn gpu_evaluator(allow_software: bool, quiet: bool) -> anyhow::Result<Option<Box<dyn Evaluator>>> {
     let policy = if allow_software { AdapterPolicy::Gpu } else { AdapterPolicy::Auto };
     match GpuContext::new(policy)? {
         Some(ctx) => {
             if ctx.is_software() {
-                eprintln!(
-                    "rotorsweep: notice: GPU adapter \"{}\" is a software (CPU) adapter: correct results, not GPU speed",
-                    ctx.adapter_info().name
+                notice(
+                    quiet,
+                    &format!(
+                        "notice: GPU adapter \"{}\" is a software (CPU) adapter: correct results, not GPU speed",
+                        ctx.adapter_info().name
+                    ),
                 );
             }
             Ok(Some(Box::new(GpuEvaluator::new(ctx))))
@@ -37,21 +48,22 @@ pub fn gpu_evaluator(allow_software: bool) -> anyhow::Result<Option<Box<dyn Eval
     }
 }
 
-/// Builds the evaluator for `kind`.
-pub fn select(kind: BackendKind) -> anyhow::Result<Box<dyn Evaluator>> {
+/// Builds the evaluator for `kind`; `quiet`: no notice on stderr about the path chosen.
+pub fn select(kind: BackendKind, quiet: bool) -> anyhow::Result<Box<dyn Evaluator>> {
     match kind {
         BackendKind::Cpu => Ok(Box::new(CpuEvaluator::default())),
-        BackendKind::Gpu => Ok(gpu_evaluator(true)?.expect("an adapter or an error")),
-        BackendKind::Auto => match gpu_evaluator(false) {
+        BackendKind::Gpu => Ok(gpu_evaluator(true, quiet)?.expect("an adapter or an error")),
+        BackendKind::Auto => match gpu_evaluator(false, quiet) {
             Ok(Some(e)) => Ok(e),
             Ok(None) => {
-                eprintln!(
-                    "rotorsweep: no hardware GPU adapter (only software or none): using the CPU path; --backend gpu forces a software adapter"
+                notice(
+                    quiet,
+                    "no hardware GPU adapter (only software or none): using the CPU path; --backend gpu forces a software adapter",
                 );
                 Ok(Box::new(CpuEvaluator::default()))
             }
             Err(e) => {
-                eprintln!("rotorsweep: GPU unavailable ({e:#}): using the CPU path");
+                notice(quiet, &format!("GPU unavailable ({e:#}): using the CPU path"));
                 Ok(Box::new(CpuEvaluator::default()))
             }
         },

@@ -109,8 +109,11 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
         Some(p) => vec![(p.display().to_string(), parse::load(p)?)],
         None => builtin(),
     };
-    let mut gpu =
-        if kind == BackendKind::Cpu { None } else { backend::gpu_evaluator(kind == BackendKind::Gpu)? };
+    let mut gpu = if kind == BackendKind::Cpu {
+        None
+    } else {
+        backend::gpu_evaluator(kind == BackendKind::Gpu, false)?
+    };
     let mut cpu = CpuEvaluator::default();
     println!("rotorsweep bench ({} build)", if cfg!(debug_assertions) { "debug" } else { "release" });
     println!("CPU: {}", cpu.info().adapter);

@@ -67,8 +67,9 @@ fn trim(d: Design, c: FlightCase, lid: u32) -> TrimOutcome {
     if d.trimmed {
         ct_start = d.ct_target;
     }
+    // Propulsive trim starts from tan(alpha) = D / W (no H-force), within the searched range.
     if c.propulsive {
-        alpha0 = atan(0.5 * c.f_over_a * c.mu * c.mu / max(ct_start, 1e-5));
+        alpha0 = min(atan(0.5 * c.f_over_a * c.mu * c.mu / max(ct_start, 1e-5)), ALPHA_MAX);
     }
     // The start (`Disk::initial_inflow`): Glauert's mean inflow (kappa 1) with its Drees
     // gradients; every invocation computes it alike.

@@ -550,11 +550,12 @@ fn step_sizes(layout: &Layout, dy: &[f64; MAX_DENSE], balances: &[AnnulusBalance
 pub fn trim(disk: &Disk, ct_target: Option<f64>, ws: &mut Workspace) -> TrimOutcome {
     let case = disk.case;
     let layout = layout(ct_target.is_some(), case.disk_angle.is_none(), case.inflow);
+    // Propulsive trim starts from tan(alpha) = D / W (no H-force), within the searched range.
     let alpha0 = match case.disk_angle {
         Some(a) => a,
         None => {
             let ct = ct_target.unwrap_or(0.005).max(1e-5);
-            (0.5 * case.f_over_a.unwrap_or(0.0) * case.mu * case.mu / ct).atan()
+            (0.5 * case.f_over_a.unwrap_or(0.0) * case.mu * case.mu / ct).atan().min(ALPHA_MAX)
         }
     };
     let mut s = initial_state(disk, ct_target, alpha0);
