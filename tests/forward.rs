@@ -1,4 +1,4 @@
-//! Forward flight on the CPU path against closed forms (physics.md, "Forward flight").
+//! Forward flight on the CPU path against closed forms (docs/physics.md, "Forward flight").
 
 mod common;
 use common::{evaluate, rel, sweep};

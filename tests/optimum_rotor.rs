@@ -147,7 +147,7 @@ fn ideal_twist_beats_every_linear_twist() {
     }
 }
 
-/// The closed forms of the textbook small-angle BEMT (physics.md, "Textbook mode"),
+/// The closed forms of the textbook small-angle BEMT (docs/physics.md, "Textbook mode"),
 /// written out here, independent of the engine's annulus solver, for the blade of
 /// [`tapered_rotor`] in small-angle mode: no tip loss, no cut-out, linear lift with slope
 /// `a`, constant `cd0`, thrust-weighted solidity `sigma_e`, trimmed to `CT`.

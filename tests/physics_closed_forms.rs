@@ -1,4 +1,4 @@
-//! The closed forms of physics.md, reproduced by the CPU reference path.
+//! The closed forms of docs/physics.md ("Closed-form checks"), reproduced by the CPU reference path.
 
 mod common;
 use common::{evaluate, rel, sweep};

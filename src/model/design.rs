@@ -7,7 +7,7 @@ use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
 use crate::model::params::{Param, ParamValues};
 use crate::model::table::PolarTable;
 
-/// Parametric airfoil polar coefficients (physics.md, "Airfoil section"), angles in radians.
+/// Parametric airfoil polar coefficients (docs/physics.md, "Parametric polar"), angles in radians.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolarCoeffs {
     /// Lift-curve slope a [1/rad].

@@ -45,7 +45,7 @@ pub struct HoverResult {
     pub mission: Option<MissionResult>,
 }
 
-/// The outputs only forward flight has (physics.md, "Forward flight").
+/// The outputs only forward flight has (docs/physics.md, "Forward flight").
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ForwardResult {
     /// Lateral cyclic theta_1c [deg] (coefficient of cos psi).

@@ -1,6 +1,6 @@
 //! The rotor disk in forward flight: blade elements over `azimuth_stations` x
 //! `radial_stations` in the tip-path-plane (reference-plane) frame, the inflow solve
-//! and the integrated loads (physics.md, "Forward flight").
+//! and the integrated loads (docs/physics.md, "Forward flight").
 //!
 //! Per element, non-dimensional with `Omega R`:
 //! `UT = r + mu sin psi`, `UP = lambda(r, psi) + r dbeta/dpsi + mu beta cos psi` (radial

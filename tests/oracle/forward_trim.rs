@@ -1,5 +1,5 @@
 //! Forward-flight trim ("wind-tunnel" trim in the tip-path plane) by damped Newton with a
-//! finite-difference Jacobian, solved with nalgebra (physics.md, "Forward flight").
+//! finite-difference Jacobian, solved with nalgebra (docs/physics.md, "Forward flight").
 //!
 //! The flap equation `beta'' + beta = gamma M_beta` of a centrally hinged blade, in first
 //! harmonics, reads `beta0 = gamma M0`, `0 = gamma M1c`, `0 = gamma M1s`. Unknowns and

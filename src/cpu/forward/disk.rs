@@ -1,7 +1,7 @@
 //! The rotor disk in forward flight: blade elements over `azimuth_stations` x
 //! `radial_stations` in the tip-path-plane (reference-plane) frame, and one pass over
 //! them that integrates the loads together with every derivative the coupled Newton
-//! solve of [`super::trim`] needs (physics.md, "Forward flight"). Twin of
+//! solve of [`super::trim`] needs (docs/physics.md, "Forward flight"). Twin of
 //! `shaders/forward/disk.wgsl`.
 //!
 //! Per element, non-dimensional with `Omega R`:

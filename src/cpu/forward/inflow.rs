@@ -1,5 +1,5 @@
 //! Forward-flight inflow: Glauert's momentum equation (mean inflow, and per annulus for
-//! `inflow = "bemt"`) and Drees' first-harmonic variation (physics.md, "Forward flight"),
+//! `inflow = "bemt"`) and Drees' first-harmonic variation (docs/physics.md, "Inflow models"),
 //! each with the derivatives the coupled Newton solve of `trim` needs.
 
 use crate::cpu::annulus::prandtl;

@@ -1,4 +1,4 @@
-//! Forward flight on the CPU path (physics.md, "Forward flight"): the disk of blade
+//! Forward flight on the CPU path (docs/physics.md, "Forward flight"): the disk of blade
 //! elements and its pass ([`disk`]), the inflow models ([`inflow`]), the coupled trim
 //! ([`trim`]), and the outputs of one design ([`evaluate_forward`]). The GPU twins are in
 //! `shaders/forward/`.

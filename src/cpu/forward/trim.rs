@@ -1,6 +1,6 @@
 //! Forward-flight trim ("wind-tunnel" trim in the tip-path plane): one damped Newton
 //! solve of the controls, the flapping, the disk angle and the inflow field together
-//! (physics.md, "Forward flight"). Twin of `shaders/forward/trim.wgsl`.
+//! (docs/physics.md, "Forward flight"). Twin of `shaders/forward/trim.wgsl`.
 //!
 //! The flap equation `beta'' + beta = gamma M_beta` of a centrally hinged blade, in first
 //! harmonics, reads `beta0 = gamma M0`, `0 = gamma M1c`, `0 = gamma M1s`. Unknowns and
