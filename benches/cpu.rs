@@ -7,7 +7,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughpu
 use rotorsweep::cpu::annulus::{solve_annulus, Station};
 use rotorsweep::cpu::hover::{evaluate_hover, Scratch};
 use rotorsweep::cpu::rotor::{stations, MAX_STATIONS};
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::{parse::parse_str, Sweep};
 use std::hint::black_box;
@@ -55,7 +55,7 @@ fn hover_design(c: &mut Criterion) {
 fn reducers(c: &mut Criterion) {
     let s = rotor("thrust_coefficient = 0.0065");
     let mut scratch = Scratch::default();
-    let results: Vec<HoverResult> =
+    let results: Vec<DesignResult> =
         (0..s.len()).map(|i| evaluate_hover(&s.design(i), &mut scratch)).collect();
     let mut g = c.benchmark_group("host reducers");
     g.throughput(Throughput::Elements(results.len() as u64));

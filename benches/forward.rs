@@ -12,7 +12,8 @@ use rotorsweep::cpu::forward::trim::layout;
 use rotorsweep::cpu::forward::{evaluate_forward, ForwardScratch};
 use rotorsweep::cpu::rotor::stations;
 use rotorsweep::model::design::Design;
-use rotorsweep::model::options::{ForwardInflow, Mode};
+use rotorsweep::model::mode::Mode;
+use rotorsweep::model::options::ForwardInflow;
 use rotorsweep::sweep::{parse::parse_str, Sweep};
 use std::hint::black_box;
 use std::path::Path;
@@ -29,7 +30,7 @@ fn sweep() -> Sweep {
 
 fn forward(c: &mut Criterion) {
     let s = sweep();
-    let Mode::Forward(settings) = s.options.mode else { unreachable!("a forward sweep") };
+    let Mode::Forward(settings) = s.mode else { unreachable!("a forward sweep") };
     let p = s.design_params(0);
     let d = Design::new(&p, &s.options);
     let case = FlightCase::new(&p, settings);

@@ -4,7 +4,7 @@
 // point `hover_main` decodes its design from the chunk's base digits (twin of
 // `Sweep::design_params`).
 
-@group(0) @binding(4) var<storage, read_write> results: array<HoverRecord>;
+@group(0) @binding(4) var<storage, read_write> results: array<SharedRecord>;
 
 // ---- cpu/rotor.rs ----
 
@@ -269,7 +269,7 @@ fn brent_theta(d: Design, ct_target: f32, lo: TrimPoint, hi: TrimPoint) -> Theta
 
 // Evaluates one axial-flight design. FM and kappa are derived here, exactly as on the
 // CPU; their presence travels in `present`.
-fn evaluate_hover(d: Design) -> HoverRecord {
+fn evaluate_hover(d: Design) -> SharedRecord {
     var bits = 0u;
     var theta_75: f32;
     var loads: RotorLoads;
@@ -299,38 +299,31 @@ fn evaluate_hover(d: Design) -> HoverRecord {
     let ct = loads.ct;
     let cp = loads.cq;
     let scale = thrust_scale_n(d);
-    var present = 0u;
-    var figure_of_merit = 0.0;
+    var rec: SharedRecord;
+    rec.status = bits;
+    set_shared(&rec, COL_COLLECTIVE_DEG, theta_75 / DEG_TO_RAD);
+    set_shared(&rec, COL_CT, ct);
+    set_shared(&rec, COL_CP, cp);
+    set_shared(&rec, COL_CT_OVER_SIGMA, ct / d.solidity);
     if d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0 {
         // ct^1.5 as ct sqrt(ct) (ct > 0).
-        figure_of_merit = ct * sqrt(ct) / sqrt(2.0) / cp;
-        present |= PRESENT_FIGURE_OF_MERIT;
+        set_shared(&rec, COL_FIGURE_OF_MERIT, ct * sqrt(ct) / sqrt(2.0) / cp);
     }
-    var kappa = 0.0;
     if ct > 0.0 {
         // ideal_induced_inflow > 0 for ct > 0; the floor only guards f32 underflow.
-        kappa = (loads.cp_induced - d.lambda_c * ct) / max(ct * ideal_induced_inflow(ct, d.lambda_c), 1e-30);
-        present |= PRESENT_KAPPA;
+        let kappa = (loads.cp_induced - d.lambda_c * ct) / max(ct * ideal_induced_inflow(ct, d.lambda_c), 1e-30);
+        set_shared(&rec, COL_KAPPA, kappa);
     }
-    return HoverRecord(
-        theta_75 / DEG_TO_RAD,
-        ct,
-        cp,
-        loads.cp_induced,
-        cp - loads.cp_induced,
-        ct / d.solidity,
-        figure_of_merit,
-        kappa,
-        ct * scale,
-        cp * scale * d.tip_speed_mps / 1000.0,
-        cp * scale * d.radius_m,
-        loads.lambda_i_mean * d.tip_speed_mps,
-        tip_mach(d),
-        loads.max_alpha / DEG_TO_RAD,
-        loads.stall_fraction,
-        bits,
-        present,
-    );
+    set_shared(&rec, COL_CP_INDUCED, loads.cp_induced);
+    set_shared(&rec, COL_CP_PROFILE, cp - loads.cp_induced);
+    set_shared(&rec, COL_THRUST_N, ct * scale);
+    set_shared(&rec, COL_POWER_KW, cp * scale * d.tip_speed_mps / 1000.0);
+    set_shared(&rec, COL_TORQUE_NM, cp * scale * d.radius_m);
+    set_shared(&rec, COL_INDUCED_VELOCITY_MPS, loads.lambda_i_mean * d.tip_speed_mps);
+    set_shared(&rec, COL_TIP_MACH, tip_mach(d));
+    set_shared(&rec, COL_MAX_ALPHA_DEG, loads.max_alpha / DEG_TO_RAD);
+    set_shared(&rec, COL_STALL_FRACTION, loads.stall_fraction);
+    return rec;
 }
 
 // One design per invocation: index = chunk base + local index (`design_params`).

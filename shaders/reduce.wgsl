@@ -19,11 +19,6 @@
 // Keys: `order_key` maps finite f32 to u32 in the same order (-0 as +0), never 0, so a
 // zero-cleared word means "no value"; a minimum is kept as the maximum of the complement.
 
-struct Value {
-    v: f32,
-    ok: bool,
-}
-
 struct ConstraintDesc {
     value: u32,
     is_max: u32,
@@ -113,30 +108,6 @@ fn order_key(x: f32) -> u32 {
     return b | 0x80000000u;
 }
 
-// Value of hover column `c` (twin of `columns::HOVER_COLUMNS`); other columns are empty.
-fn hover_column(h: HoverRecord, c: u32) -> Value {
-    switch c {
-        case COL_COLLECTIVE_DEG: { return Value(h.collective_deg, true); }
-        case COL_CT: { return Value(h.ct, true); }
-        case COL_CP: { return Value(h.cp, true); }
-        case COL_CT_OVER_SIGMA: { return Value(h.ct_over_sigma, true); }
-        case COL_FIGURE_OF_MERIT: {
-            return Value(h.figure_of_merit, (h.present & PRESENT_FIGURE_OF_MERIT) != 0u);
-        }
-        case COL_KAPPA: { return Value(h.kappa, (h.present & PRESENT_KAPPA) != 0u); }
-        case COL_CP_INDUCED: { return Value(h.cp_induced, true); }
-        case COL_CP_PROFILE: { return Value(h.cp_profile, true); }
-        case COL_THRUST_N: { return Value(h.thrust_n, true); }
-        case COL_POWER_KW: { return Value(h.power_kw, true); }
-        case COL_TORQUE_NM: { return Value(h.torque_nm, true); }
-        case COL_INDUCED_VELOCITY_MPS: { return Value(h.induced_velocity_mps, true); }
-        case COL_TIP_MACH: { return Value(h.tip_mach, true); }
-        case COL_MAX_ALPHA_DEG: { return Value(h.max_alpha_deg, true); }
-        case COL_STALL_FRACTION: { return Value(h.stall_fraction, true); }
-        default: { return Value(0.0, false); }
-    }
-}
-
 // A named value of design `local` (`VALUE_INPUT + P_*`: an input parameter; else a column).
 fn value_of(code: u32, r: Record, local: u32) -> Value {
     if code >= VALUE_INPUT {
@@ -162,7 +133,7 @@ struct Eligible {
 // Twin of `TopK::objective_if_feasible`, plus the threshold of the ranking so far.
 fn eligible(r: Record, local: u32) -> Eligible {
     let no = Eligible(false, 0u);
-    if (record_hover(r).status & STATUS_FAILED) != 0u {
+    if (record_status(r) & STATUS_FAILED) != 0u {
         return no;
     }
     for (var i = 0u; i < reduce_header.n_constraints; i++) {
@@ -274,10 +245,10 @@ var<workgroup> wg_ranges: array<atomic<u32>, RANGE_WORDS>;
 // The reductions of one design (`reduce_main`).
 fn reduce_design(local: u32) {
     let r = results[local];
-    if (record_hover(r).present & PRESENT_LOOPS_CUT) != 0u {
+    if record_loops_cut(r) {
         atomicMax(&wg_counts[WG_LOOPS_CUT], ~local);
     }
-    let status = record_hover(r).status;
+    let status = record_status(r);
     if status == 0u {
         atomicAdd(&wg_counts[WG_OK], 1u);
     }
@@ -362,7 +333,7 @@ fn reduce_cells_index(@builtin(global_invocation_id) gid: vec3<u32>) {
         return;
     }
     let r = results[local];
-    if (record_hover(r).status & STATUS_FAILED) != 0u {
+    if (record_status(r) & STATUS_FAILED) != 0u {
         return;
     }
     let digits = design_digits(local);

@@ -5,7 +5,7 @@
 use crate::backend::{self, BackendKind};
 use crate::cpu::evaluator::CpuEvaluator;
 use crate::eval::Evaluator;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::reduce::Reducers;
 use crate::sweep::{parse, Sweep};
 use std::path::Path;
@@ -49,7 +49,7 @@ fn builtin() -> Vec<(String, Sweep)> {
 }
 
 /// Evaluates `n` designs, keeping the results; returns them with designs/s.
-fn timed(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<(Vec<HoverResult>, f64)> {
+fn timed(e: &mut dyn Evaluator, s: &Sweep, n: u64) -> anyhow::Result<(Vec<DesignResult>, f64)> {
     let mut all = Vec::with_capacity(n as usize);
     let started = Instant::now();
     e.evaluate(s, 0..n, &mut |_, chunk| {
@@ -81,7 +81,7 @@ struct Diff {
 /// Worst differences of `b` against `a`: CT relative to max(|CT|, 1e-4), CP relative to
 /// max(|CP|, 1e-5) (the floors of the CPU-vs-GPU tests, for designs near zero thrust or
 /// power), FM and collective absolute.
-fn compare(a: &[HoverResult], b: &[HoverResult]) -> Diff {
+fn compare(a: &[DesignResult], b: &[DesignResult]) -> Diff {
     let rel = |x: f64, y: f64, floor: f64| (x - y).abs() / x.abs().max(floor);
     let mut d = Diff { status_mismatch: 0, ct: 0.0, cp: 0.0, fm: 0.0, collective_deg: 0.0 };
     for (x, y) in a.iter().zip(b) {
@@ -129,7 +129,7 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             "  cpu: {cpu_rate:>14.0} designs/s ({n_cpu} designs, {} threads)",
             rayon::current_num_threads()
         );
-        let forward = matches!(s.options.mode, crate::model::options::Mode::Forward(_));
+        let forward = matches!(s.mode, crate::model::mode::Mode::Forward(_));
         if let Some(g) = gpu.as_mut() {
             // Warm-up of both ways (pipelines, first allocations), then the timed runs.
             let warm = timed(g.as_mut(), s, n.min(if forward { 4 } else { 1024 }));

@@ -3,7 +3,8 @@
 use crate::cpu::evaluator::{evaluate_index, DesignScratch};
 use crate::gpu::reduce::DeviceReduction;
 use crate::gpu::shader::Kernel;
-use crate::model::options::{Control, Mode};
+use crate::model::mode::Mode;
+use crate::model::options::Control;
 use crate::reduce::power_curve::PowerCurves;
 use crate::run::MAX_CURVES;
 use crate::sweep::Sweep;
@@ -28,8 +29,8 @@ fn gpu_forward_limit(s: &Sweep) -> String {
 pub fn report(s: &Sweep) -> String {
     let mut t = String::new();
     let n = s.len();
-    let mode = match (s.options.mode, &s.mission) {
-        (Mode::Hover, Some(m)) => format!(
+    let mode = match &s.mode {
+        Mode::Mission(m) => format!(
             "mode mission: hover and {} cruise point(s) at mu {}, inflow {}, {} azimuth stations, propulsive trim{}",
             m.cruise.len(),
             m.cruise.iter().map(|c| c.advance_ratio.to_string()).collect::<Vec<_>>().join(", "),
@@ -37,8 +38,8 @@ pub fn report(s: &Sweep) -> String {
             m.forward.azimuth_stations,
             gpu_forward_limit(s)
         ),
-        (Mode::Hover, None) => "mode hover".to_string(),
-        (Mode::Forward(f), _) => format!(
+        Mode::Hover => "mode hover".to_string(),
+        Mode::Forward(f) => format!(
             "mode forward, inflow {}, {} azimuth stations, {}{}",
             f.inflow.name(),
             f.azimuth_stations,
@@ -64,7 +65,7 @@ pub fn report(s: &Sweep) -> String {
         );
     }
     let control = match s.options.control {
-        Control::Trim(p) if s.options.mode != Mode::Hover || s.mission.is_some() => {
+        Control::Trim(p) if s.mode != Mode::Hover => {
             format!("trim collective and cyclic to {}", p.key())
         }
         Control::Trim(p) => format!("trim collective to {}", p.key()),
@@ -80,8 +81,7 @@ pub fn report(s: &Sweep) -> String {
         s.output.objective,
         s.output.heatmaps.len()
     );
-    if s.mission.is_none() {
-        let kernel = if s.options.mode == Mode::Hover { Kernel::Hover } else { Kernel::Forward };
+    if let Some(kernel) = Kernel::of(&s.mode) {
         let on_host = if PowerCurves::new(s, MAX_CURVES).is_some() {
             Some("the power curves along advance_ratio need every record")
         } else if DeviceReduction::plan(s, kernel, u64::MAX).is_none() {
@@ -118,16 +118,16 @@ pub fn report(s: &Sweep) -> String {
     let _ = writeln!(
         t,
         "estimated work: {} per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
-        match (s.options.mode, &s.mission) {
-            (Mode::Hover, Some(m)) => format!(
+        match &s.mode {
+            Mode::Mission(m) => format!(
                 "{} annulus solves (hover) and {} x {} x {} blade elements (cruise)",
                 s.options.radial_stations,
                 m.cruise.len(),
                 s.options.radial_stations,
                 m.forward.azimuth_stations
             ),
-            (Mode::Hover, None) => format!("{} annulus solves", s.options.radial_stations),
-            (Mode::Forward(f), _) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
+            Mode::Hover => format!("{} annulus solves", s.options.radial_stations),
+            Mode::Forward(f) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
         },
         per_design * 1e6,
         per_design * n as f64 / threads as f64

@@ -3,7 +3,7 @@
 
 pub mod chunk;
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::reduce::Reducers;
 use crate::sweep::Sweep;
 use std::ops::Range;
@@ -29,7 +29,7 @@ pub struct BackendInfo {
 }
 
 /// Receives consecutive results: `first` is the design index of `results[0]`.
-pub type Sink<'a> = dyn FnMut(u64, &[HoverResult]) -> anyhow::Result<()> + 'a;
+pub type Sink<'a> = dyn FnMut(u64, &[DesignResult]) -> anyhow::Result<()> + 'a;
 
 /// Told after each chunk how many designs it held; an error (an interrupt) stops the run.
 pub type Progress<'a> = dyn FnMut(u64) -> anyhow::Result<()> + 'a;

@@ -4,7 +4,7 @@
 //! through [`write_outputs`].
 
 use crate::eval::{BackendInfo, Evaluator, Sink};
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::output::folder::StagedFolder;
 use crate::output::heatmap::{cells_file, stem, write_heatmap};
 use crate::output::pareto::{format_front, write_pareto, FrontRow};
@@ -163,7 +163,7 @@ fn evaluate(
         Ok(())
     };
     for range in ranges {
-        let mut write_rows = |first: u64, results: &[HoverResult]| -> anyhow::Result<()> {
+        let mut write_rows = |first: u64, results: &[DesignResult]| -> anyhow::Result<()> {
             if let Some(p) = &mut points {
                 for (k, r) in results.iter().enumerate() {
                     p.write(sweep, first + k as u64, r)

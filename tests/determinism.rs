@@ -75,7 +75,7 @@ fn reductions_do_not_depend_on_the_chunking() {
         if file.starts_with("forward") {
             // A coarse disk keeps it quick.
             sweep.options.radial_stations = 8;
-            if let rotorsweep::model::options::Mode::Forward(f) = &mut sweep.options.mode {
+            if let rotorsweep::model::mode::Mode::Forward(f) = &mut sweep.mode {
                 f.azimuth_stations = 12;
             }
         }

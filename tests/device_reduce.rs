@@ -14,7 +14,7 @@ use rotorsweep::eval::{reduce_on_host, Evaluator};
 use rotorsweep::gpu::reduce::DeviceReduction;
 use rotorsweep::gpu::shader::Kernel;
 use rotorsweep::gpu::GpuEvaluator;
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::{Reduce, Sweep};
 
@@ -27,11 +27,7 @@ fn gpu(chunk: u32) -> Option<GpuEvaluator> {
 
 /// Reduced on the device (records never read back).
 fn on_device(ev: &mut GpuEvaluator, s: &Sweep) -> Reducers {
-    let kernel = if s.options.mode == rotorsweep::model::options::Mode::Hover {
-        Kernel::Hover
-    } else {
-        Kernel::Forward
-    };
+    let kernel = if s.mode == rotorsweep::model::mode::Mode::Hover { Kernel::Hover } else { Kernel::Forward };
     assert!(DeviceReduction::plan(s, kernel, u64::MAX).is_some(), "the device takes these reductions");
     let mut r = Reducers::new(s, false, 0);
     let mut chunks = 0;
@@ -253,12 +249,12 @@ fn records_read_back_for_points_do_not_change_the_reductions() {
     let s = sweep(TRIMMED);
     let device = on_device(&mut ev, &s);
     let mut with_rows = Reducers::new(&s, false, 0);
-    let mut rows: Vec<HoverResult> = Vec::new();
+    let mut rows: Vec<DesignResult> = Vec::new();
     ev.evaluate_reduced(
         &s,
         0..s.len(),
         &mut with_rows,
-        Some(&mut |_, r: &[HoverResult]| {
+        Some(&mut |_, r: &[DesignResult]| {
             rows.extend_from_slice(r);
             Ok(())
         }),
@@ -324,7 +320,7 @@ fn an_evaluator_is_reusable_after_a_failed_run() {
         &s,
         0..s.len(),
         &mut r,
-        Some(&mut |_, _: &[HoverResult]| {
+        Some(&mut |_, _: &[DesignResult]| {
             calls += 1;
             anyhow::ensure!(calls < 2, "the sink gives up");
             Ok(())

@@ -1,12 +1,12 @@
 //! The README documents every output column with its unit, and every shipped sweep runs
 //! through `check`.
 
-use rotorsweep::output::columns::all_columns;
+use rotorsweep::model::schema::COLUMNS;
 
 #[test]
 fn readme_lists_every_output_column_with_its_unit() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    for c in all_columns() {
+    for c in COLUMNS.iter() {
         let row = format!("| `{}` | {} |", c.name, c.unit);
         assert!(readme.contains(&row), "README misses the row of {}: {row}", c.name);
     }

@@ -11,7 +11,7 @@ use rotorsweep::eval::{Evaluator, Precision};
 use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::atmosphere::isa;
 use rotorsweep::model::params::Param;
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::model::status::{status_text, FAILED};
 use rotorsweep::output::rows::{fill_row, header};
 use rotorsweep::sweep::parse::parse_str;
@@ -162,7 +162,7 @@ fn cases(p: Param) -> Vec<(String, String)> {
     out
 }
 
-fn results(ev: &mut dyn Evaluator, s: &Sweep) -> anyhow::Result<Vec<HoverResult>> {
+fn results(ev: &mut dyn Evaluator, s: &Sweep) -> anyhow::Result<Vec<DesignResult>> {
     let mut all = Vec::new();
     ev.evaluate(s, 0..s.len(), &mut |_, chunk| {
         all.extend_from_slice(chunk);
@@ -172,7 +172,7 @@ fn results(ev: &mut dyn Evaluator, s: &Sweep) -> anyhow::Result<Vec<HoverResult>
 }
 
 /// The non-finite fields of every row, as `column = value`.
-fn non_finite(s: &Sweep, rows: &[HoverResult], precision: Precision) -> Vec<String> {
+fn non_finite(s: &Sweep, rows: &[DesignResult], precision: Precision) -> Vec<String> {
     let names = header(s);
     let mut bad = Vec::new();
     let mut fields = Vec::new();

@@ -3,13 +3,13 @@
 mod common;
 use common::{evaluate, rel, sweep};
 use rotorsweep::cpu::forward::inflow::glauert_inflow;
-use rotorsweep::model::result::{ForwardResult, HoverResult};
+use rotorsweep::model::schema::{DesignResult, ForwardOutputs};
 use rotorsweep::model::status;
 use rotorsweep::sweep::parse::{load, parse_str};
 use std::path::Path;
 
 /// The forward outputs of a result.
-fn fwd(r: &HoverResult) -> ForwardResult {
+fn fwd(r: &DesignResult) -> ForwardOutputs {
     r.forward.expect("a forward-flight result")
 }
 
@@ -241,7 +241,7 @@ fn parasite_power_grows_as_mu_cubed() {
         assert!(rel(f.cp_parasite, expect) < 1e-6, "mu {mu}: {} vs {expect}", f.cp_parasite);
     }
     // Doubling mu multiplies it by 8 (times the ratio of cos^2 of the disk angles).
-    let cos2 = |r: &HoverResult| fwd(r).disk_angle_deg.to_radians().cos().powi(2);
+    let cos2 = |r: &DesignResult| fwd(r).disk_angle_deg.to_radians().cos().powi(2);
     let ratio = fwd(&rs[3]).cp_parasite / fwd(&rs[1]).cp_parasite;
     assert!(rel(ratio, 8.0 * cos2(&rs[1]) / cos2(&rs[3])) < 1e-6, "{ratio}");
 }

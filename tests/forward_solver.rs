@@ -21,7 +21,7 @@ use rotorsweep::cpu::forward::disk::{self, FlightCase};
 use rotorsweep::cpu::forward::trim;
 use rotorsweep::cpu::forward::{evaluate_forward, ForwardScratch};
 use rotorsweep::model::design::Design;
-use rotorsweep::model::options::Mode;
+use rotorsweep::model::mode::Mode;
 use rotorsweep::model::status::{self, status_text, FAILED};
 use rotorsweep::sweep::Sweep;
 use std::path::Path;
@@ -45,7 +45,7 @@ struct Compared {
 }
 
 fn compare(label: String, sweep: &Sweep, i: u64) -> Compared {
-    let Mode::Forward(settings) = sweep.options.mode else { panic!("a forward sweep") };
+    let Mode::Forward(settings) = sweep.mode else { panic!("a forward sweep") };
     let p = sweep.design_params(i);
     let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
     let case = FlightCase::new(&p, settings);
@@ -108,7 +108,7 @@ fn compare(label: String, sweep: &Sweep, i: u64) -> Compared {
 }
 
 /// The state a result reports (angles back to radians).
-fn trimmed_state(r: &rotorsweep::model::result::HoverResult) -> disk::State {
+fn trimmed_state(r: &rotorsweep::model::schema::DesignResult) -> disk::State {
     let f = r.forward.expect("forward outputs");
     disk::State {
         theta_75: r.collective_deg.to_radians(),

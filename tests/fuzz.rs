@@ -25,7 +25,7 @@ use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRu
 use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::cpu::polar::table_polar;
 use rotorsweep::eval::{Evaluator, Precision};
-use rotorsweep::model::options::Mode;
+use rotorsweep::model::mode::Mode;
 use rotorsweep::output::rows::fill_row;
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::table::parse_table;
@@ -313,10 +313,10 @@ fn mutated(texts: Vec<String>) -> BoxedStrategy<String> {
 /// Whether evaluating a design of `s` is cheap enough for a fuzz case.
 fn cheap(s: &rotorsweep::sweep::Sweep) -> bool {
     let radial = u64::from(s.options.radial_stations);
-    let azimuth = match (s.options.mode, &s.mission) {
-        (Mode::Forward(f), _) => u64::from(f.azimuth_stations),
-        (_, Some(m)) => u64::from(m.forward.azimuth_stations) * m.cruise.len() as u64,
-        _ => 1,
+    let azimuth = match &s.mode {
+        Mode::Forward(f) => u64::from(f.azimuth_stations),
+        Mode::Mission(m) => u64::from(m.forward.azimuth_stations) * m.cruise.len() as u64,
+        Mode::Hover => 1,
     };
     radial * azimuth <= 4096
 }

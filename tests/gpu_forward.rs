@@ -24,7 +24,7 @@ use rotorsweep::cpu::forward::STALL_FLAG_FRACTION;
 use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::layout::MAX_FORWARD_STATIONS;
 use rotorsweep::gpu::GpuEvaluator;
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED};
 use rotorsweep::sweep::Sweep;
 use std::path::Path;
@@ -37,7 +37,7 @@ const STALL_FLAG_EPS: f64 = 2e-3;
 const MAX_EXCEPTION_FRACTION: f64 = 0.05;
 
 /// The results of design `i`, or the error.
-fn one(ev: &mut dyn Evaluator, sweep: &Sweep, i: u64) -> anyhow::Result<HoverResult> {
+fn one(ev: &mut dyn Evaluator, sweep: &Sweep, i: u64) -> anyhow::Result<DesignResult> {
     let mut out = Vec::new();
     ev.evaluate(sweep, i..i + 1, &mut |_, chunk| {
         out.extend_from_slice(chunk);
@@ -70,7 +70,7 @@ impl Report {
         }
     }
 
-    fn compare(&mut self, label: &str, c: &HoverResult, g: &HoverResult) {
+    fn compare(&mut self, label: &str, c: &DesignResult, g: &DesignResult) {
         self.compared += 1;
         let (cf, gf) = (c.forward.expect("forward"), g.forward.expect("forward"));
         let both = format!(
@@ -208,7 +208,7 @@ fn shipped_forward_sweeps_match_the_cpu() {
 }
 
 /// Every design of `sweep` on the GPU path, in index order.
-fn all(ev: &mut dyn Evaluator, sweep: &Sweep) -> anyhow::Result<Vec<HoverResult>> {
+fn all(ev: &mut dyn Evaluator, sweep: &Sweep) -> anyhow::Result<Vec<DesignResult>> {
     let mut out = Vec::new();
     ev.evaluate(sweep, 0..sweep.len(), &mut |_, chunk| {
         out.extend_from_slice(chunk);

@@ -46,7 +46,7 @@ use rotorsweep::cpu::polar::{section_stall_angles, wrap_angle};
 use rotorsweep::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
 use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::GpuEvaluator;
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::parse::parse_str;
@@ -64,7 +64,7 @@ const ROOT_SAMPLES: usize = 512;
 const ZERO_THRUST_CT: f64 = 1e-6;
 
 /// Results of `range` and the `first` index of every chunk handed to the sink.
-fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<HoverResult>, Vec<u64>) {
+fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<DesignResult>, Vec<u64>) {
     let mut out = Vec::new();
     let mut firsts = Vec::new();
     ev.evaluate(sweep, range, &mut |first, chunk| {
@@ -78,7 +78,7 @@ fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<HoverRe
 
 /// Whether some station of the CPU solution at the CPU collective has its angle of
 /// attack within `STALL_EPS` of a stall angle.
-fn near_stall(sweep: &Sweep, index: u64, cpu: &HoverResult) -> bool {
+fn near_stall(sweep: &Sweep, index: u64, cpu: &DesignResult) -> bool {
     let d = sweep.design(index);
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
     let mut st = vec![zero; MAX_STATIONS];
@@ -132,7 +132,7 @@ fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
 /// Whether the GPU's trimmed collective is also a trim solution of the CPU model (CT at
 /// that collective, on the CPU, within `REACH_EPS` of the target): CT(theta) is not
 /// monotonic there, and the two paths found different roots of the trim.
-fn other_trim_root(sweep: &Sweep, index: u64, gpu: &HoverResult) -> bool {
+fn other_trim_root(sweep: &Sweep, index: u64, gpu: &DesignResult) -> bool {
     let d = sweep.design(index);
     let Some(target) = d.ct_target else { return false };
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
@@ -188,8 +188,8 @@ impl Report {
         label: &str,
         sweep: &Sweep,
         range: Range<u64>,
-        cpu: &[HoverResult],
-        gpu: &[HoverResult],
+        cpu: &[DesignResult],
+        gpu: &[DesignResult],
     ) {
         assert_eq!(cpu.len(), gpu.len(), "{label}: result counts");
         for (k, (c, g)) in cpu.iter().zip(gpu).enumerate() {
@@ -456,7 +456,7 @@ fn random_designs_match_the_cpu() {
 /// of a random sweep, with maps over its first two axes (max FM with a blade-loading
 /// bound on the ranking, min CP, mean power), equal the host reducers over the GPU's own
 /// records `gpu` bit for bit.
-fn device_reductions_equal_host(ev: &mut GpuEvaluator, sweep: &Sweep, gpu: &[HoverResult]) {
+fn device_reductions_equal_host(ev: &mut GpuEvaluator, sweep: &Sweep, gpu: &[DesignResult]) {
     let mut s = sweep.clone();
     let (x, y) = (s.axes[0].param, s.axes[1].param);
     for (value, reduce) in [("figure_of_merit", Reduce::Max), ("cp", Reduce::Min), ("power_kw", Reduce::Mean)]
@@ -550,12 +550,12 @@ fn shipped_sweeps_match_the_cpu() {
     let mut report = Report::default();
     for f in &files {
         let sweep = match rotorsweep::sweep::parse::load(f) {
-            Ok(s) if matches!(s.options.mode, rotorsweep::model::options::Mode::Forward(_)) => {
+            Ok(s) if matches!(s.mode, rotorsweep::model::mode::Mode::Forward(_)) => {
                 eprintln!("skipping {} (forward flight: compared in tests/gpu_forward.rs)", f.display());
                 continue;
             }
-            Ok(s) if s.mission.is_some() => {
-                eprintln!("skipping {} (mode \"mission\" is CPU-only)", f.display());
+            Ok(s) if matches!(s.mode, rotorsweep::model::mode::Mode::Mission(_)) => {
+                eprintln!("skipping {} (mission mode: compared in tests/mission.rs)", f.display());
                 continue;
             }
             Ok(s) => s,

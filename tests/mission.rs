@@ -79,7 +79,7 @@ fn hover_and_cruise_columns_are_the_hover_and_forward_evaluations_of_the_rotor()
         }
         assert!(r.forward.is_none(), "design {i}: the forward columns stay empty");
         let mr = r.mission.expect("mission outputs");
-        assert_eq!(mr.cruise_points, 2);
+        assert!(mr.cruise_point(1).is_some() && mr.cruise_point(2).is_none(), "two cruise points");
         let mut bits = h.status;
         for (k, f) in forward.iter().enumerate() {
             let f = &f[i];
@@ -116,9 +116,8 @@ fn a_cruise_point_that_does_not_trim_fails_the_design_with_finite_numbers() {
     assert_eq!(normal.status & status::FAILED, 0, "{}", status_text(normal.status));
     for r in &rs {
         let m = r.mission.unwrap();
-        assert!([m.cruise_power_kw, m.mission_power_kw, m.cruise_point_kw[0], m.cruise_point_kw[1]]
-            .iter()
-            .all(|v| v.is_finite()));
+        let (c1, c2) = (m.cruise_point(0).unwrap(), m.cruise_point(1).unwrap());
+        assert!([m.cruise_power_kw, m.mission_power_kw, c1, c2].iter().all(|v| v.is_finite()));
     }
 }
 

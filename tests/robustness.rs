@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rotorsweep::cpu::hover::{evaluate_hover, Scratch};
 use rotorsweep::model::design::Design;
-use rotorsweep::model::options::{AtmosphereSource, Control, Mode, Options, TwistKind};
+use rotorsweep::model::options::{AtmosphereSource, Control, Options, TwistKind};
 use rotorsweep::model::params::{Param, N_PARAMS};
 use rotorsweep::model::status;
 
@@ -37,7 +37,6 @@ pub fn random_design(rng: &mut ChaCha8Rng) -> (Design<'static>, f64) {
     let x = rng.random_range(-3.0..3.0);
     set(Param::ClimbSpeedMps, if rng.random_bool(0.2) { 0.0 } else { x * vh });
     let options = Options {
-        mode: Mode::Hover,
         twist_kind: if rng.random_bool(0.2) { TwistKind::Ideal } else { TwistKind::Linear },
         control: if trimmed { Control::Trim(Param::ThrustCoefficient) } else { Control::FixedCollective },
         atmosphere: AtmosphereSource::Isa,

@@ -1,5 +1,6 @@
 // Host-shared layout of every kernel (twins in `src/gpu/layout.rs`; a unit test checks
-// sizes and offsets), the inputs at bindings 0-3 and the decoding of a design's digits and
+// sizes and offsets; the records `SharedRecord`, `ForwardRecord` are generated from the
+// output schema, `model::schema`, into the prelude), the inputs at bindings 0-3 and the decoding of a design's digits and
 // parameter values from its index (twins of `Sweep::digits`, `Sweep::design_params`).
 // Each kernel declares its own `results` at binding 4.
 
@@ -19,44 +20,6 @@ struct AxisDesc {
     param: u32,
     len: u32,
     offset: u32,
-}
-
-struct HoverRecord {
-    collective_deg: f32,
-    ct: f32,
-    cp: f32,
-    cp_induced: f32,
-    cp_profile: f32,
-    ct_over_sigma: f32,
-    figure_of_merit: f32,
-    kappa: f32,
-    thrust_n: f32,
-    power_kw: f32,
-    torque_nm: f32,
-    induced_velocity_mps: f32,
-    tip_mach: f32,
-    max_alpha_deg: f32,
-    stall_fraction: f32,
-    status: u32,
-    present: u32,
-}
-
-struct ForwardRecord {
-    hover: HoverRecord,
-    theta_1c_deg: f32,
-    theta_1s_deg: f32,
-    beta0_deg: f32,
-    beta1c_deg: f32,
-    beta1s_deg: f32,
-    disk_angle_deg: f32,
-    cp_parasite: f32,
-    cp_climb: f32,
-    ch: f32,
-    l_over_de: f32,
-    advancing_tip_mach: f32,
-    reverse_flow_fraction: f32,
-    inflow_ratio: f32,
-    trim_iterations: u32,
 }
 
 @group(0) @binding(0) var<storage, read> header: ChunkHeader;

@@ -180,59 +180,49 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     let cp_induced = l.cp_induced + cp_climb;
     let cp_parasite = mu * (ct * tan(s.alpha) - l.ch);
     let lambda_0 = lambda_0_of(d, c, s);
-    var present = 0u;
-    var kappa = 0.0;
+    let scale = thrust_scale_n(d);
+    var rec: ForwardRecord;
+    if loops_cut {
+        rec.flags = RECORD_LOOPS_CUT;
+    }
+    var head: SharedRecord;
+    head.status = bits;
+    set_shared(&head, COL_COLLECTIVE_DEG, s.theta_75 / DEG_TO_RAD);
+    set_shared(&head, COL_CT, ct);
+    set_shared(&head, COL_CP, cp);
+    set_shared(&head, COL_CT_OVER_SIGMA, ct / d.solidity);
     if ct > 0.0 {
         // glauert_inflow > 0 for ct > 0; the floor only guards f32 underflow.
-        kappa = l.cp_induced / max(ct * glauert_inflow(ct, mu, lambda_0, 1.0), 1e-30);
-        present |= PRESENT_KAPPA;
+        set_shared(&head, COL_KAPPA, l.cp_induced / max(ct * glauert_inflow(ct, mu, lambda_0, 1.0), 1e-30));
     }
+    set_shared(&head, COL_CP_INDUCED, cp_induced);
+    set_shared(&head, COL_CP_PROFILE, cp - cp_induced - cp_parasite);
+    set_shared(&head, COL_THRUST_N, ct * scale);
+    set_shared(&head, COL_POWER_KW, cp * scale * d.tip_speed_mps / 1000.0);
+    set_shared(&head, COL_TORQUE_NM, cp * scale * d.radius_m);
+    set_shared(&head, COL_INDUCED_VELOCITY_MPS, l.lambda_i_mean * d.tip_speed_mps);
+    set_shared(&head, COL_TIP_MACH, tip_mach(d));
+    set_shared(&head, COL_MAX_ALPHA_DEG, l.max_alpha / DEG_TO_RAD);
+    set_shared(&head, COL_STALL_FRACTION, l.stall_fraction);
+    rec.head = head;
+    set_forward(&rec, COL_CP_PARASITE, cp_parasite);
+    set_forward(&rec, COL_CP_CLIMB, cp_climb);
     let effective = cp - cp_parasite;
-    var l_over_de = 0.0;
     if effective > 0.0 {
-        l_over_de = ct * mu / effective;
-        present |= PRESENT_L_OVER_DE;
+        set_forward(&rec, COL_L_OVER_DE, ct * mu / effective);
     }
-    if loops_cut {
-        present |= PRESENT_LOOPS_CUT;
-    }
-    let scale = thrust_scale_n(d);
-    let hover = HoverRecord(
-        s.theta_75 / DEG_TO_RAD,
-        ct,
-        cp,
-        cp_induced,
-        cp - cp_induced - cp_parasite,
-        ct / d.solidity,
-        0.0,
-        kappa,
-        ct * scale,
-        cp * scale * d.tip_speed_mps / 1000.0,
-        cp * scale * d.radius_m,
-        l.lambda_i_mean * d.tip_speed_mps,
-        tip_mach(d),
-        l.max_alpha / DEG_TO_RAD,
-        l.stall_fraction,
-        bits,
-        present,
-    );
-    return ForwardRecord(
-        hover,
-        s.theta_1c / DEG_TO_RAD,
-        s.theta_1s / DEG_TO_RAD,
-        s.beta0 / DEG_TO_RAD,
-        s.beta1c / DEG_TO_RAD,
-        s.beta1s / DEG_TO_RAD,
-        s.alpha / DEG_TO_RAD,
-        cp_parasite,
-        cp_climb,
-        l.ch,
-        l_over_de,
-        advancing_tip_mach,
-        l.reverse_fraction,
-        l.lambda_bar,
-        t.iterations,
-    );
+    set_forward(&rec, COL_THETA_1C_DEG, s.theta_1c / DEG_TO_RAD);
+    set_forward(&rec, COL_THETA_1S_DEG, s.theta_1s / DEG_TO_RAD);
+    set_forward(&rec, COL_BETA0_DEG, s.beta0 / DEG_TO_RAD);
+    set_forward(&rec, COL_BETA1C_DEG, s.beta1c / DEG_TO_RAD);
+    set_forward(&rec, COL_BETA1S_DEG, s.beta1s / DEG_TO_RAD);
+    set_forward(&rec, COL_DISK_ANGLE_DEG, s.alpha / DEG_TO_RAD);
+    set_forward(&rec, COL_CH, l.ch);
+    set_forward(&rec, COL_INFLOW_RATIO, l.lambda_bar);
+    set_forward(&rec, COL_ADVANCING_TIP_MACH, advancing_tip_mach);
+    set_forward(&rec, COL_REVERSE_FLOW_FRACTION, l.reverse_fraction);
+    set_forward(&rec, COL_TRIM_ITERATIONS, f32(t.iterations));
+    return rec;
 }
 
 // One design per workgroup: index = chunk base + workgroup index (`design_params`).

@@ -8,8 +8,8 @@ use crate::cpu::mission::evaluate_mission;
 use crate::eval::chunk::ChunkSizer;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
 use crate::model::design::Design;
-use crate::model::options::Mode;
-use crate::model::result::HoverResult;
+use crate::model::mode::Mode;
+use crate::model::schema::DesignResult;
 use crate::sweep::Sweep;
 use rayon::prelude::*;
 use std::ops::Range;
@@ -24,7 +24,7 @@ pub const CPU_CHUNK_TARGET: Duration = Duration::from_millis(100);
 /// The CPU reference evaluator.
 pub struct CpuEvaluator {
     /// Reused result buffer of one chunk.
-    buffer: Vec<HoverResult>,
+    buffer: Vec<DesignResult>,
     /// Most designs per chunk.
     most: u64,
 }
@@ -53,17 +53,15 @@ pub struct DesignScratch {
 }
 
 /// Evaluates one design of `sweep` by index (the single-design entry point).
-pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut DesignScratch) -> HoverResult {
-    if let Some(m) = &sweep.mission {
-        return evaluate_mission(sweep, m, index, scratch);
-    }
-    match sweep.options.mode {
+pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut DesignScratch) -> DesignResult {
+    match &sweep.mode {
         Mode::Hover => evaluate_hover(&sweep.design(index), &mut scratch.hover),
         Mode::Forward(settings) => {
             let p = sweep.design_params(index);
             let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
-            evaluate_forward(&d, FlightCase::new(&p, settings), settings, &mut scratch.forward)
+            evaluate_forward(&d, FlightCase::new(&p, *settings), *settings, &mut scratch.forward)
         }
+        Mode::Mission(m) => evaluate_mission(sweep, m, index, scratch),
     }
 }
 

@@ -6,7 +6,7 @@ use crate::cpu::inflow::ideal_induced_inflow;
 use crate::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
 use crate::cpu::trim::trim;
 use crate::model::design::Design;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::model::status;
 
 /// Per-thread working memory, reused across designs (no allocation per design).
@@ -22,7 +22,7 @@ impl Default for Scratch {
 }
 
 /// Evaluates one axial-flight design on the CPU reference path.
-pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
+pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
     let n = stations(d, &mut scratch.stations);
     let st = &scratch.stations[..n];
     let mut bits = 0;
@@ -56,7 +56,7 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
         (d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0).then(|| ct.powf(1.5) / 2f64.sqrt() / cp);
     let kappa = (ct > 0.0)
         .then(|| (loads.cp_induced - d.lambda_c * ct) / (ct * ideal_induced_inflow(ct, d.lambda_c)));
-    HoverResult {
+    DesignResult {
         collective_deg: theta_75.to_degrees(),
         ct,
         cp,

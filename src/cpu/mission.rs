@@ -10,7 +10,7 @@ use crate::cpu::hover::evaluate_hover;
 use crate::model::design::Design;
 use crate::model::mission::{Mission, MAX_CRUISE_POINTS};
 use crate::model::params::Param;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::sweep::Sweep;
 
 /// Evaluates design `index` of `sweep`, whose `[mission]` is `mission`.
@@ -19,11 +19,11 @@ pub fn evaluate_mission(
     mission: &Mission,
     index: u64,
     scratch: &mut DesignScratch,
-) -> HoverResult {
+) -> DesignResult {
     let p = sweep.design_params(index);
     let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
     let hover = evaluate_hover(&d, &mut scratch.hover);
-    let mut cruise = [HoverResult::default(); MAX_CRUISE_POINTS];
+    let mut cruise = [DesignResult::default(); MAX_CRUISE_POINTS];
     for (f, c) in cruise.iter_mut().zip(&mission.cruise) {
         let mut q = p;
         q[Param::AdvanceRatio.index()] = c.advance_ratio;

@@ -1,7 +1,7 @@
 //! The device side built once per run: adapter choice, device, pipeline, bind group
 //! layout and the reusable chunk buffers.
 
-use crate::gpu::layout::{ChunkHeader, ForwardRecord, HoverRecord, WORKGROUP_SIZE};
+use crate::gpu::layout::{ChunkHeader, ForwardRecord, SharedRecord, WORKGROUP_SIZE};
 use crate::gpu::reduce::ReducePipelines;
 use crate::gpu::shader::{compose, Kernel, PolarSource};
 use anyhow::Context as _;
@@ -252,7 +252,7 @@ impl GpuContext {
         // binding and one buffer; the dispatch folds onto y past the per-dimension limit.
         let l = device.limits();
         // Sized for the larger record: one set of buffers serves both kernels.
-        let record = std::mem::size_of::<HoverRecord>().max(std::mem::size_of::<ForwardRecord>()) as u64;
+        let record = std::mem::size_of::<SharedRecord>().max(std::mem::size_of::<ForwardRecord>()) as u64;
         let by_binding = l.max_storage_buffer_binding_size.min(l.max_buffer_size) / record;
         let per_dim = u64::from(l.max_compute_workgroups_per_dimension);
         let by_dispatch = per_dim * per_dim * u64::from(workgroup_size);

@@ -7,8 +7,8 @@ use crate::eval::chunk::ChunkSizer;
 use crate::eval::{reduce_on_host, BackendInfo, Evaluator, Precision, Progress, Sink};
 use crate::gpu::context::{GpuContext, STAGING_BUFFERS};
 use crate::gpu::layout::{
-    control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, HoverRecord, ReduceHeader,
-    ReduceTotals, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, PRESENT_LOOPS_CUT, WORKGROUP_SIZE,
+    control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, ForwardRecord, ReduceHeader,
+    ReduceTotals, SharedRecord, CELL_WORDS, MAX_AXES, MAX_FORWARD_STATIONS, WORKGROUP_SIZE,
 };
 use crate::gpu::reduce::{
     record_size, DeviceReduction, PASS_CELLS_INDEX, PASS_MAIN, PASS_SELECT_BEGIN, PASS_SELECT_COMPACT,
@@ -16,9 +16,10 @@ use crate::gpu::reduce::{
 };
 use crate::gpu::shader::{Kernel, PolarSource};
 use crate::gpu::table::table_buffer;
-use crate::model::options::Mode;
+use crate::model::mode::Mode;
 use crate::model::params::N_PARAMS;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
+use crate::model::schema::RECORD_LOOPS_CUT;
 use crate::reduce::Reducers;
 use crate::sweep::Sweep;
 use std::collections::VecDeque;
@@ -32,7 +33,7 @@ pub struct GpuEvaluator {
     ctx: GpuContext,
     chunk: u32,
     /// Reused result buffer of one chunk.
-    buffer: Vec<HoverResult>,
+    buffer: Vec<DesignResult>,
 }
 
 /// A submitted chunk not yet handed on.
@@ -195,7 +196,7 @@ impl GpuEvaluator {
         mapped(rx)?;
         let staging = &self.ctx.staging[p.staging];
         let bytes = u64::from(p.count) * record_size(p.kernel);
-        // A forward record the driver cut short (see `PRESENT_LOOPS_CUT`), by local index.
+        // A forward record the driver cut short (see `RECORD_LOOPS_CUT`), by local index.
         let mut cut = None;
         let converted = (|| {
             let view = staging
@@ -205,12 +206,12 @@ impl GpuEvaluator {
             self.buffer.clear();
             match p.kernel {
                 Kernel::Hover => {
-                    let records: &[HoverRecord] = bytemuck::cast_slice(&view);
-                    self.buffer.extend(records.iter().map(HoverRecord::to_result));
+                    let records: &[SharedRecord] = bytemuck::cast_slice(&view);
+                    self.buffer.extend(records.iter().map(SharedRecord::to_result));
                 }
                 Kernel::Forward => {
                     let records: &[ForwardRecord] = bytemuck::cast_slice(&view);
-                    cut = records.iter().position(|r| r.hover.present & PRESENT_LOOPS_CUT != 0);
+                    cut = records.iter().position(|r| r.flags & RECORD_LOOPS_CUT != 0);
                     if cut.is_none() {
                         self.buffer.extend(records.iter().map(ForwardRecord::to_result));
                     }
@@ -255,9 +256,9 @@ impl GpuEvaluator {
         mut rows: Option<&mut Sink>,
         progress: &mut Progress,
     ) -> anyhow::Result<()> {
-        let kernel = kernel_of(sweep);
-        let (azimuth_stations, inflow) = match sweep.options.mode {
-            Mode::Hover => (0, 0),
+        let kernel = Kernel::of(&sweep.mode).expect("a sweep of one kernel (missions: evaluate_mission)");
+        let (azimuth_stations, inflow) = match &sweep.mode {
+            Mode::Hover | Mode::Mission(_) => (0, 0),
             Mode::Forward(f) => {
                 anyhow::ensure!(
                     sweep.options.radial_stations as usize <= MAX_FORWARD_STATIONS,
@@ -396,7 +397,7 @@ impl GpuEvaluator {
             count: 0,
             row_len: 0,
             n_axes: sweep.axes.len() as u32,
-            flags: option_flags(&sweep.options),
+            flags: option_flags(&sweep.options, &sweep.mode),
             control: control_code(sweep.options.control),
             radial_stations: sweep.options.radial_stations,
             azimuth_stations,
@@ -527,26 +528,26 @@ impl GpuEvaluator {
     /// combined on the host by `Mission::combine` (as the CPU path combines its evaluators).
     fn evaluate_mission(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
         let (hover, cruise) = sweep.mission_parts().expect("a mission sweep");
-        let mission = sweep.mission.as_ref().expect("a mission sweep");
+        let mission = sweep.mode.mission().expect("a mission sweep");
         let most = self.chunk.min(FORWARD_MAX_CHUNK);
         // Sized by work as every run's chunks: each is 1 + K kernel runs over the designs.
         let sizer = chunk_sizer(most, 1, self.chunk < self.ctx.chunk_capacity);
-        let mut parts: Vec<Vec<HoverResult>> = vec![Vec::new(); 1 + cruise.len()];
+        let mut parts: Vec<Vec<DesignResult>> = vec![Vec::new(); 1 + cruise.len()];
         let mut start = range.start;
         while start < range.end {
             let end = start + sizer.next(range.end - start);
             for (part, s) in parts.iter_mut().zip(std::iter::once(&hover).chain(&cruise)) {
                 part.clear();
-                let mut keep = |_: u64, results: &[HoverResult]| {
+                let mut keep = |_: u64, results: &[DesignResult]| {
                     part.extend_from_slice(results);
                     Ok(())
                 };
                 self.run_chunks(s, start..end, None, Some(&mut keep), &mut |_| Ok(()))?;
             }
             let (hover_part, cruise_parts) = parts.split_first().expect("the hover part");
-            let combined: Vec<HoverResult> = (0..hover_part.len())
+            let combined: Vec<DesignResult> = (0..hover_part.len())
                 .map(|i| {
-                    let points: Vec<HoverResult> = cruise_parts.iter().map(|c| c[i]).collect();
+                    let points: Vec<DesignResult> = cruise_parts.iter().map(|c| c[i]).collect();
                     mission.combine(hover_part[i], &points)
                 })
                 .collect();
@@ -555,14 +556,6 @@ impl GpuEvaluator {
             start = end;
         }
         Ok(())
-    }
-}
-
-/// The kernel that evaluates `sweep`'s designs.
-fn kernel_of(sweep: &Sweep) -> Kernel {
-    match sweep.options.mode {
-        Mode::Hover => Kernel::Hover,
-        Mode::Forward(_) => Kernel::Forward,
     }
 }
 
@@ -577,7 +570,7 @@ impl Evaluator for GpuEvaluator {
     }
 
     fn evaluate(&mut self, sweep: &Sweep, range: Range<u64>, sink: &mut Sink) -> anyhow::Result<()> {
-        if sweep.mission.is_some() {
+        if let Mode::Mission(_) = sweep.mode {
             return self.evaluate_mission(sweep, range, sink);
         }
         self.run_chunks(sweep, range, None, Some(sink), &mut |_| Ok(()))
@@ -598,8 +591,8 @@ impl Evaluator for GpuEvaluator {
         let binding = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         let max_cells =
             binding.saturating_sub(std::mem::size_of::<ReduceTotals>() as u64) / (u64::from(CELL_WORDS) * 4);
-        let plan =
-            DeviceReduction::plan(sweep, kernel_of(sweep), max_cells.min(u64::from(u32::MAX / CELL_WORDS)));
+        let cells = max_cells.min(u64::from(u32::MAX / CELL_WORDS));
+        let plan = Kernel::of(&sweep.mode).and_then(|kernel| DeviceReduction::plan(sweep, kernel, cells));
         match plan {
             Some(plan) if reducers.curves.is_none() && reducers.pareto.is_none() => {
                 self.run_chunks(sweep, range, Some((plan, reducers)), rows, progress)

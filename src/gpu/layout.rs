@@ -6,7 +6,8 @@
 //! agree, so the two cannot drift apart silently.
 
 use crate::cpu::rotor::MAX_STATIONS;
-use crate::model::options::{AtmosphereSource, Control, ForwardInflow, Mode, Options, TwistKind};
+use crate::model::mode::Mode;
+use crate::model::options::{AtmosphereSource, Control, ForwardInflow, Options, TwistKind};
 use crate::model::params::{Param, N_PARAMS};
 use bytemuck::{Pod, Zeroable};
 
@@ -53,16 +54,6 @@ pub const CONTROL_TRIM_WEIGHT_N: u32 = 2;
 /// Control: trim to `disk_loading_nm2`.
 pub const CONTROL_TRIM_DISK_LOADING_NM2: u32 = 3;
 
-/// `HoverRecord::present` bit: `figure_of_merit` holds a value.
-pub const PRESENT_FIGURE_OF_MERIT: u32 = 1;
-/// `HoverRecord::present` bit: `kappa` holds a value.
-pub const PRESENT_KAPPA: u32 = 2;
-/// `HoverRecord::present` bit: `ForwardRecord::l_over_de` holds a value.
-pub const PRESENT_L_OVER_DE: u32 = 4;
-/// `HoverRecord::present` bit: the driver ended the kernel's loops early (llvmpipe's cap
-/// of 65535 loop iterations per invocation); the record is not a result.
-pub const PRESENT_LOOPS_CUT: u32 = 8;
-
 /// Every generated `u32` constant with its WGSL name, in prelude order.
 const U32_CONSTANTS: &[(&str, u32)] = &[
     ("MAX_AXES", MAX_AXES as u32),
@@ -82,10 +73,6 @@ const U32_CONSTANTS: &[(&str, u32)] = &[
     ("CONTROL_TRIM_THRUST_COEFFICIENT", CONTROL_TRIM_THRUST_COEFFICIENT),
     ("CONTROL_TRIM_WEIGHT_N", CONTROL_TRIM_WEIGHT_N),
     ("CONTROL_TRIM_DISK_LOADING_NM2", CONTROL_TRIM_DISK_LOADING_NM2),
-    ("PRESENT_FIGURE_OF_MERIT", PRESENT_FIGURE_OF_MERIT),
-    ("PRESENT_KAPPA", PRESENT_KAPPA),
-    ("PRESENT_L_OVER_DE", PRESENT_L_OVER_DE),
-    ("PRESENT_LOOPS_CUT", PRESENT_LOOPS_CUT),
 ];
 
 /// WGSL declarations of the constants above and of the overridable `WORKGROUP_SIZE`
@@ -97,8 +84,9 @@ pub fn wgsl_constants() -> String {
     s
 }
 
-/// The option bits of a sweep's options.
-pub fn option_flags(o: &Options) -> u32 {
+/// The option bits of a sweep's options in `mode` (forward flight's settings of the
+/// forward kernel).
+pub fn option_flags(o: &Options, mode: &Mode) -> u32 {
     let mut flags = 0;
     for (on, bit) in [
         (o.twist_kind == TwistKind::Ideal, OPT_IDEAL_TWIST),
@@ -108,7 +96,7 @@ pub fn option_flags(o: &Options) -> u32 {
         (o.compressibility, OPT_COMPRESSIBILITY),
         (o.small_angle, OPT_SMALL_ANGLE),
         (o.atmosphere == AtmosphereSource::Explicit, OPT_EXPLICIT_ATMOSPHERE),
-        (matches!(o.mode, Mode::Forward(f) if f.propulsive), OPT_PROPULSIVE),
+        (matches!(mode, Mode::Forward(f) if f.propulsive), OPT_PROPULSIVE),
     ] {
         if on {
             flags |= bit;
@@ -188,136 +176,7 @@ pub struct AxisDesc {
     pub offset: u32,
 }
 
-/// One evaluated design as the kernel writes it (f32 twin of
-/// [`crate::model::result::HoverResult`]). WGSL twin: `struct HoverRecord` in
-/// `shaders/common/layout.wgsl`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct HoverRecord {
-    /// Collective theta_75 [deg].
-    pub collective_deg: f32,
-    /// CT.
-    pub ct: f32,
-    /// CP.
-    pub cp: f32,
-    /// Induced plus climb power coefficient.
-    pub cp_induced: f32,
-    /// Profile power coefficient.
-    pub cp_profile: f32,
-    /// CT / sigma_e.
-    pub ct_over_sigma: f32,
-    /// Figure of merit (valid where `present & PRESENT_FIGURE_OF_MERIT`).
-    pub figure_of_merit: f32,
-    /// Induced power factor (valid where `present & PRESENT_KAPPA`).
-    pub kappa: f32,
-    /// Thrust [N].
-    pub thrust_n: f32,
-    /// Power [kW].
-    pub power_kw: f32,
-    /// Torque [N m].
-    pub torque_nm: f32,
-    /// Mean induced velocity [m/s].
-    pub induced_velocity_mps: f32,
-    /// Tip Mach number.
-    pub tip_mach: f32,
-    /// Largest section angle of attack [deg].
-    pub max_alpha_deg: f32,
-    /// Stalled span fraction.
-    pub stall_fraction: f32,
-    /// `STATUS_*` bits.
-    pub status: u32,
-    /// `PRESENT_*` bits of the optional outputs.
-    pub present: u32,
-}
-
-impl HoverRecord {
-    /// The f64 result (the only per-design host work: widening and the two options).
-    pub fn to_result(&self) -> crate::model::result::HoverResult {
-        let opt = |bit: u32, v: f32| (self.present & bit != 0).then_some(f64::from(v));
-        crate::model::result::HoverResult {
-            collective_deg: self.collective_deg.into(),
-            ct: self.ct.into(),
-            cp: self.cp.into(),
-            cp_induced: self.cp_induced.into(),
-            cp_profile: self.cp_profile.into(),
-            ct_over_sigma: self.ct_over_sigma.into(),
-            figure_of_merit: opt(PRESENT_FIGURE_OF_MERIT, self.figure_of_merit),
-            kappa: opt(PRESENT_KAPPA, self.kappa),
-            thrust_n: self.thrust_n.into(),
-            power_kw: self.power_kw.into(),
-            torque_nm: self.torque_nm.into(),
-            induced_velocity_mps: self.induced_velocity_mps.into(),
-            tip_mach: self.tip_mach.into(),
-            max_alpha_deg: self.max_alpha_deg.into(),
-            stall_fraction: self.stall_fraction.into(),
-            status: self.status,
-            forward: None,
-            mission: None,
-        }
-    }
-}
-
-/// One evaluated forward-flight design as `shaders/forward/main.wgsl` writes it: the hover
-/// outputs and the f32 twin of [`crate::model::result::ForwardResult`]. WGSL twin:
-/// `struct ForwardRecord` in `shaders/common/layout.wgsl`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-pub struct ForwardRecord {
-    /// The outputs shared with hover (`figure_of_merit` never present).
-    pub hover: HoverRecord,
-    /// Lateral cyclic [deg].
-    pub theta_1c_deg: f32,
-    /// Longitudinal cyclic [deg].
-    pub theta_1s_deg: f32,
-    /// Coning [deg].
-    pub beta0_deg: f32,
-    /// Flapping beta1c [deg].
-    pub beta1c_deg: f32,
-    /// Flapping beta1s [deg].
-    pub beta1s_deg: f32,
-    /// Reference-plane angle [deg].
-    pub disk_angle_deg: f32,
-    /// Parasite (propulsive) power coefficient.
-    pub cp_parasite: f32,
-    /// Climb power coefficient.
-    pub cp_climb: f32,
-    /// H-force coefficient.
-    pub ch: f32,
-    /// Effective lift-to-drag ratio (valid where `hover.present & PRESENT_L_OVER_DE`).
-    pub l_over_de: f32,
-    /// Advancing-tip Mach number.
-    pub advancing_tip_mach: f32,
-    /// Reverse-flow disk fraction.
-    pub reverse_flow_fraction: f32,
-    /// Mean inflow ratio.
-    pub inflow_ratio: f32,
-    /// Newton iterations of the trim.
-    pub trim_iterations: u32,
-}
-
-impl ForwardRecord {
-    /// The f64 result.
-    pub fn to_result(&self) -> crate::model::result::HoverResult {
-        let mut r = self.hover.to_result();
-        r.forward = Some(crate::model::result::ForwardResult {
-            theta_1c_deg: self.theta_1c_deg.into(),
-            theta_1s_deg: self.theta_1s_deg.into(),
-            beta0_deg: self.beta0_deg.into(),
-            beta1c_deg: self.beta1c_deg.into(),
-            beta1s_deg: self.beta1s_deg.into(),
-            disk_angle_deg: self.disk_angle_deg.into(),
-            cp_parasite: self.cp_parasite.into(),
-            cp_climb: self.cp_climb.into(),
-            ch: self.ch.into(),
-            l_over_de: (self.hover.present & PRESENT_L_OVER_DE != 0).then_some(f64::from(self.l_over_de)),
-            advancing_tip_mach: self.advancing_tip_mach.into(),
-            reverse_flow_fraction: self.reverse_flow_fraction.into(),
-            inflow_ratio: self.inflow_ratio.into(),
-            trim_iterations: self.trim_iterations,
-        });
-        r
-    }
-}
+pub use crate::model::schema::{ForwardRecord, SharedRecord};
 
 /// Most constraints a device reduction takes (more: the host reduces).
 pub const MAX_CONSTRAINTS: usize = 8;
@@ -326,13 +185,11 @@ pub const MAX_MAPS: usize = 8;
 /// Status-flag counters of [`ReduceTotals`] (at least `status::FLAGS.len()`).
 pub const MAX_FLAGS: usize = 8;
 const _: () = assert!(crate::model::status::FLAGS.len() <= MAX_FLAGS);
-/// Output columns the reductions know (`columns::all_columns`), each with a `COL_*` code
-/// (the mission columns are always empty on the device: mission mode has no kernel).
-pub const N_COLUMNS: usize = crate::output::columns::HOVER_COLUMNS.len()
-    + crate::output::columns::FORWARD_COLUMNS.len()
-    + crate::output::columns::MISSION_COLUMNS.len();
+/// Output columns the reductions know (`schema::COLUMNS`), each with a `COL_*` code (the
+/// mission columns are always empty on the device: mission designs are combined on the host).
+pub const N_COLUMNS: usize = crate::model::schema::COLUMNS.len();
 /// Value code of an input parameter: `VALUE_INPUT + Param::index()` (a column's is its
-/// position in `columns::all_columns`).
+/// position in `schema::COLUMNS`).
 pub const VALUE_INPUT: u32 = 0x1_0000;
 /// `MapDesc::reduce` of `reduce = "max"`.
 pub const REDUCE_MAX: u32 = 0;
@@ -441,7 +298,7 @@ pub struct ReduceTotals {
     /// Radix-select state: key prefix, low word.
     pub prefix_lo: u32,
     /// Complement of the lowest local index whose record the driver cut short
-    /// (`PRESENT_LOOPS_CUT`); 0: none.
+    /// (`RECORD_LOOPS_CUT`); 0: none.
     pub loops_cut: u32,
     /// Unused.
     pub pad1: u32,
@@ -504,28 +361,7 @@ mod tests {
             }
         );
         assert_layout!(&module, AxisDesc { param, len, offset });
-        assert_layout!(
-            &module,
-            HoverRecord {
-                collective_deg,
-                ct,
-                cp,
-                cp_induced,
-                cp_profile,
-                ct_over_sigma,
-                figure_of_merit,
-                kappa,
-                thrust_n,
-                power_kw,
-                torque_nm,
-                induced_velocity_mps,
-                tip_mach,
-                max_alpha_deg,
-                stall_fraction,
-                status,
-                present,
-            }
-        );
+        assert_layout!(&module, SharedRecord { values, status, present });
         let src = crate::gpu::reduce::compose_reduce(crate::gpu::shader::Kernel::Forward);
         let module = naga::front::wgsl::parse_str(&src).expect("composed reduce WGSL parses");
         assert_layout!(&module, ConstraintDesc { value, is_max, bound, pad });
@@ -575,25 +411,6 @@ mod tests {
         assert_eq!(span as usize, 8 + size_of::<ForwardRecord>(), "size of Candidate");
         let src = compose(KERNELS[1], PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed forward WGSL parses");
-        assert_layout!(
-            &module,
-            ForwardRecord {
-                hover,
-                theta_1c_deg,
-                theta_1s_deg,
-                beta0_deg,
-                beta1c_deg,
-                beta1s_deg,
-                disk_angle_deg,
-                cp_parasite,
-                cp_climb,
-                ch,
-                l_over_de,
-                advancing_tip_mach,
-                reverse_flow_fraction,
-                inflow_ratio,
-                trim_iterations,
-            }
-        );
+        assert_layout!(&module, ForwardRecord { head, values, present, flags });
     }
 }

@@ -4,13 +4,13 @@
 //! result equals what the host reducers make of the same records (a test checks it).
 
 use crate::gpu::layout::{
-    ConstraintDesc, ForwardRecord, HoverRecord, MapDesc, ReduceHeader, ReduceTotals, CELL_WORDS,
+    ConstraintDesc, ForwardRecord, MapDesc, ReduceHeader, ReduceTotals, SharedRecord, CELL_WORDS,
     MAX_CONSTRAINTS, MAX_FLAGS, MAX_MAPS, N_COLUMNS, REDUCE_MAX, REDUCE_MEAN, REDUCE_MIN, VALUE_INPUT,
 };
 use crate::gpu::shader::{prelude, Kernel};
 use crate::model::params::Param;
+use crate::model::schema::COLUMNS;
 use crate::model::status::{FAILED, FLAGS};
-use crate::output::columns::all_columns;
 use crate::reduce::counts::Counts;
 use crate::reduce::heatmap::{Cell, MEAN_SCALE_BITS};
 use crate::reduce::Reducers;
@@ -58,16 +58,12 @@ pub fn from_order_key(k: u32) -> f32 {
     f32::from_bits(if k & 0x8000_0000 != 0 { k & 0x7fff_ffff } else { !k })
 }
 
-/// The reduction constants of the prelude: column codes (`COL_*`, positions in
-/// `columns::all_columns`), flag bits in `FLAGS` order, sizes and codes.
+/// The reduction constants of the prelude: flag bits in `FLAGS` order, sizes and codes
+/// (the column codes `COL_*` and `N_COLUMNS` are the schema's, in the main prelude).
 fn wgsl_constants() -> String {
     let mut s = String::new();
-    for (i, c) in all_columns().enumerate() {
-        s.push_str(&format!("const COL_{}: u32 = {i}u;\n", c.name.to_uppercase()));
-    }
     let bits: Vec<String> = FLAGS.iter().map(|(b, _)| format!("{b}u")).collect();
     for (name, v) in [
-        ("N_COLUMNS", N_COLUMNS as u32),
         ("RANGE_WORDS", 2 * N_COLUMNS as u32),
         ("N_FLAGS", FLAGS.len() as u32),
         ("MAX_FLAGS", MAX_FLAGS as u32),
@@ -116,7 +112,7 @@ pub fn compose_reduce(kernel: Kernel) -> String {
 /// Bytes of one result record of `kernel`.
 pub fn record_size(kernel: Kernel) -> u64 {
     match kernel {
-        Kernel::Hover => std::mem::size_of::<HoverRecord>() as u64,
+        Kernel::Hover => std::mem::size_of::<SharedRecord>() as u64,
         Kernel::Forward => std::mem::size_of::<ForwardRecord>() as u64,
     }
 }
@@ -203,7 +199,7 @@ impl ReducePipelines {
 
 /// The value code of a column or parameter name (validated when the sweep was parsed).
 fn value_code(name: &str) -> u32 {
-    if let Some(i) = all_columns().position(|c| c.name == name) {
+    if let Some(i) = COLUMNS.iter().position(|c| c.name == name) {
         return i as u32;
     }
     let p = Param::ALL.iter().find(|p| p.key() == name);
@@ -357,7 +353,7 @@ impl DeviceReduction {
         for c in candidates.chunks_exact(size).take(written) {
             let local = u32::from_le_bytes(c[..4].try_into().expect("4 bytes"));
             let result = match self.kernel {
-                Kernel::Hover => bytemuck::pod_read_unaligned::<HoverRecord>(&c[8..]).to_result(),
+                Kernel::Hover => bytemuck::pod_read_unaligned::<SharedRecord>(&c[8..]).to_result(),
                 Kernel::Forward => bytemuck::pod_read_unaligned::<ForwardRecord>(&c[8..]).to_result(),
             };
             reducers.topk.add(sweep, first + u64::from(local), &result);

@@ -6,10 +6,12 @@
 //! ([`PolarSource`]: each pipeline compiles one polar only). WGSL resolves module-scope
 //! names in any order, so the order only keeps the text readable. The prelude is generated from Rust, the one source of truth for indices
 //! and bits: `Param::wgsl_constants` (`P_*`, `N_PARAMS`), `status::wgsl_constants`
-//! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `PRESENT_*`,
+//! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `INFLOW_*`,
 //! `MAX_AXES`, `MAX_STATIONS`, `WORKGROUP_SIZE`). See `shaders/README.md`.
 
 use crate::gpu::{constants, layout};
+use crate::model::mode::Mode;
+use crate::model::schema;
 use crate::model::{params::Param, status};
 
 /// The shared snippets, in concatenation order, with their file names.
@@ -56,6 +58,16 @@ pub enum Kernel {
 }
 
 impl Kernel {
+    /// The kernel that evaluates the designs of `mode` in one pass (`None` for mission
+    /// mode, which composes the hover and forward kernels: `GpuEvaluator::evaluate_mission`).
+    pub fn of(mode: &Mode) -> Option<Kernel> {
+        match mode {
+            Mode::Hover => Some(Kernel::Hover),
+            Mode::Forward(_) => Some(Kernel::Forward),
+            Mode::Mission(_) => None,
+        }
+    }
+
     /// File names and texts of the kernel's parts, in concatenation order.
     pub fn source(self) -> &'static [(&'static str, &'static str)] {
         KERNELS[self as usize]
@@ -94,6 +106,7 @@ pub fn prelude() -> String {
     s.push_str(&status::wgsl_constants());
     s.push_str(&layout::wgsl_constants());
     s.push_str(&constants::wgsl_constants());
+    s.push_str(&schema::wgsl_records());
     s
 }
 

@@ -13,7 +13,7 @@
 //! `mission_power_kw` times the mission's duration.
 
 use crate::model::options::ForwardSettings;
-use crate::model::result::{HoverResult, MissionResult};
+use crate::model::schema::{DesignResult, MissionOutputs};
 use crate::model::status::cruise_flags;
 
 /// Most cruise points a mission may have (each adds a `cruiseK_power_kw` column).
@@ -58,19 +58,18 @@ impl Mission {
     /// `cruise` (one forward-flight result per entry of [`Mission::cruise`], in order): the
     /// hover outputs, with the cruise points' flags added to the status and their powers and
     /// the weighted means in `mission`. Both evaluation paths combine their results here.
-    pub fn combine(&self, mut hover: HoverResult, cruise: &[HoverResult]) -> HoverResult {
-        let mut cruise_point_kw = [0.0; MAX_CRUISE_POINTS];
-        for (kw, f) in cruise_point_kw.iter_mut().zip(cruise) {
+    pub fn combine(&self, mut hover: DesignResult, cruise: &[DesignResult]) -> DesignResult {
+        let mut cruise_kw = [0.0; MAX_CRUISE_POINTS];
+        let mut out = MissionOutputs::default();
+        for (k, (kw, f)) in cruise_kw.iter_mut().zip(cruise).enumerate() {
             hover.status |= cruise_flags(f.status);
             *kw = f.power_kw;
+            out.set_cruise_point(k, f.power_kw);
         }
         let n = self.cruise.len();
-        hover.mission = Some(MissionResult {
-            cruise_points: n,
-            cruise_point_kw,
-            cruise_power_kw: self.cruise_power_kw(&cruise_point_kw[..n]),
-            mission_power_kw: self.mission_power_kw(hover.power_kw, &cruise_point_kw[..n]),
-        });
+        out.cruise_power_kw = self.cruise_power_kw(&cruise_kw[..n]);
+        out.mission_power_kw = self.mission_power_kw(hover.power_kw, &cruise_kw[..n]);
+        hover.mission = Some(out);
         hover
     }
 

@@ -4,8 +4,9 @@
 pub mod atmosphere;
 pub mod design;
 pub mod mission;
+pub mod mode;
 pub mod options;
 pub mod params;
-pub mod result;
+pub mod schema;
 pub mod status;
 pub mod table;

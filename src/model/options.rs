@@ -1,13 +1,5 @@
-//! The non-numeric choices of a sweep: the same for every design of the grid.
-
-/// Flight regime evaluated.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mode {
-    /// Axial flight: hover, climb and descent.
-    Hover,
-    /// Forward flight: blade elements over azimuth and radius.
-    Forward(ForwardSettings),
-}
+//! The non-numeric choices of a sweep: the same for every design of the grid (the mode
+//! with its settings is `model::mode`).
 
 /// Induced-inflow model of forward flight (`[operating] inflow`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,11 +62,9 @@ pub enum AtmosphereSource {
     Explicit,
 }
 
-/// Every non-numeric setting the evaluators need.
+/// Every non-numeric setting of a design (the mode is the sweep's: `Sweep::mode`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// Flight regime.
-    pub mode: Mode,
     /// Pitch distribution.
     pub twist_kind: TwistKind,
     /// Trim or fixed collective.

@@ -9,7 +9,7 @@
 
 use crate::eval::Precision;
 use crate::model::params::Param;
-use crate::output::columns;
+use crate::model::schema;
 use crate::output::png::{write_heatmap_png, HeatmapPicture};
 use crate::output::rows::format_number;
 use crate::reduce::heatmap::HeatmapAccumulator;
@@ -151,7 +151,7 @@ pub fn write_heatmap(
     } else {
         format!("{}, {} over {} — {}", acc.spec.value, acc.spec.reduce.name(), others.join(", "), sweep.name)
     };
-    let unit = columns::find(&acc.spec.value).map_or("-", |c| c.unit);
+    let unit = schema::find(&acc.spec.value).map_or("-", |c| c.unit);
     let value_label = format!("{} [{unit}]", acc.spec.value);
     let marker = marker.map(|i| (sweep.axis_digit(i, x_pos), sweep.axis_digit(i, y_pos)));
     write_heatmap_png(

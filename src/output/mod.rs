@@ -1,7 +1,6 @@
 //! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into (with
 //! its lock).
 
-pub mod columns;
 pub mod folder;
 pub mod heatmap;
 pub mod lock;

@@ -3,7 +3,7 @@
 //! object of `summary.json`.
 
 use crate::eval::Precision;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::output::png::pareto::{write_pareto_png, ParetoPicture};
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::design_json;
@@ -27,7 +27,7 @@ pub struct FrontRow {
 /// The front of results `front`, formatted at `precision`.
 pub fn format_front(
     sweep: &Sweep,
-    front: &ParetoFront<HoverResult>,
+    front: &ParetoFront<DesignResult>,
     precision: Precision,
 ) -> ParetoFront<FrontRow> {
     front.map(|p| {
@@ -61,8 +61,12 @@ pub fn write_pareto(
     let points: Vec<(f64, f64, u64)> =
         front.points().iter().map(|p| (p.cruise_power_kw, p.figure_of_merit, p.index)).collect();
     if !points.is_empty() {
-        let mu: Vec<String> =
-            sweep.mission.iter().flat_map(|m| m.cruise.iter().map(|c| c.advance_ratio.to_string())).collect();
+        let mu: Vec<String> = sweep
+            .mode
+            .mission()
+            .iter()
+            .flat_map(|m| m.cruise.iter().map(|c| c.advance_ratio.to_string()))
+            .collect();
         let x_label = match mu.len() {
             1 => format!("cruise power at mu = {} [kW]", mu[0]),
             _ => format!("cruise power, weighted mean at mu = {} [kW]", mu.join(", ")),

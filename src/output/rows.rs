@@ -2,9 +2,9 @@
 //! then `status` and `design_index`.
 
 use crate::eval::Precision;
-use crate::model::result::HoverResult;
+use crate::model::schema::Column;
+use crate::model::schema::DesignResult;
 use crate::model::status::status_text;
-use crate::output::columns::{sweep_columns, Column};
 use crate::sweep::Sweep;
 use std::io::Write;
 
@@ -26,7 +26,7 @@ pub fn format_number(v: f64, precision: Precision) -> String {
 /// Output columns written after the axes: all but one named like an axis
 /// (`collective_deg` when the collective is swept rather than trimmed).
 pub fn output_columns(sweep: &Sweep) -> impl Iterator<Item = &'static Column> + '_ {
-    sweep_columns(sweep).filter(|c| !sweep.axes.iter().any(|a| a.param.key() == c.name))
+    sweep.mode.columns().filter(|c| !sweep.axes.iter().any(|a| a.param.key() == c.name))
 }
 
 /// The header: axis keys, output columns, `status`, `design_index`.
@@ -39,7 +39,7 @@ pub fn header(sweep: &Sweep) -> Vec<&'static str> {
 }
 
 /// The fields of design `index`'s row, into `record`.
-pub fn fill_row(record: &mut Vec<String>, sweep: &Sweep, index: u64, r: &HoverResult, precision: Precision) {
+pub fn fill_row(record: &mut Vec<String>, sweep: &Sweep, index: u64, r: &DesignResult, precision: Precision) {
     record.clear();
     for (pos, axis) in sweep.axes.iter().enumerate() {
         record.push(format!("{}", axis.values[sweep.axis_digit(index, pos)]));
@@ -60,7 +60,7 @@ impl<W: Write> RowWriter<W> {
     }
 
     /// Writes the row of design `index`.
-    pub fn write(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) -> anyhow::Result<()> {
+    pub fn write(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) -> anyhow::Result<()> {
         fill_row(&mut self.record, sweep, index, r, self.precision);
         self.out.write_record(&self.record)?;
         Ok(())

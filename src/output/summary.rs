@@ -1,8 +1,8 @@
 //! `summary.json`: what ran, on what, how fast, what came out.
 
 use crate::eval::BackendInfo;
+use crate::model::schema::COLUMNS;
 use crate::model::status::{status_text, FLAGS};
-use crate::output::columns::{all_columns, sweep_columns};
 use crate::reduce::counts::Counts;
 use crate::sweep::Sweep;
 use serde_json::{json, Map, Value};
@@ -29,13 +29,13 @@ pub struct RunReport<'a> {
 }
 
 /// A design as a JSON object: inputs (every axis), outputs, status.
-pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::result::HoverResult) -> Value {
+pub fn design_json(sweep: &Sweep, index: u64, r: &crate::model::schema::DesignResult) -> Value {
     let mut m = Map::new();
     m.insert("design_index".into(), json!(index));
     for (pos, axis) in sweep.axes.iter().enumerate() {
         m.insert(axis.param.key().into(), json!(axis.values[sweep.axis_digit(index, pos)]));
     }
-    for c in sweep_columns(sweep) {
+    for c in sweep.mode.columns() {
         m.insert(c.name.into(), (c.get)(r).map_or(Value::Null, |v| json!(v)));
     }
     m.insert("status".into(), json!(status_text(r.status)));
@@ -60,7 +60,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     }
     counts.insert("failed".into(), json!(rep.counts.failed));
     let mut ranges = Map::new();
-    for (c, r) in all_columns().zip(&rep.counts.ranges) {
+    for (c, r) in COLUMNS.iter().zip(&rep.counts.ranges) {
         if let Some((lo, hi)) = r {
             ranges.insert(c.name.into(), json!({ "min": lo, "max": hi }));
         }
@@ -74,7 +74,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     let v = json!({
         "rotorsweep_version": env!("CARGO_PKG_VERSION"),
         "sweep": { "name": s.name, "file": s.path.display().to_string(), "sha256": s.sha256 },
-        "mode": s.mode_name(),
+        "mode": s.mode.name(),
         "backend": rep.backend.backend,
         "adapter": rep.backend.adapter,
         "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
@@ -94,7 +94,7 @@ pub fn summary_json(rep: &RunReport) -> String {
     if let (Some(pc), Some(m)) = (rep.power_curve, v.as_object_mut()) {
         m.insert("power_curve".into(), pc.clone());
     }
-    if let (Some(mission), Some(m)) = (&s.mission, v.as_object_mut()) {
+    if let (Some(mission), Some(m)) = (s.mode.mission(), v.as_object_mut()) {
         m.insert(
             "mission".into(),
             json!({

@@ -1,8 +1,8 @@
 //! Counts of designs per status flag, and the range of every output column.
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
+use crate::model::schema::COLUMNS;
 use crate::model::status::{FAILED, FLAGS};
-use crate::output::columns::all_columns;
 
 /// Designs per status and min/max of each output column over designs that did not fail.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -15,7 +15,7 @@ pub struct Counts {
     pub per_flag: Vec<u64>,
     /// Designs with a failure flag (`FAILED`).
     pub failed: u64,
-    /// (min, max) of each column of `columns::all_columns` over designs that did not fail.
+    /// (min, max) of each column of `schema::COLUMNS` over designs that did not fail.
     pub ranges: Vec<Option<(f64, f64)>>,
 }
 
@@ -26,7 +26,7 @@ impl Default for Counts {
             ok: 0,
             per_flag: vec![0; FLAGS.len()],
             failed: 0,
-            ranges: vec![None; all_columns().count()],
+            ranges: vec![None; COLUMNS.len()],
         }
     }
 }
@@ -49,7 +49,7 @@ impl Counts {
     }
 
     /// Adds one design.
-    pub fn add(&mut self, r: &HoverResult) {
+    pub fn add(&mut self, r: &DesignResult) {
         self.total += 1;
         if r.status == 0 {
             self.ok += 1;
@@ -63,7 +63,7 @@ impl Counts {
             self.failed += 1;
             return;
         }
-        for (range, col) in self.ranges.iter_mut().zip(all_columns()) {
+        for (range, col) in self.ranges.iter_mut().zip(COLUMNS.iter()) {
             if let Some(v) = (col.get)(r).filter(|v| v.is_finite()) {
                 *range = Some(match *range {
                     None => (v, v),

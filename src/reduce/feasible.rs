@@ -1,7 +1,7 @@
 //! Feasibility of a design for `optimum.csv` and the Pareto front: no failure flag, and
 //! every `[output] constraints` bound met.
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
 use crate::reduce::value::ValueSource;
 use crate::sweep::{OutputSpec, Sweep};
@@ -26,7 +26,7 @@ impl Constraints {
 
     /// Whether design `index` (result `r`) is feasible: no failure flag, and every
     /// constraint met (a constraint on an empty value is not met).
-    pub fn admit(&self, sweep: &Sweep, index: u64, r: &HoverResult) -> bool {
+    pub fn admit(&self, sweep: &Sweep, index: u64, r: &DesignResult) -> bool {
         r.status & FAILED == 0
             && self.bounds.iter().all(|(src, is_max, bound)| {
                 src.value(sweep, index, r).is_some_and(|v| if *is_max { v <= *bound } else { v >= *bound })

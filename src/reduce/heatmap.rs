@@ -1,7 +1,7 @@
 //! Heatmap envelopes: a value reduced (max, min or mean) over every axis but two, with
 //! the design that achieves each max/min cell.
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
 use crate::reduce::value::ValueSource;
 use crate::sweep::{HeatmapSpec, Reduce, Sweep};
@@ -88,7 +88,7 @@ impl HeatmapAccumulator {
     }
 
     /// Offers one design (failed designs and empty values are skipped).
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if r.status & FAILED != 0 {
             return;
         }

@@ -9,7 +9,7 @@ pub mod power_curve;
 pub mod topk;
 pub mod value;
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::sweep::Sweep;
 use counts::Counts;
 use heatmap::HeatmapAccumulator;
@@ -45,7 +45,7 @@ impl Reducers {
     }
 
     /// Offers one design to every reducer.
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         self.counts.add(r);
         self.topk.add(sweep, index, r);
         for m in &mut self.maps {

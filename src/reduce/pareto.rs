@@ -9,7 +9,7 @@
 //! designs come in (a sharded run merges to the same front); memory is bounded by the
 //! front's size.
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::reduce::feasible::Constraints;
 use crate::sweep::Sweep;
 
@@ -92,19 +92,19 @@ impl<T> ParetoFront<T> {
 /// The streaming reducer of a mission sweep: designs in, the front of their results out.
 pub struct ParetoReducer {
     constraints: Constraints,
-    front: ParetoFront<HoverResult>,
+    front: ParetoFront<DesignResult>,
 }
 
 impl ParetoReducer {
     /// The reducer of a mission sweep (`None` for any other mode).
     pub fn new(sweep: &Sweep) -> Option<ParetoReducer> {
-        sweep.mission.as_ref()?;
+        sweep.mode.mission()?;
         Some(ParetoReducer { constraints: Constraints::new(&sweep.output), front: ParetoFront::default() })
     }
 
     /// Offers design `index` (result `r`); infeasible designs and designs without a
     /// figure of merit are left out.
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if !self.constraints.admit(sweep, index, r) {
             return;
         }
@@ -120,7 +120,7 @@ impl ParetoReducer {
     }
 
     /// The front so far.
-    pub fn front(&self) -> &ParetoFront<HoverResult> {
+    pub fn front(&self) -> &ParetoFront<DesignResult> {
         &self.front
     }
 }

@@ -3,7 +3,7 @@
 //! advance ratio (best range: the tangent from the origin to the power curve).
 
 use crate::model::params::Param;
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
 use crate::sweep::Sweep;
 
@@ -46,7 +46,7 @@ impl PowerCurves {
     /// The reducer of a forward sweep with an `advance_ratio` axis and at most
     /// `max_curves` curves (`None` otherwise).
     pub fn new(sweep: &Sweep, max_curves: u64) -> Option<PowerCurves> {
-        if !matches!(sweep.options.mode, crate::model::options::Mode::Forward(_)) {
+        if !matches!(sweep.mode, crate::model::mode::Mode::Forward(_)) {
             return None;
         }
         let (axis, a) = sweep.axis(Param::AdvanceRatio)?;
@@ -77,7 +77,7 @@ impl PowerCurves {
     }
 
     /// Adds one design (designs with a failure flag are left out).
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if r.status & FAILED != 0 || !r.power_kw.is_finite() {
             return;
         }

@@ -1,6 +1,6 @@
 //! The best designs under the objective and constraints, ties broken by design index.
 
-use crate::model::result::HoverResult;
+use crate::model::schema::DesignResult;
 use crate::reduce::feasible::Constraints;
 use crate::reduce::value::ValueSource;
 use crate::sweep::{OutputSpec, Sweep};
@@ -13,7 +13,7 @@ pub struct Ranked {
     /// Design index.
     pub index: u64,
     /// Its result.
-    pub result: HoverResult,
+    pub result: DesignResult,
 }
 
 /// Keeps the `k` best feasible designs, best first.
@@ -47,7 +47,7 @@ impl TopK {
     }
 
     /// Whether a design is feasible: no failure flag, constraints met, objective defined.
-    pub fn objective_if_feasible(&self, sweep: &Sweep, index: u64, r: &HoverResult) -> Option<f64> {
+    pub fn objective_if_feasible(&self, sweep: &Sweep, index: u64, r: &DesignResult) -> Option<f64> {
         if !self.constraints.admit(sweep, index, r) {
             return None;
         }
@@ -55,7 +55,7 @@ impl TopK {
     }
 
     /// Offers one design.
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &HoverResult) {
+    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if self.k == 0 {
             return;
         }

@@ -258,7 +258,7 @@ pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     let mut candidates = Vec::new();
     let mut maps: Vec<HeatmapAccumulator> =
         sweep.output.heatmaps.iter().map(|h| HeatmapAccumulator::new(&sweep, h)).collect();
-    let mut pareto = sweep.mission.as_ref().map(|_| ParetoFront::default());
+    let mut pareto = sweep.mode.mission().map(|_| ParetoFront::default());
     let mut wall: f64 = 0.0;
     for s in &shards {
         counts.merge(&s.manifest.counts);

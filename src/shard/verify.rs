@@ -4,8 +4,8 @@
 //! each of `0..N` once), and each shard's design ranges against the sweep's grid. Every
 //! error names the shard folder and the file.
 
+use crate::model::schema::COLUMNS;
 use crate::model::status::FLAGS;
-use crate::output::columns::all_columns;
 use crate::reduce::counts::Counts;
 use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS, TABLES};
 use crate::shard::manifest::{file_sum, marker_sha256, Manifest, Ranges, FORMAT};
@@ -177,7 +177,7 @@ pub fn check_listing(s: &ShardIn, sweep: &Sweep) -> anyhow::Result<()> {
     let m = &s.manifest;
     let mut wanted = vec![SWEEP_COPY.to_string(), "candidates.csv".into(), "candidates.json".into()];
     wanted.extend((0..sweep.output.heatmaps.len()).map(cells_file));
-    if sweep.mission.is_some() {
+    if sweep.mode.mission().is_some() {
         wanted.extend([FRONT_ROWS.to_string(), FRONT_POINTS.to_string()]);
     }
     if m.points {
@@ -218,7 +218,7 @@ fn check_counts(s: &ShardIn, c: &Counts, designs: u64) -> anyhow::Result<()> {
     if c.ok > designs || c.failed > designs || c.per_flag.iter().any(|&n| n > designs) {
         return bad(format!("more designs per status than its {designs}"));
     }
-    if c.per_flag.len() != FLAGS.len() || c.ranges.len() != all_columns().count() {
+    if c.per_flag.len() != FLAGS.len() || c.ranges.len() != COLUMNS.len() {
         return bad("not the flags and columns of this rotorsweep".into());
     }
     if c.ranges.iter().flatten().any(|&(lo, hi)| !(lo.is_finite() && hi.is_finite() && lo <= hi)) {

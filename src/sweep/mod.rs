@@ -11,8 +11,8 @@ pub mod parse;
 pub mod table;
 
 use crate::model::design::Design;
-use crate::model::mission::Mission;
-use crate::model::options::{Mode, Options};
+use crate::model::mode::Mode;
+use crate::model::options::Options;
 use crate::model::params::{Param, ParamValues};
 use crate::model::table::PolarTable;
 use std::path::PathBuf;
@@ -107,7 +107,9 @@ pub struct Sweep {
     pub sha256: String,
     /// The `name` key (or the file stem).
     pub name: String,
-    /// Non-numeric settings.
+    /// What each design is evaluated in, with the mode's settings.
+    pub mode: Mode,
+    /// Non-numeric settings of every design.
     pub options: Options,
     /// Every parameter's value for scalars and defaults; axes overwrite their entry.
     pub base: ParamValues,
@@ -117,9 +119,6 @@ pub struct Sweep {
     pub output: OutputSpec,
     /// The tabulated polar of `[airfoil] table`, shared by every design.
     pub table: Option<Arc<PolarTable>>,
-    /// `mode = "mission"`: the cruise points and weights. `options.mode` is then
-    /// [`Mode::Hover`], the hover condition, which the hover columns hold.
-    pub mission: Option<Mission>,
     /// Every file the sweep read besides itself (its polar tables), in the order read.
     pub inputs: Vec<InputFile>,
 }
@@ -128,15 +127,6 @@ impl Sweep {
     /// Number of designs in the grid.
     pub fn len(&self) -> u64 {
         self.axes.iter().map(|a| a.values.len() as u64).product()
-    }
-
-    /// The `mode` key: `hover`, `forward` or `mission`.
-    pub fn mode_name(&self) -> &'static str {
-        match (self.options.mode, &self.mission) {
-            (Mode::Hover, None) => "hover",
-            (Mode::Hover, Some(_)) => "mission",
-            (Mode::Forward(_), _) => "forward",
-        }
     }
 
     /// Whether the grid is empty (never, for a validated sweep).
@@ -174,14 +164,13 @@ impl Sweep {
     /// mission's settings, `advance_ratio` set to the cruise point's). `None` outside mission
     /// mode.
     pub fn mission_parts(&self) -> Option<(Sweep, Vec<Sweep>)> {
-        let mission = self.mission.as_ref()?;
-        let hover = Sweep { mission: None, ..self.clone() };
+        let mission = self.mode.mission()?;
+        let hover = Sweep { mode: Mode::Hover, ..self.clone() };
         let cruise = mission
             .cruise
             .iter()
             .map(|c| {
-                let mut s = hover.clone();
-                s.options.mode = Mode::Forward(mission.forward);
+                let mut s = Sweep { mode: Mode::Forward(mission.forward), ..hover.clone() };
                 s.base[Param::AdvanceRatio.index()] = c.advance_ratio;
                 s
             })

@@ -2,11 +2,10 @@
 
 use crate::cpu::rotor::MAX_STATIONS;
 use crate::error::InputError;
-use crate::model::options::{
-    AtmosphereSource, Control, ForwardInflow, ForwardSettings, Mode, Options, TwistKind,
-};
+use crate::model::mode::{Mode, ModeKind};
+use crate::model::options::{AtmosphereSource, Control, ForwardInflow, ForwardSettings, Options, TwistKind};
 use crate::model::params::{Param, ParamValues, Section, N_PARAMS};
-use crate::output::columns;
+use crate::model::schema::{self, Group};
 use crate::sweep::axis::Axis;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_SWEEP_BYTES};
 use crate::sweep::{Constraint, HeatmapSpec, OutputSpec, Reduce, Sweep};
@@ -75,8 +74,8 @@ struct Parser<'a> {
 /// mode the number of cruise points.
 #[derive(Clone, Copy)]
 struct Scope {
-    mode: Mode,
-    cruise_points: Option<usize>,
+    kind: ModeKind,
+    cruise_points: usize,
 }
 
 /// The numeric and option values gathered from one numeric section.
@@ -431,8 +430,11 @@ impl<'a> Parser<'a> {
                 Some(std::sync::Arc::new(t))
             }
         };
+        let mode = match mission {
+            Some(m) => Mode::Mission(m),
+            None => mode,
+        };
         let options = Options {
-            mode,
             twist_kind,
             control,
             atmosphere,
@@ -443,7 +445,7 @@ impl<'a> Parser<'a> {
             small_angle,
             radial_stations,
         };
-        let scope = Scope { mode, cruise_points: mission.as_ref().map(|m| m.cruise.len()) };
+        let scope = Scope { kind: mode.kind(), cruise_points: mode.cruise_points() };
         let output = self.output(output_item, &axes, scope)?;
         let name = name.unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
@@ -452,12 +454,12 @@ impl<'a> Parser<'a> {
             path: self.path.to_path_buf(),
             sha256: String::new(),
             name,
+            mode,
             options,
             base,
             axes,
             output,
             table,
-            mission,
             inputs,
         })
     }
@@ -507,11 +509,7 @@ impl<'a> Parser<'a> {
     fn output(&self, item: Option<&Item>, axes: &[Axis], scope: Scope) -> Result<OutputSpec, InputError> {
         // Forward flight has no figure of merit: its default ranks by least power; a
         // mission by least mission-weighted power.
-        let (objective, maximize) = match (scope.mode, scope.cruise_points) {
-            (Mode::Forward(_), _) => ("power_kw", false),
-            (Mode::Hover, Some(_)) => ("mission_power_kw", false),
-            (Mode::Hover, None) => ("figure_of_merit", true),
-        };
+        let (objective, maximize) = scope.kind.default_objective();
         let mut spec = OutputSpec {
             points: true,
             max_points: 1_000_000,
@@ -669,52 +667,35 @@ impl<'a> Parser<'a> {
         key: &str,
         scope: Scope,
     ) -> Result<(), InputError> {
-        let forward = matches!(scope.mode, Mode::Forward(_));
-        let mode = match (forward, scope.cruise_points) {
-            (true, _) => "forward",
-            (false, Some(_)) => "mission",
-            (false, None) => "hover",
-        };
-        if forward && name == "figure_of_merit" {
-            return Err(self.err(at.span().start, key, "figure_of_merit is a hover output (empty in mode \"forward\"); try power_kw, l_over_de or cp"));
-        }
-        if !forward && columns::FORWARD_COLUMNS.iter().any(|c| c.name == name) {
-            return Err(self.err(
-                at.span().start,
-                key,
-                format!("\"{name}\" is a forward-flight output (empty in mode \"{mode}\")"),
-            ));
-        }
-        if let Some(pos) = columns::MISSION_COLUMNS.iter().position(|c| c.name == name) {
-            match scope.cruise_points {
-                None => {
-                    return Err(self.err(
-                        at.span().start,
-                        key,
-                        format!("\"{name}\" is a mission output (empty in mode \"{mode}\")"),
-                    ))
-                }
-                Some(n) if pos >= columns::MISSION_SUMMARY_COLUMNS + n => {
-                    return Err(self.err(
-                        at.span().start,
-                        key,
-                        format!("\"{name}\" is empty: this mission has {n} cruise point(s) in mission.cruise_advance_ratios"),
-                    ))
-                }
-                Some(_) => {}
+        let mode = scope.kind.name();
+        let refuse = |msg: String| Err(self.err(at.span().start, key, msg));
+        if let Some(c) = schema::find(name) {
+            if !c.modes.contains(scope.kind) {
+                return refuse(match c.group {
+                    Group::Shared => format!(
+                        "{name} is a {} output (empty in mode \"{mode}\"); try power_kw, l_over_de or cp",
+                        c.modes.names()
+                    ),
+                    Group::Forward => {
+                        format!("\"{name}\" is a forward-flight output (empty in mode \"{mode}\")")
+                    }
+                    Group::Mission => format!("\"{name}\" is a mission output (empty in mode \"{mode}\")"),
+                });
             }
+            if let Some(k) = c.cruise_point.filter(|&k| k >= scope.cruise_points) {
+                let n = scope.cruise_points;
+                return refuse(format!(
+                    "\"{name}\" is empty: this mission has {n} cruise point(s) in mission.cruise_advance_ratios (it is point {})",
+                    k + 1
+                ));
+            }
+            return Ok(());
         }
-        if columns::find(name).is_some() || Param::ALL.iter().any(|p| p.key() == name) {
-            Ok(())
-        } else {
-            let names: Vec<_> =
-                columns::scope_columns(scope.mode, scope.cruise_points).map(|c| c.name).collect();
-            Err(self.err(
-                at.span().start,
-                key,
-                format!("unknown column \"{name}\"; output columns: {}", names.join(", ")),
-            ))
+        if Param::ALL.iter().any(|p| p.key() == name) {
+            return Ok(());
         }
+        let names: Vec<_> = schema::mode_columns(scope.kind, scope.cruise_points).map(|c| c.name).collect();
+        refuse(format!("unknown column \"{name}\"; output columns: {}", names.join(", ")))
     }
 
     fn unknown<T>(&self, key: &Spanned<T>, full: &str, expected: &str) -> InputError {

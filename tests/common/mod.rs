@@ -4,7 +4,7 @@
 use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::{AdapterPolicy, GpuContext};
-use rotorsweep::model::result::HoverResult;
+use rotorsweep::model::schema::DesignResult;
 use rotorsweep::sweep::{parse::parse_str, Sweep};
 use std::path::Path;
 
@@ -14,7 +14,7 @@ pub fn sweep(text: &str) -> Sweep {
 }
 
 /// Every design of a sweep on the CPU path, in index order.
-pub fn evaluate(s: &Sweep) -> Vec<HoverResult> {
+pub fn evaluate(s: &Sweep) -> Vec<DesignResult> {
     let mut all = Vec::new();
     CpuEvaluator::default()
         .evaluate(s, 0..s.len(), &mut |_, chunk| {

@@ -3,7 +3,7 @@
 //! ([`trim`]), and the outputs of one design ([`evaluate_forward`]). The GPU twins are in
 //! `shaders/forward/`.
 //!
-//! Power breakdown (coefficients; each documented in `output::columns`):
+//! Power breakdown (coefficients; each documented in `model::schema`):
 //! - `cp_induced = integral (lambda_i + lambda_c) dCT` (induced plus climb, as in hover);
 //! - `cp_parasite = mu (CT tan(alpha_tpp) - CH)`: the rotor's propulsive power, `mu` times
 //!   its net propulsive force; in propulsive trim this is the airframe's drag power
@@ -23,7 +23,7 @@ use crate::cpu::rotor::stations;
 use crate::model::design::Design;
 use crate::model::options::ForwardSettings;
 use crate::model::params::{Param, ParamValues};
-use crate::model::result::{ForwardResult, HoverResult};
+use crate::model::schema::{DesignResult, ForwardOutputs};
 use crate::model::status;
 use disk::{fill_rings, fill_trig, Disk, FlightCase, Ring};
 use inflow::glauert_inflow;
@@ -63,7 +63,7 @@ pub fn evaluate_forward(
     case: FlightCase,
     settings: ForwardSettings,
     scratch: &mut ForwardScratch,
-) -> HoverResult {
+) -> DesignResult {
     let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
     scratch.stations.resize(d.radial_stations as usize, zero);
     let n = stations(d, &mut scratch.stations);
@@ -95,7 +95,7 @@ pub fn evaluate_forward(
     let kappa = (ct > 0.0).then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
     let effective = cp - cp_parasite;
     let scale = d.thrust_scale_n();
-    HoverResult {
+    DesignResult {
         collective_deg: s.theta_75.to_degrees(),
         ct,
         cp,
@@ -112,7 +112,7 @@ pub fn evaluate_forward(
         max_alpha_deg: l.max_alpha.to_degrees(),
         stall_fraction: l.stall_fraction,
         status: bits,
-        forward: Some(ForwardResult {
+        forward: Some(ForwardOutputs {
             theta_1c_deg: s.theta_1c.to_degrees(),
             theta_1s_deg: s.theta_1s.to_degrees(),
             beta0_deg: s.beta0.to_degrees(),
