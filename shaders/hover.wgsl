@@ -4,7 +4,7 @@
 // point `hover_main` decodes its design from the chunk's base digits (twin of
 // `Sweep::design_params`).
 
-@group(0) @binding(4) var<storage, read_write> results: array<SharedRecord>;
+@group(0) @binding(BIND_RESULTS) var<storage, read_write> results: array<SharedRecord>;
 
 // ---- cpu/rotor.rs ----
 

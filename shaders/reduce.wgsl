@@ -79,13 +79,13 @@ struct Candidate {
     record: Record,
 }
 
-@group(0) @binding(4) var<storage, read> results: array<Record>;
-@group(0) @binding(5) var<uniform> reduce_header: ReduceHeader;
-@group(0) @binding(6) var<storage, read_write> totals: ReduceTotals;
-@group(0) @binding(7) var<storage, read_write> candidates: array<Candidate>;
+@group(0) @binding(BIND_RESULTS) var<storage, read> results: array<Record>;
+@group(0) @binding(BIND_REDUCE_HEADER) var<uniform> reduce_header: ReduceHeader;
+@group(0) @binding(BIND_TOTALS) var<storage, read_write> totals: ReduceTotals;
+@group(0) @binding(BIND_CANDIDATES) var<storage, read_write> candidates: array<Candidate>;
 // Each design's objective key when it is eligible for the top-k, else 0 (no key is 0):
 // written once by `reduce_main`, read by the selection passes.
-@group(0) @binding(8) var<storage, read_write> keys: array<u32>;
+@group(0) @binding(BIND_KEYS) var<storage, read_write> keys: array<u32>;
 
 fn is_finite(x: f32) -> bool {
     return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;

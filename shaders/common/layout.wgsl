@@ -1,8 +1,8 @@
 // Host-shared layout of every kernel (twins in `src/gpu/layout.rs`; a unit test checks
 // sizes and offsets; the records `SharedRecord`, `ForwardRecord` are generated from the
-// output schema, `model::schema`, into the prelude), the inputs at bindings 0-3 and the decoding of a design's digits and
-// parameter values from its index (twins of `Sweep::digits`, `Sweep::design_params`).
-// Each kernel declares its own `results` at binding 4.
+// output schema, `model::schema`, into the prelude), the inputs (bindings `BIND_*`, numbered in `src/gpu/bindings.rs`) and
+// the decoding of a design's digits and parameter values from its index (twins of
+// `Sweep::digits`, `Sweep::design_params`). Each kernel declares its own `results`.
 
 struct ChunkHeader {
     count: u32,
@@ -22,10 +22,10 @@ struct AxisDesc {
     offset: u32,
 }
 
-@group(0) @binding(0) var<storage, read> header: ChunkHeader;
-@group(0) @binding(1) var<storage, read> base_values: array<f32>;
-@group(0) @binding(2) var<storage, read> axes: array<AxisDesc>;
-@group(0) @binding(3) var<storage, read> axis_values: array<f32>;
+@group(0) @binding(BIND_HEADER) var<storage, read> header: ChunkHeader;
+@group(0) @binding(BIND_BASE_VALUES) var<storage, read> base_values: array<f32>;
+@group(0) @binding(BIND_AXES) var<storage, read> axes: array<AxisDesc>;
+@group(0) @binding(BIND_AXIS_VALUES) var<storage, read> axis_values: array<f32>;
 
 // The mixed-radix digits of the chunk's design `local`: the chunk's base digits plus the
 // local index with carry, last axis fastest. The local index is below 2^31 and every

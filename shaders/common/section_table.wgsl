@@ -22,7 +22,7 @@ struct PolarTableData {
     values: array<f32>,
 }
 
-@group(0) @binding(5) var<storage, read> polar_table: PolarTableData;
+@group(0) @binding(BIND_POLAR_TABLE) var<storage, read> polar_table: PolarTableData;
 
 // Element `i` of the table's values, the index clamped into the buffer.
 fn tab(i: u32) -> f32 {

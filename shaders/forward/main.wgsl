@@ -2,7 +2,7 @@
 // disk, and the design's outputs. Twin of `src/cpu/forward/mod.rs` (`evaluate_forward`)
 // and of the loop of `newton` in `src/cpu/forward/trim.rs`; entry point `forward_main`.
 
-@group(0) @binding(4) var<storage, read_write> results: array<ForwardRecord>;
+@group(0) @binding(BIND_RESULTS) var<storage, read_write> results: array<ForwardRecord>;
 
 // Set by any invocation whose loops the driver cut short (see the canary below).
 var<workgroup> wg_loops_cut: atomic<u32>;

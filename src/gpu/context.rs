@@ -1,6 +1,7 @@
 //! The device side built once per run: adapter choice, device, pipeline, bind group
 //! layout and the reusable chunk buffers.
 
+use crate::gpu::bindings;
 use crate::gpu::layout::{ChunkHeader, ForwardRecord, SharedRecord, WORKGROUP_SIZE};
 use crate::gpu::reduce::ReducePipelines;
 use crate::gpu::shader::{compose, Kernel, PolarSource};
@@ -126,8 +127,7 @@ pub(crate) struct Pipeline {
 }
 
 impl Pipeline {
-    /// Compiles `kernel` with the section polar of `polar` (bindings 0-4, and 5 for the
-    /// table).
+    /// Compiles `kernel` with the section polar of `polar` (`bindings::kernel_bindings`).
     fn new(
         device: &wgpu::Device,
         info: &wgpu::AdapterInfo,
@@ -142,25 +142,7 @@ impl Pipeline {
             label: Some(name),
             source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose(parts, polar))),
         });
-        let entry = |binding, read_only| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let mut entries =
-            vec![entry(0, true), entry(1, true), entry(2, true), entry(3, true), entry(4, false)];
-        if polar == PolarSource::Table {
-            entries.push(entry(5, true));
-        }
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some(name),
-            entries: &entries,
-        });
+        let layout = bindings::layout(device, name, &bindings::kernel_bindings(polar == PolarSource::Table));
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some(name),
             bind_group_layouts: &[Some(&layout)],

@@ -4,6 +4,8 @@
 //!   adapter including software ones), the `devices` listing, and [`GpuContext`], built
 //!   once (device, pipeline, bind group layout, chunk buffers).
 //! - [`dispatch`]: [`GpuEvaluator`], the [`crate::eval::Evaluator`] of this path.
+//! - [`bindings`]: the binding numbers of group 0 (generated into the prelude) and the
+//!   bind group layouts built from them.
 //! - [`constants`]: the model constants shared with WGSL (generated into the prelude).
 //! - [`layout`]: the buffer structs shared with WGSL and the generated option constants.
 //! - [`reduce`]: the reductions on the device (`shaders/reduce.wgsl`) and the merge of
@@ -20,6 +22,7 @@
 //! # anyhow::Ok(())
 //! ```
 
+pub mod bindings;
 pub mod constants;
 pub mod context;
 pub mod dispatch;

@@ -3,6 +3,7 @@
 //! cells, at most `top` candidate records) into the host's [`Reducers`]. The merged
 //! result equals what the host reducers make of the same records (a test checks it).
 
+use crate::gpu::bindings;
 use crate::gpu::layout::{
     ConstraintDesc, ForwardRecord, MapDesc, ReduceHeader, ReduceTotals, SharedRecord, CELL_WORDS,
     MAX_CONSTRAINTS, MAX_FLAGS, MAX_MAPS, N_COLUMNS, REDUCE_MAX, REDUCE_MEAN, REDUCE_MIN, VALUE_INPUT,
@@ -123,8 +124,7 @@ pub fn candidate_size(kernel: Kernel) -> u64 {
 }
 
 /// The compiled reduction passes of one record kind and their bind group layout
-/// (bindings 0-3 the sweep inputs, 4 the results, 5 the header, 6 the totals, 7 the
-/// candidates, 8 the designs' keys).
+/// (`bindings::reduce_bindings`).
 pub(crate) struct ReducePipelines {
     pub(crate) layout: wgpu::BindGroupLayout,
     /// One per [`REDUCE_ENTRIES`].
@@ -146,29 +146,7 @@ impl ReducePipelines {
             label: Some("reduce.wgsl"),
             source: wgpu::ShaderSource::Wgsl(Cow::Owned(compose_reduce(kernel))),
         });
-        let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer { ty, has_dynamic_offset: false, min_binding_size: None },
-            count: None,
-        };
-        let read = wgpu::BufferBindingType::Storage { read_only: true };
-        let write = wgpu::BufferBindingType::Storage { read_only: false };
-        let entries = [
-            entry(0, read),
-            entry(1, read),
-            entry(2, read),
-            entry(3, read),
-            entry(4, read),
-            entry(5, wgpu::BufferBindingType::Uniform),
-            entry(6, write),
-            entry(7, write),
-            entry(8, write),
-        ];
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("reduce"),
-            entries: &entries,
-        });
+        let layout = bindings::layout(device, "reduce", &bindings::reduce_bindings());
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("reduce"),
             bind_group_layouts: &[Some(&layout)],

@@ -9,7 +9,7 @@
 //! (`STATUS_*`) and `gpu::layout::wgsl_constants` (`OPT_*`, `CONTROL_*`, `INFLOW_*`,
 //! `MAX_AXES`, `MAX_STATIONS`, `WORKGROUP_SIZE`). See `shaders/README.md`.
 
-use crate::gpu::{constants, layout};
+use crate::gpu::{bindings, constants, layout};
 use crate::model::mode::Mode;
 use crate::model::schema;
 use crate::model::{params::Param, status};
@@ -29,7 +29,8 @@ pub const COMMON: &[(&str, &str)] = &[
 pub enum PolarSource {
     /// The parametric polar (`common/section_parametric.wgsl`).
     Parametric,
-    /// A tabulated polar in a storage buffer at binding 5 (`common/section_table.wgsl`).
+    /// A tabulated polar in a storage buffer (`bindings::POLAR_TABLE`,
+    /// `common/section_table.wgsl`).
     Table,
 }
 
@@ -105,6 +106,7 @@ pub fn prelude() -> String {
     s.push_str(&Param::wgsl_constants());
     s.push_str(&status::wgsl_constants());
     s.push_str(&layout::wgsl_constants());
+    s.push_str(&bindings::wgsl_constants());
     s.push_str(&constants::wgsl_constants());
     s.push_str(&schema::wgsl_records());
     s

@@ -1,5 +1,5 @@
-//! The tabulated polar as the GPU path's storage buffer (binding 5 of the table
-//! pipeline, read by `shaders/common/section_table.wgsl`).
+//! The tabulated polar as the GPU path's storage buffer (`bindings::POLAR_TABLE`
+//! of the table pipeline, read by `shaders/common/section_table.wgsl`).
 
 use crate::gpu::layout::TableHeader;
 use crate::model::table::{PolarTable, MAX_TABLE_MACHS};
