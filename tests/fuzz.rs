@@ -28,7 +28,7 @@ use rotorsweep::eval::{Evaluator, Precision};
 use rotorsweep::model::options::Mode;
 use rotorsweep::output::rows::fill_row;
 use rotorsweep::sweep::parse::parse_str;
-use rotorsweep::sweep::table::parse_table;
+use rotorsweep::sweep::table::{parse_table, AngleUnit, ReadOptions, TableFormat};
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -460,17 +460,37 @@ fn table_text() -> BoxedStrategy<String> {
     prop_oneof![2 => csv, 1 => c81, 1 => c81_valid, 1 => text].boxed()
 }
 
+/// Small tables in the formats `table_text` does not generate (AeroDyn with two tables,
+/// XFOIL, XFLR5 CSV, CCBlade.jl radians), to be mutated.
+const FORMAT_SAMPLES: [&str; 4] = [
+    "! AirfoilInfo v1.01, comments, with commas\n\"DEFAULT\" InterpOrd ! x\n 2 NumTabs ! tables\n 0.1 Re ! millions\n 0 UserProp\n True InclUAdata\n -2 alpha0 ! UA\n 3 NumAlf ! rows\n! Alpha Cl Cd\n -10 -0.9 0.02 0\n 0 0.2 0.01 0\n 10 1.2 0.03 0\n 0.2 Re\n 0 UserProp\n False InclUAdata\n 3 NumAlf\n -10 -0.8 0.02\n 0 0.2 0.01\n 10 1.3 0.02\n",
+    "\n       XFOIL         Version 6.99\n\n Calculated polar for: NACA 0012\n\n 1 1 Reynolds number fixed          Mach number fixed\n\n Mach =   0.000     Re =     0.200 e 6     Ncrit =   9.000\n\n   alpha    CL        CD       CDp       CM     Top_Xtr  Bot_Xtr\n  ------ -------- --------- --------- -------- -------- --------\n   0.000   0.0000   0.01018   0.00387   0.0000   0.9053   0.9053\n   4.000   0.4500   0.01100   0.00400  -0.0100   0.8000   0.9500\n  -4.000  -0.4500   0.01100   0.00400   0.0100   0.9500   0.8000\n",
+    "xflr5 v6.47\n\n Calculated polar for: NACA 0012, smoothed\n\n Mach =   0.000     Re =     0.100 e 6     Ncrit =   9.000\n\nalpha,CL,CD,CDp,Cm,Top Xtr,Bot Xtr,Cpmin,Chinge,XCp\n -4.000,-0.4500, 0.01100, 0.00400, 0.0100,1.0000,0.0100,-1.0,0.0,0.25\n  0.000, 0.0000, 0.01000, 0.00400, 0.0000,1.0000,0.0100,-1.0,0.0,0.25\n  4.000, 0.4500, 0.01100, 0.00400,-0.0100,1.0000,0.0100,-1.0,0.0,0.25\n",
+    "NACA 4412 w/ rotation\n1000000\n0\n-3.1415926535897931\t0\t0.0636\n0\t0.404\t0.0218\n3.1415926535897931\t0\t0.0001\n",
+];
+
 #[test]
 fn polar_tables_read_or_fail_in_one_line() {
     let shipped =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/sweeps/polars/naca0012v2.txt"))
             .unwrap();
     let offset = prop_oneof![3 => Just(0.0), 1 => -0.02f64..0.05, 1 => -1.0f64..1.0];
-    let strategy = (prop_oneof![3 => table_text(), 1 => mutated(vec![shipped])], offset);
+    let mut texts = vec![shipped];
+    texts.extend(FORMAT_SAMPLES.map(String::from));
+    // Mostly detected; an explicit format or radians now and then.
+    let format =
+        prop_oneof![4 => Just(None), 1 => prop::sample::select(TableFormat::ALL.to_vec()).prop_map(Some)];
+    let unit = prop_oneof![4 => Just(AngleUnit::Deg), 1 => Just(AngleUnit::Rad)];
+    let options = (offset, format, unit).prop_map(|(cd_offset, format, angle_unit)| ReadOptions {
+        format,
+        angle_unit,
+        cd_offset,
+    });
+    let strategy = (prop_oneof![3 => table_text(), 2 => mutated(texts)], options);
     let tally = Tally::new();
     runner(1)
-        .run(&strategy, |(text, offset)| {
-            match parse_table(Path::new("t.dat"), &text, offset) {
+        .run(&strategy, |(text, options)| {
+            match parse_table(Path::new("t.dat"), &text, &options) {
                 Err(e) => {
                     tally.add(1);
                     let msg = e.to_string();

@@ -15,6 +15,13 @@
 //!   linear between its own nodes, so resampling it onto the union grid loses nothing:
 //!   the interpolation is exactly linear in alpha on each curve and linear in Mach
 //!   between the curves.
+//!
+//! Reynolds number: a file's curves come as [`PolarCurves`], a set of [`ReynoldsCurves`]
+//! (lift and drag at one Reynolds number, one or several Mach numbers each), so a polar
+//! is a set of curves over (Re, Mach). The evaluated grid (`PolarTable`) is built from a
+//! single Reynolds number's curves (one Re, or none given: the table as it always was);
+//! [`PolarCurves::table`] refuses curves at several Reynolds numbers until the
+//! interpolation in Re is built on both paths.
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -36,6 +43,9 @@ pub const TABLE_CL_MAX: f64 = 10.0;
 pub const TABLE_CD_MAX: f64 = 10.0;
 /// Largest number of grid values (alpha nodes times Mach numbers) of a table.
 pub const MAX_TABLE_VALUES: usize = 1 << 20;
+/// Largest Reynolds number of a table (a Reynolds number of 0 in a file means none
+/// given).
+pub const TABLE_RE_MAX: f64 = 1e10;
 
 /// Which coefficient a curve holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -158,6 +168,9 @@ pub struct PolarTable {
     pub extended: bool,
     /// Nominal values for the starting guesses.
     pub nominal: Nominal,
+    /// The Reynolds number of the curves, where the file gives one (not used by the
+    /// evaluation yet).
+    pub re: Option<f64>,
 }
 
 fn union(mut v: Vec<f64>) -> Vec<f64> {
@@ -227,6 +240,7 @@ impl PolarTable {
             stall_hi: Vec::new(),
             extended,
             nominal: Nominal { lift_slope: 0.0, alpha0: 0.0, cl_max: 0.0, cl_min: 0.0 },
+            re: None,
         };
         let mut nominal = None;
         for m in 0..t.mach.len() {
@@ -299,6 +313,64 @@ impl PolarTable {
     }
 }
 
+/// The lift and drag curves of a polar at one Reynolds number.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReynoldsCurves {
+    /// The Reynolds number, where the file gives one.
+    pub re: Option<f64>,
+    /// The line of the file where these curves begin (1-based), for messages.
+    pub line: usize,
+    /// Lift curves, one per Mach number (distinct Mach numbers).
+    pub lift: Vec<Curve>,
+    /// Drag curves, one per Mach number (distinct Mach numbers; not necessarily those
+    /// of the lift curves, as in C81 files).
+    pub drag: Vec<Curve>,
+}
+
+/// A polar as read from a file: curves over (Reynolds number, Mach number).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarCurves {
+    /// The file it was read from.
+    pub file: PathBuf,
+    /// The file's format, in words.
+    pub format: &'static str,
+    /// The curves at each Reynolds number, in the file's order (distinct Reynolds
+    /// numbers; at least one set).
+    pub sets: Vec<ReynoldsCurves>,
+}
+
+impl PolarCurves {
+    /// The evaluated table of a single Reynolds number's curves: exactly
+    /// [`PolarTable::build`] of them, with their Reynolds number. Curves at several
+    /// Reynolds numbers are refused (one line) until the interpolation in Re is built;
+    /// errors are phrased for the user (the caller adds the file and line).
+    pub fn table(&self, cd_offset: f64) -> Result<PolarTable, String> {
+        match self.sets.as_slice() {
+            [] => Err("the table holds no curves".into()),
+            [one] => {
+                let mut t = PolarTable::build(
+                    self.file.clone(),
+                    self.format,
+                    one.lift.clone(),
+                    one.drag.clone(),
+                    cd_offset,
+                )?;
+                t.re = one.re;
+                Ok(t)
+            }
+            sets => {
+                let res: Vec<String> =
+                    sets.iter().map(|s| s.re.map_or("none given".into(), |re| format!("{re:e}"))).collect();
+                Err(format!(
+                    "this table holds {} Reynolds numbers ({}); Reynolds-number interpolation is not built yet: give the curves of one Reynolds number",
+                    sets.len(),
+                    res.join(", ")
+                ))
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -355,5 +427,32 @@ mod tests {
         assert!((t.stall_lo[0] - (-12f64).to_radians()).abs() < 1e-12);
         assert!((t.nominal.cl_max - 1.3).abs() < 1e-12);
         assert!(t.extended);
+    }
+
+    #[test]
+    fn curves_at_one_reynolds_number_build_the_table_others_are_refused() {
+        let a = [-10.0, 0.0, 10.0];
+        let set = |re: Option<f64>| ReynoldsCurves {
+            re,
+            line: 3,
+            lift: vec![curve(&a, &[-1.0, 0.0, 1.0])],
+            drag: vec![curve(&a, &[0.02, 0.01, 0.02])],
+        };
+        let one = PolarCurves { file: "t.dat".into(), format: "AeroDyn", sets: vec![set(Some(2e5))] };
+        let t = one.table(0.001).unwrap();
+        let built = PolarTable::build(
+            "t.dat".into(),
+            "AeroDyn",
+            one.sets[0].lift.clone(),
+            one.sets[0].drag.clone(),
+            0.001,
+        )
+        .unwrap();
+        assert_eq!(t, PolarTable { re: Some(2e5), ..built });
+        let three = PolarCurves { sets: vec![set(Some(5e4)), set(Some(1e5)), set(None)], ..one };
+        let e = three.table(0.0).unwrap_err();
+        assert!(e.starts_with("this table holds 3 Reynolds numbers (5e4, 1e5, none given)"), "{e}");
+        assert!(e.contains("not built yet"), "{e}");
+        assert!(PolarCurves { sets: Vec::new(), ..three }.table(0.0).is_err());
     }
 }

@@ -105,6 +105,8 @@ impl<'a> Parser<'a> {
         // `[airfoil] table` (text, offset), `cd_offset` (value, offset), `compressibility` offset.
         let mut table_key: Option<(String, usize)> = None;
         let mut cd_offset: Option<(f64, usize)> = None;
+        // `[airfoil] format` and `angle_unit` (key, value): the table reader's keys.
+        let mut table_keys = Vec::new();
         let mut compressibility_at = None;
         let mut small_angle_at = None;
         // `mode = "forward"` offset; `inflow` (model, offset); `azimuth_stations`; `swirl` offset.
@@ -184,6 +186,7 @@ impl<'a> Parser<'a> {
                                 }
                                 table_key = Some((t.to_string(), value.span().start));
                             }
+                            (Section::Airfoil, "format" | "angle_unit") => table_keys.push((sk, value)),
                             (Section::Airfoil, "cd_offset") => {
                                 let v = self.number(value, &full)?;
                                 cd_offset = Some((v, value.span().start));
@@ -392,6 +395,7 @@ impl<'a> Parser<'a> {
         let mut inputs = Vec::new();
         let table = match &table_key {
             None => {
+                self.table_keys_without_table(&table_keys)?;
                 if let Some((_, at)) = cd_offset {
                     return Err(self.err(
                         at,
@@ -421,7 +425,7 @@ impl<'a> Parser<'a> {
                         "the textbook small-angle mode needs the parametric polar, not `table`",
                     ));
                 }
-                let (t, input) = self.polar_table(file, *at, cd_offset)?;
+                let (t, input) = self.polar_table(file, *at, cd_offset, &table_keys)?;
                 inputs.push(input);
                 base[Param::LiftSlope.index()] = t.nominal.lift_slope;
                 base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
@@ -851,7 +855,7 @@ fn known_keys(section: Section) -> String {
     let mut keys: Vec<&str> = Param::ALL.iter().filter(|p| p.section() == section).map(|p| p.key()).collect();
     keys.extend(match section {
         Section::Rotor => &["twist_kind"][..],
-        Section::Airfoil => &["compressibility", "table", "cd_offset"][..],
+        Section::Airfoil => &["compressibility", "table", "cd_offset", "format", "angle_unit"][..],
         Section::Operating => &["tip_loss", "hub_loss", "swirl", "inflow"][..],
     });
     keys.join(", ")

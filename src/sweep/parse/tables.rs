@@ -1,10 +1,12 @@
 //! `[airfoil] table = "FILE"`: where the file is (beside the sweep file, or the copy a
-//! shard folder carries), reading it, and `cd_offset`.
+//! shard folder carries), reading it, and the keys of its reader: `cd_offset`, `format`
+//! and `angle_unit`.
 
-use super::Parser;
+use super::{Item, Parser};
 use crate::error::InputError;
 use crate::model::table::PolarTable;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
+use crate::sweep::table::{AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
 use std::path::Path;
 
@@ -12,13 +14,48 @@ use std::path::Path;
 pub const CD_OFFSET_BOUNDS: (f64, f64) = (-1.0, 1.0);
 
 impl Parser<'_> {
+    /// Refuses the reader's keys `keys` (`[airfoil] format`, `angle_unit`: key, value)
+    /// in a sweep without `table`.
+    pub(super) fn table_keys_without_table(&self, keys: &[(&str, &Item)]) -> Result<(), InputError> {
+        match keys.first() {
+            Some((k, item)) => Err(self.err(
+                item.span().start,
+                &format!("airfoil.{k}"),
+                "applies to a tabulated polar only: give `table` too",
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// The reader's options: `format` and `angle_unit` from `keys` (key, value), with
+    /// `cd_offset`.
+    fn read_options(&self, keys: &[(&str, &Item)], cd_offset: f64) -> Result<ReadOptions, InputError> {
+        let mut options = ReadOptions { cd_offset, ..ReadOptions::default() };
+        for &(k, item) in keys {
+            let key = format!("airfoil.{k}");
+            let v = self.string(item, &key)?;
+            let unknown = |expected: String| {
+                self.err(item.span().start, &key, format!("unknown {k} \"{v}\"; expected {expected}"))
+            };
+            if k == "format" {
+                let all: Vec<String> = TableFormat::ALL.iter().map(|f| format!("\"{}\"", f.key())).collect();
+                options.format = Some(TableFormat::from_key(v).ok_or_else(|| unknown(all.join(", ")))?);
+            } else {
+                options.angle_unit =
+                    AngleUnit::from_key(v).ok_or_else(|| unknown("\"deg\" or \"rad\"".into()))?;
+            }
+        }
+        Ok(options)
+    }
+
     /// Reads the polar table `file` (as the sweep file writes it, at offset `at`), with
-    /// `cd_offset` (value, offset) added to its drag.
+    /// `cd_offset` (value, offset) added to its drag and the reader's keys `keys`.
     pub(super) fn polar_table(
         &self,
         file: &str,
         at: usize,
         cd_offset: Option<(f64, usize)>,
+        keys: &[(&str, &Item)],
     ) -> Result<(PolarTable, InputFile), InputError> {
         let key = "airfoil.table";
         let path = match self.tables {
@@ -41,12 +78,13 @@ impl Parser<'_> {
             Some((v, _)) => v,
             None => 0.0,
         };
+        let options = self.read_options(keys, offset)?;
         let bytes = read_limited(&path, MAX_TABLE_BYTES, false).map_err(|why| {
             self.err(at, key, format!("cannot read the polar table {}: {why}", path.display()))
         })?;
         let sha256 = sha256_hex(&bytes);
         let text = text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
-        let table = crate::sweep::table::parse_table(&path, &text, offset)?;
+        let table = crate::sweep::table::parse_table(&path, &text, &options)?;
         Ok((table, InputFile { key: key.into(), given: file.into(), path, sha256 }))
     }
 }
