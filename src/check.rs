@@ -5,6 +5,7 @@ use crate::gpu::reduce::DeviceReduction;
 use crate::gpu::shader::Kernel;
 use crate::model::mode::Mode;
 use crate::model::options::Control;
+use crate::model::spelling::Spelled;
 use crate::reduce::power_curve::PowerCurves;
 use crate::run::MAX_CURVES;
 use crate::sweep::Sweep;
@@ -34,14 +35,14 @@ pub fn report(s: &Sweep) -> String {
             "mode mission: hover and {} cruise point(s) at mu {}, inflow {}, {} azimuth stations, propulsive trim{}",
             m.cruise.len(),
             m.cruise.iter().map(|c| c.advance_ratio.to_string()).collect::<Vec<_>>().join(", "),
-            m.forward.inflow.name(),
+            m.forward.inflow.key(),
             m.forward.azimuth_stations,
             gpu_forward_limit(s)
         ),
         Mode::Hover => "mode hover".to_string(),
         Mode::Forward(f) => format!(
             "mode forward, inflow {}, {} azimuth stations, {}{}",
-            f.inflow.name(),
+            f.inflow.key(),
             f.azimuth_stations,
             if f.propulsive { "propulsive trim" } else { "disk angle given" },
             gpu_forward_limit(s)

@@ -7,6 +7,7 @@
 //! each format refused in one line naming the file, the line and the format.
 
 use rotorsweep::cpu::evaluator::{evaluate_index, DesignScratch};
+use rotorsweep::model::spelling::Spelled;
 use rotorsweep::model::table::PolarTable;
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::table::{detect, parse_table, read_curves, AngleUnit, ReadOptions, TableFormat};
@@ -298,7 +299,7 @@ fn an_explicit_format_overrides_the_detection_and_says_so() {
     assert!(e.starts_with("polar.dat:1:1: (read as XFOIL, as `format = \"xfoil\"` says)"), "{e}");
     let as_ccblade = ReadOptions { format: Some(TableFormat::CCBlade), ..ReadOptions::default() };
     assert_eq!(parse_table(p, &ccblade(), &as_ccblade).unwrap().format, "CCBlade");
-    for f in TableFormat::ALL {
+    for &(_, f) in TableFormat::SPELLINGS {
         assert_eq!(TableFormat::from_key(f.key()), Some(f));
     }
 }
@@ -492,7 +493,7 @@ fn the_sweep_keys_of_the_reader() {
         "{e}"
     );
     for (extra, line, needle) in [
-        ("format = \"dat\"\n", 8, "unknown format \"dat\"; expected \"csv\", \"ccblade\", \"aerodyn\", \"xfoil\", \"xflr5\", \"c81\""),
+        ("format = \"dat\"\n", 8, "unknown format \"dat\"; expected \"csv\", \"ccblade\", \"aerodyn\", \"xfoil\", \"xflr5\" or \"c81\""),
         ("angle_unit = \"grad\"\n", 8, "unknown angle_unit \"grad\"; expected \"deg\" or \"rad\""),
         ("format = 3\n", 8, "must be a string"),
     ] {

@@ -26,6 +26,7 @@ use rotorsweep::cpu::evaluator::CpuEvaluator;
 use rotorsweep::cpu::polar::table_polar;
 use rotorsweep::eval::{Evaluator, Precision};
 use rotorsweep::model::mode::Mode;
+use rotorsweep::model::spelling::Spelled;
 use rotorsweep::output::rows::fill_row;
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::table::{parse_table, AngleUnit, ReadOptions, TableFormat};
@@ -478,8 +479,7 @@ fn polar_tables_read_or_fail_in_one_line() {
     let mut texts = vec![shipped];
     texts.extend(FORMAT_SAMPLES.map(String::from));
     // Mostly detected; an explicit format or radians now and then.
-    let format =
-        prop_oneof![4 => Just(None), 1 => prop::sample::select(TableFormat::ALL.to_vec()).prop_map(Some)];
+    let format = prop_oneof![4 => Just(None), 1 => prop::sample::select(TableFormat::SPELLINGS.iter().map(|(_, f)| *f).collect::<Vec<_>>()).prop_map(Some)];
     let unit = prop_oneof![4 => Just(AngleUnit::Deg), 1 => Just(AngleUnit::Rad)];
     let options = (offset, format, unit).prop_map(|(cd_offset, format, angle_unit)| ReadOptions {
         format,

@@ -8,5 +8,6 @@ pub mod mode;
 pub mod options;
 pub mod params;
 pub mod schema;
+pub mod spelling;
 pub mod status;
 pub mod table;

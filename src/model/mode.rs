@@ -6,6 +6,7 @@
 use crate::model::mission::Mission;
 use crate::model::options::ForwardSettings;
 use crate::model::schema::{mode_columns, Column};
+use crate::model::spelling::Spelled;
 
 /// Flight regime evaluated, with its settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,6 +18,11 @@ pub enum Mode {
     /// Hover at the design's weight and level cruise at each cruise point
     /// (`model::mission`); the shared columns hold the hover condition.
     Mission(Mission),
+}
+
+impl Spelled for ModeKind {
+    const SPELLINGS: &'static [(&'static str, Self)] =
+        &[("hover", ModeKind::Hover), ("forward", ModeKind::Forward), ("mission", ModeKind::Mission)];
 }
 
 /// The mode without its settings.
@@ -33,15 +39,6 @@ pub enum ModeKind {
 impl ModeKind {
     /// Every mode, in the order the sweep file's docs list them.
     pub const ALL: &'static [ModeKind] = &[ModeKind::Hover, ModeKind::Forward, ModeKind::Mission];
-
-    /// The sweep-file spelling.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModeKind::Hover => "hover",
-            ModeKind::Forward => "forward",
-            ModeKind::Mission => "mission",
-        }
-    }
 
     /// The objective of a sweep that gives none: `(column, maximize)`.
     pub fn default_objective(self) -> (&'static str, bool) {
@@ -74,7 +71,7 @@ impl Mode {
 
     /// The sweep-file spelling: `hover`, `forward` or `mission`.
     pub fn name(&self) -> &'static str {
-        self.kind().name()
+        self.kind().key()
     }
 
     /// Forward flight's settings: of the mode itself, or of a mission's cruise points.
@@ -131,6 +128,6 @@ impl Modes {
 
     /// The names of the modes in the set, joined with `, `.
     pub fn names(self) -> String {
-        ModeKind::ALL.iter().filter(|k| self.contains(**k)).map(|k| k.name()).collect::<Vec<_>>().join(", ")
+        ModeKind::ALL.iter().filter(|k| self.contains(**k)).map(|k| k.key()).collect::<Vec<_>>().join(", ")
     }
 }

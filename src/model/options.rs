@@ -1,6 +1,8 @@
 //! The non-numeric choices of a sweep: the same for every design of the grid (the mode
 //! with its settings is `model::mode`).
 
+use crate::model::spelling::Spelled;
+
 /// Induced-inflow model of forward flight (`[operating] inflow`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ForwardInflow {
@@ -12,15 +14,12 @@ pub enum ForwardInflow {
     Uniform,
 }
 
-impl ForwardInflow {
-    /// The sweep-file spelling.
-    pub fn name(self) -> &'static str {
-        match self {
-            ForwardInflow::Bemt => "bemt",
-            ForwardInflow::Glauert => "glauert",
-            ForwardInflow::Uniform => "uniform",
-        }
-    }
+impl Spelled for ForwardInflow {
+    const SPELLINGS: &'static [(&'static str, Self)] = &[
+        ("bemt", ForwardInflow::Bemt),
+        ("glauert", ForwardInflow::Glauert),
+        ("uniform", ForwardInflow::Uniform),
+    ];
 }
 
 /// The settings of forward-flight mode.
@@ -41,6 +40,11 @@ pub enum TwistKind {
     Linear,
     /// `theta(r) = theta_tip / r`, `theta_tip = 0.75 theta_75`.
     Ideal,
+}
+
+impl Spelled for TwistKind {
+    const SPELLINGS: &'static [(&'static str, Self)] =
+        &[("linear", TwistKind::Linear), ("ideal", TwistKind::Ideal)];
 }
 
 /// How the collective is set.

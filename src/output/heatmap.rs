@@ -10,6 +10,7 @@
 use crate::eval::Precision;
 use crate::model::params::Param;
 use crate::model::schema;
+use crate::model::spelling::Spelled;
 use crate::output::png::{write_heatmap_png, HeatmapPicture};
 use crate::output::rows::format_number;
 use crate::reduce::heatmap::HeatmapAccumulator;
@@ -73,7 +74,7 @@ fn write_cells(
         let mut row = vec![
             acc.spec.x.key().to_string(),
             acc.spec.y.key().to_string(),
-            format!("{}_{}", acc.spec.reduce.name(), acc.spec.value),
+            format!("{}_{}", acc.spec.reduce.key(), acc.spec.value),
             "designs".to_string(),
         ];
         if extremum {
@@ -149,7 +150,7 @@ pub fn write_heatmap(
     let title = if others.is_empty() {
         format!("{} — {}", acc.spec.value, sweep.name)
     } else {
-        format!("{}, {} over {} — {}", acc.spec.value, acc.spec.reduce.name(), others.join(", "), sweep.name)
+        format!("{}, {} over {} — {}", acc.spec.value, acc.spec.reduce.key(), others.join(", "), sweep.name)
     };
     let unit = schema::find(&acc.spec.value).map_or("-", |c| c.unit);
     let value_label = format!("{} [{unit}]", acc.spec.value);

@@ -2,6 +2,7 @@
 
 use crate::eval::BackendInfo;
 use crate::model::schema::COLUMNS;
+use crate::model::spelling::Spelled;
 use crate::model::status::{status_text, FLAGS};
 use crate::reduce::counts::Counts;
 use crate::sweep::Sweep;
@@ -101,7 +102,7 @@ pub fn summary_json(rep: &RunReport) -> String {
                 "hover_weight": mission.hover_weight,
                 "cruise_advance_ratios": mission.cruise.iter().map(|c| c.advance_ratio).collect::<Vec<_>>(),
                 "cruise_weights": mission.cruise.iter().map(|c| c.weight).collect::<Vec<_>>(),
-                "inflow": mission.forward.inflow.name(),
+                "inflow": mission.forward.inflow.key(),
                 "azimuth_stations": mission.forward.azimuth_stations,
             }),
         );

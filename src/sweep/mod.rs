@@ -14,6 +14,7 @@ use crate::model::design::Design;
 use crate::model::mode::Mode;
 use crate::model::options::Options;
 use crate::model::params::{Param, ParamValues};
+use crate::model::spelling::Spelled;
 use crate::model::table::PolarTable;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -31,15 +32,9 @@ pub enum Reduce {
     Mean,
 }
 
-impl Reduce {
-    /// The sweep-file spelling.
-    pub fn name(self) -> &'static str {
-        match self {
-            Reduce::Max => "max",
-            Reduce::Min => "min",
-            Reduce::Mean => "mean",
-        }
-    }
+impl Spelled for Reduce {
+    const SPELLINGS: &'static [(&'static str, Self)] =
+        &[("max", Reduce::Max), ("min", Reduce::Min), ("mean", Reduce::Mean)];
 }
 
 /// One `[[output.heatmap]]`.

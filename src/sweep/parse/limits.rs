@@ -13,7 +13,8 @@
 //!   used: between the stall angles (at the nominal lift slope, where they are widest)
 //!   and over the stall blend beyond them.
 
-use super::{Gathered, Parser};
+use super::raw::RawSweep;
+use super::Parser;
 use crate::cpu::polar::STALL_BLEND;
 use crate::error::InputError;
 use crate::model::atmosphere::isa;
@@ -42,8 +43,8 @@ pub fn shown(v: f64) -> String {
 }
 
 /// The values a key takes over the grid (its default when not given).
-fn values(gathered: &Gathered, base: &ParamValues, p: Param) -> Vec<f64> {
-    gathered.values.get(&p).map_or_else(|| vec![base[p.index()]], |v| v.0.clone())
+fn values(raw: &RawSweep, base: &ParamValues, p: Param) -> Vec<f64> {
+    raw.values.get(&p).map_or_else(|| vec![base[p.index()]], |v| v.0.clone())
 }
 
 fn lowest(v: &[f64]) -> f64 {
@@ -87,13 +88,13 @@ impl Parser<'_> {
     /// replaces the parametric one (its drag is checked when it is read).
     pub(super) fn check_limits(
         &self,
-        gathered: &Gathered,
+        raw: &RawSweep,
         base: &ParamValues,
         table: bool,
     ) -> Result<(), InputError> {
-        let at = |p: Param| gathered.values.get(&p).map_or(0, |v| v.1);
-        let climb = values(gathered, base, Param::ClimbSpeedMps);
-        let tip = lowest(&values(gathered, base, Param::TipSpeedMps));
+        let at = |p: Param| raw.values.get(&p).map_or(0, |v| v.1);
+        let climb = values(raw, base, Param::ClimbSpeedMps);
+        let tip = lowest(&values(raw, base, Param::TipSpeedMps));
         let fastest = climb.iter().copied().fold(0.0, |m: f64, v| m.max(v.abs()));
         if fastest > MAX_CLIMB_TIP_SPEEDS * tip {
             return Err(self.err(
@@ -106,9 +107,9 @@ impl Parser<'_> {
                 ),
             ));
         }
-        if gathered.values.contains_key(&Param::FlatPlateAreaM2) {
-            let f = highest(&values(gathered, base, Param::FlatPlateAreaM2));
-            let r = lowest(&values(gathered, base, Param::RadiusM));
+        if raw.values.contains_key(&Param::FlatPlateAreaM2) {
+            let f = highest(&values(raw, base, Param::FlatPlateAreaM2));
+            let r = lowest(&values(raw, base, Param::RadiusM));
             let disk = PI * r * r;
             if f > MAX_FLAT_PLATE_OVER_DISK * disk {
                 return Err(self.err(
@@ -124,12 +125,12 @@ impl Parser<'_> {
             }
         }
         for target in [Param::WeightN, Param::DiskLoadingNm2] {
-            if gathered.values.contains_key(&target) {
-                self.check_target(gathered, base, target, at(target))?;
+            if raw.values.contains_key(&target) {
+                self.check_target(raw, base, target, at(target))?;
             }
         }
         if !table {
-            self.check_drag(gathered, base)?;
+            self.check_drag(raw, base)?;
         }
         Ok(())
     }
@@ -138,19 +139,19 @@ impl Parser<'_> {
     /// both ends of the grid, against the bounds of `thrust_coefficient`.
     fn check_target(
         &self,
-        gathered: &Gathered,
+        raw: &RawSweep,
         base: &ParamValues,
         target: Param,
         offset: usize,
     ) -> Result<(), InputError> {
-        let rho: Vec<f64> = if gathered.values.contains_key(&Param::DensityKgm3) {
-            values(gathered, base, Param::DensityKgm3)
+        let rho: Vec<f64> = if raw.values.contains_key(&Param::DensityKgm3) {
+            values(raw, base, Param::DensityKgm3)
         } else {
-            values(gathered, base, Param::AltitudeM).iter().map(|&h| isa(h).0).collect()
+            values(raw, base, Param::AltitudeM).iter().map(|&h| isa(h).0).collect()
         };
-        let radius = values(gathered, base, Param::RadiusM);
-        let tip = values(gathered, base, Param::TipSpeedMps);
-        let t = values(gathered, base, target);
+        let radius = values(raw, base, Param::RadiusM);
+        let tip = values(raw, base, Param::TipSpeedMps);
+        let t = values(raw, base, target);
         // T / (rho A V^2), with T = disk loading x A for a disk loading.
         let area = |r: f64| if target == Param::WeightN { PI * r * r } else { 1.0 };
         let ct = |t: f64, rho: f64, r: f64, v: f64| t / (rho * area(r) * v * v);
@@ -175,8 +176,8 @@ impl Parser<'_> {
     }
 
     /// The parametric drag polar is >= 0 between the stall angles and over the blend.
-    fn check_drag(&self, gathered: &Gathered, base: &ParamValues) -> Result<(), InputError> {
-        let v = |p: Param| values(gathered, base, p);
+    fn check_drag(&self, raw: &RawSweep, base: &ParamValues) -> Result<(), InputError> {
+        let v = |p: Param| values(raw, base, p);
         let slope = lowest(&v(Param::LiftSlope));
         let (a0_lo, a0_hi) =
             (lowest(&v(Param::Alpha0Deg)).to_radians(), highest(&v(Param::Alpha0Deg)).to_radians());
@@ -200,10 +201,10 @@ impl Parser<'_> {
         if drag(worst) < 0.0 {
             let key = [Param::Cd1, Param::Cd0, Param::Cd2]
                 .into_iter()
-                .find(|p| gathered.values.contains_key(p))
+                .find(|p| raw.values.contains_key(p))
                 .unwrap_or(Param::Cd0);
             return Err(self.err(
-                gathered.values.get(&key).map_or(0, |g| g.1),
+                raw.values.get(&key).map_or(0, |g| g.1),
                 &format!("airfoil.{}", key.key()),
                 format!(
                     "the drag polar cd0 + cd1 alpha + cd2 alpha^2 is {:.3e} at alpha = {:.2} deg (cd0 = {cd0}, cd1 = {}, cd2 = {cd2}): drag must be >= 0 up to the stall blend ({:.1} .. {:.1} deg)",

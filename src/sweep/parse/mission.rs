@@ -1,10 +1,11 @@
 //! `mode = "mission"` in the sweep file: the `[mission]` table and the checks of the
 //! `[operating]` keys a mission needs (see `model::mission`).
 
-use super::{Gathered, Item, Parser};
+use super::raw::RawSweep;
+use super::{Item, Parser};
 use crate::error::InputError;
 use crate::model::mission::{CruisePoint, Mission, MAX_CRUISE_POINTS, MAX_WEIGHT};
-use crate::model::options::{Control, ForwardInflow, ForwardSettings};
+use crate::model::options::Control;
 use crate::model::params::Param;
 use toml::de::DeValue;
 
@@ -16,18 +17,13 @@ impl Parser<'_> {
     /// with its checks: a thrust target (the weight hover and cruise trim to),
     /// `flat_plate_area_m2` (propulsive trim of the cruise points), no `disk_angle_deg`,
     /// no `advance_ratio` (the cruise points give it), no climb, no swirl.
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn mission(
         &self,
-        gathered: &Gathered,
+        raw: &RawSweep,
         mode_at: usize,
-        item: Option<&Item>,
         control: Control,
-        inflow: Option<ForwardInflow>,
-        azimuth_stations: u32,
-        swirl_at: Option<usize>,
     ) -> Result<Mission, InputError> {
-        let at = |p: Param| gathered.values.get(&p).map(|v| v.1);
+        let at = |p: Param| raw.values.get(&p).map(|v| v.1);
         if let (Control::FixedCollective, Some(off)) = (control, at(Param::CollectiveDeg)) {
             return Err(self.err(off, "operating.collective_deg", "mode \"mission\" trims hover and cruise to the weight: give weight_n (or thrust_coefficient, disk_loading_nm2) instead of collective_deg"));
         }
@@ -40,7 +36,7 @@ impl Parser<'_> {
         if let Some(off) = at(Param::AdvanceRatio) {
             return Err(self.err(off, "operating.advance_ratio", "in mode \"mission\" the cruise advance ratios are [mission] cruise_advance_ratios; remove advance_ratio"));
         }
-        if let Some((values, off)) = gathered.values.get(&Param::ClimbSpeedMps) {
+        if let Some((values, off)) = raw.values.get(&Param::ClimbSpeedMps) {
             if values.iter().any(|&v| v != 0.0) {
                 return Err(self.err(
                     *off,
@@ -49,7 +45,7 @@ impl Parser<'_> {
                 ));
             }
         }
-        if let Some(off) = swirl_at {
+        if let Some(off) = raw.swirl_on_at() {
             return Err(self.err(
                 off,
                 "operating.swirl",
@@ -63,7 +59,7 @@ impl Parser<'_> {
                 "mode \"mission\" needs [mission] cruise_advance_ratios = [...] (one to four advance ratios)",
             )
         };
-        let Some(item) = item else { return Err(missing(mode_at)) };
+        let Some((_, item)) = raw.mission else { return Err(missing(mode_at)) };
         let table = self.table(item, "mission")?;
         let (mut ratios, mut hover_weight, mut weights) = (None, 1.0, None);
         for (key, value) in table.iter() {
@@ -130,11 +126,7 @@ impl Parser<'_> {
                 .zip(weights)
                 .map(|(&(advance_ratio, _), weight)| CruisePoint { advance_ratio, weight })
                 .collect(),
-            forward: ForwardSettings {
-                inflow: inflow.unwrap_or(ForwardInflow::Bemt),
-                azimuth_stations,
-                propulsive: true,
-            },
+            forward: self.forward_of(raw, true),
         })
     }
 

@@ -2,13 +2,16 @@
 //! shard folder carries), reading it, and the keys of its reader: `cd_offset`, `format`
 //! and `angle_unit`.
 
+use super::raw::{At, RawSweep};
 use super::{Item, Parser};
 use crate::error::InputError;
+use crate::model::params::{Param, ParamValues};
 use crate::model::table::PolarTable;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
 use crate::sweep::table::{AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Bounds of `[airfoil] cd_offset`.
 pub const CD_OFFSET_BOUNDS: (f64, f64) = (-1.0, 1.0);
@@ -33,28 +36,40 @@ impl Parser<'_> {
         let mut options = ReadOptions { cd_offset, ..ReadOptions::default() };
         for &(k, item) in keys {
             let key = format!("airfoil.{k}");
-            let v = self.string(item, &key)?;
-            let unknown = |expected: String| {
-                self.err(item.span().start, &key, format!("unknown {k} \"{v}\"; expected {expected}"))
-            };
             if k == "format" {
-                let all: Vec<String> = TableFormat::ALL.iter().map(|f| format!("\"{}\"", f.key())).collect();
-                options.format = Some(TableFormat::from_key(v).ok_or_else(|| unknown(all.join(", ")))?);
+                options.format = Some(self.spelled::<TableFormat>(item, &key, k)?);
             } else {
-                options.angle_unit =
-                    AngleUnit::from_key(v).ok_or_else(|| unknown("\"deg\" or \"rad\"".into()))?;
+                options.angle_unit = self.spelled::<AngleUnit>(item, &key, k)?;
             }
         }
         Ok(options)
     }
 
+    /// Reads the tables the sweep names, once it is valid: the polar table (its nominal
+    /// lift slope, zero-lift angle and stall lifts stand in for the parametric polar's in
+    /// `base`: the closed-form starting guesses of the solvers use them). Returns the
+    /// table and the files read.
+    pub(super) fn load_tables(
+        &self,
+        raw: &RawSweep,
+        base: &mut ParamValues,
+    ) -> Result<(Option<Arc<PolarTable>>, Vec<InputFile>), InputError> {
+        let Some(file) = &raw.table else { return Ok((None, Vec::new())) };
+        let (t, input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
+        base[Param::LiftSlope.index()] = t.nominal.lift_slope;
+        base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
+        base[Param::ClMax.index()] = t.nominal.cl_max;
+        base[Param::ClMin.index()] = t.nominal.cl_min;
+        Ok((Some(Arc::new(t)), vec![input]))
+    }
+
     /// Reads the polar table `file` (as the sweep file writes it, at offset `at`), with
     /// `cd_offset` (value, offset) added to its drag and the reader's keys `keys`.
-    pub(super) fn polar_table(
+    fn polar_table(
         &self,
         file: &str,
         at: usize,
-        cd_offset: Option<(f64, usize)>,
+        cd_offset: Option<At<f64>>,
         keys: &[(&str, &Item)],
     ) -> Result<(PolarTable, InputFile), InputError> {
         let key = "airfoil.table";
@@ -65,7 +80,7 @@ impl Parser<'_> {
             None => self.path.parent().unwrap_or(Path::new("")).join(file),
         };
         let offset = match cd_offset {
-            Some((v, off)) if !(CD_OFFSET_BOUNDS.0..=CD_OFFSET_BOUNDS.1).contains(&v) => {
+            Some(At { value: v, at: off }) if !(CD_OFFSET_BOUNDS.0..=CD_OFFSET_BOUNDS.1).contains(&v) => {
                 return Err(self.err(
                     off,
                     "airfoil.cd_offset",
@@ -75,7 +90,7 @@ impl Parser<'_> {
                     ),
                 ))
             }
-            Some((v, _)) => v,
+            Some(c) => c.value,
             None => 0.0,
         };
         let options = self.read_options(keys, offset)?;

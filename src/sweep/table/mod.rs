@@ -31,6 +31,7 @@
 //! `cd_offset` added (negative drag is refused).
 
 use crate::error::InputError;
+use crate::model::spelling::Spelled;
 use crate::model::table::{PolarCurves, PolarTable, ReynoldsCurves};
 use reader::{split_lines, Reader};
 use std::path::Path;
@@ -69,33 +70,6 @@ pub enum TableFormat {
 }
 
 impl TableFormat {
-    /// Every format, in the order of `[airfoil] format`'s documentation.
-    pub const ALL: [TableFormat; 6] = [
-        TableFormat::Csv,
-        TableFormat::CCBlade,
-        TableFormat::AeroDyn,
-        TableFormat::Xfoil,
-        TableFormat::Xflr5,
-        TableFormat::C81,
-    ];
-
-    /// The value of `[airfoil] format` that names it.
-    pub fn key(self) -> &'static str {
-        match self {
-            TableFormat::Csv => "csv",
-            TableFormat::CCBlade => "ccblade",
-            TableFormat::AeroDyn => "aerodyn",
-            TableFormat::Xfoil => "xfoil",
-            TableFormat::Xflr5 => "xflr5",
-            TableFormat::C81 => "c81",
-        }
-    }
-
-    /// The format named by `key` (a value of `[airfoil] format`).
-    pub fn from_key(key: &str) -> Option<TableFormat> {
-        TableFormat::ALL.into_iter().find(|f| f.key() == key)
-    }
-
     /// Its name in words (messages, `PolarTable::format`).
     pub fn name(self) -> &'static str {
         match self {
@@ -119,15 +93,20 @@ pub enum AngleUnit {
     Rad,
 }
 
-impl AngleUnit {
-    /// The unit named by `key` (`"deg"` or `"rad"`).
-    pub fn from_key(key: &str) -> Option<AngleUnit> {
-        match key {
-            "deg" => Some(AngleUnit::Deg),
-            "rad" => Some(AngleUnit::Rad),
-            _ => None,
-        }
-    }
+impl Spelled for AngleUnit {
+    const SPELLINGS: &'static [(&'static str, Self)] = &[("deg", AngleUnit::Deg), ("rad", AngleUnit::Rad)];
+}
+
+impl Spelled for TableFormat {
+    /// The values of `[airfoil] format`.
+    const SPELLINGS: &'static [(&'static str, Self)] = &[
+        ("csv", TableFormat::Csv),
+        ("ccblade", TableFormat::CCBlade),
+        ("aerodyn", TableFormat::AeroDyn),
+        ("xfoil", TableFormat::Xfoil),
+        ("xflr5", TableFormat::Xflr5),
+        ("c81", TableFormat::C81),
+    ];
 }
 
 /// How a table file is read: the `[airfoil]` keys beside `table`.

@@ -238,7 +238,7 @@ fn xfoil_layouts_sorted_rows_and_refusals() {
 #[test]
 fn an_empty_table_is_refused_on_line_one() {
     fault("\u{feff}\n  \n", 1, "the polar table is empty");
-    for f in TableFormat::ALL {
+    for &(_, f) in TableFormat::SPELLINGS {
         let options = ReadOptions { format: Some(f), ..ReadOptions::default() };
         let e = parse_table(Path::new("polar.dat"), "", &options).unwrap_err().to_string();
         assert!(e.starts_with("polar.dat:1:1: the polar table is empty"), "{e}");
