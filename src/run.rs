@@ -231,6 +231,7 @@ pub fn write_outputs(
         files.push(format!("{}.csv", stem(m)));
         files.push(cells_file(m));
         files.push(format!("{}.png", stem(m)));
+        files.push(format!("{}.svg", stem(m)));
     }
     let power_curve = match &reduced.curves {
         Some(c) => {

@@ -45,6 +45,7 @@ fn points_csv_is_byte_identical_across_runs_and_thread_counts() {
         "summary.json",
         "heatmap_figure_of_merit_twist_deg_solidity.csv",
         "heatmap_figure_of_merit_twist_deg_solidity.png",
+        "heatmap_figure_of_merit_twist_deg_solidity.svg",
     ] {
         assert!(dir.join("a").join(f).exists(), "{f}");
     }

@@ -362,7 +362,8 @@ fn power_curve_outputs_report_both_optima_and_draw_the_curve() {
     let png =
         png::Decoder::new(std::io::BufReader::new(std::fs::File::open(dir.join("power_curve.png")).unwrap()));
     let info = png.read_info().unwrap();
-    assert_eq!((info.info().width, info.info().height), (1000, 750));
+    assert_eq!((info.info().width, info.info().height), (1600, 1200));
+    assert!(dir.join("power_curve.svg").is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -225,13 +225,16 @@ fn the_pareto_front_is_the_non_dominated_set_of_points_csv() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["mode"], "mission");
     let files: Vec<&str> = summary["files"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
-    assert!(files.contains(&"pareto.csv") && files.contains(&"pareto.png"), "{files:?}");
+    assert!(
+        files.contains(&"pareto.csv") && files.contains(&"pareto.png") && files.contains(&"pareto.svg"),
+        "{files:?}"
+    );
     assert_eq!(summary["pareto"]["points"].as_u64(), Some(front.len() as u64));
     assert_eq!(summary["mission"]["cruise_advance_ratios"], serde_json::json!([0.2, 0.35]));
     let png =
         png::Decoder::new(std::io::BufReader::new(std::fs::File::open(out.join("pareto.png")).unwrap()));
     let info = png.read_info().unwrap();
-    assert_eq!((info.info().width, info.info().height), (1000, 750));
+    assert_eq!((info.info().width, info.info().height), (1600, 1200));
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -265,7 +268,7 @@ fn sharded_mission_runs_merge_to_the_same_front() {
     args.extend(shards.iter().rev().map(|s| s.display().to_string()));
     let o = bin(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["pareto.csv", "optimum.csv", "points.csv", "pareto.png"] {
+    for f in ["pareto.csv", "optimum.csv", "points.csv", "pareto.png", "pareto.svg"] {
         assert!(
             std::fs::read(whole.join(f)).unwrap() == std::fs::read(merged.join(f)).unwrap(),
             "{f} differs"

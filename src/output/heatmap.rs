@@ -1,5 +1,6 @@
-//! `heatmap_<value>_<x>_<y>.csv` (the matrix with its axis values), `.png`, and
-//! `heatmap_<value>_<x>_<y>_cells.csv` (every cell with the design that achieves it).
+//! `heatmap_<value>_<x>_<y>.csv` (the matrix with its axis values), `.png` and `.svg`
+//! (the same picture), and `heatmap_<value>_<x>_<y>_cells.csv` (every cell with the
+//! design that achieves it).
 //!
 //! Matrix layout: the first row is `<y> \ <x>` then the x values; every further row is
 //! one y value then the reduced values of its cells (empty where no valid design fell).
@@ -9,8 +10,9 @@
 
 use crate::eval::Precision;
 use crate::model::params::Param;
-use crate::output::columns;
-use crate::output::png::{write_heatmap_png, HeatmapPicture};
+use crate::output::columns::human_label;
+use crate::output::png::heatmap::{render_heatmap, HeatmapPicture, Marker};
+use crate::output::png::ticks::format_value;
 use crate::output::rows::format_number;
 use crate::reduce::heatmap::HeatmapAccumulator;
 use crate::sweep::{Reduce, Sweep};
@@ -20,24 +22,6 @@ use std::path::Path;
 /// File stem of a heatmap: `heatmap_<value>_<x>_<y>`.
 pub fn stem(acc: &HeatmapAccumulator) -> String {
     format!("heatmap_{}_{}_{}", acc.spec.value, acc.spec.x.key(), acc.spec.y.key())
-}
-
-/// Axis title with unit, from the key's suffix.
-fn axis_title(p: Param) -> String {
-    let key = p.key();
-    let unit = [
-        ("_deg", "deg"),
-        ("_mps", "m/s"),
-        ("_m2", "m^2"),
-        ("_m", "m"),
-        ("_n", "N"),
-        ("_nm2", "N/m^2"),
-        ("_kgm3", "kg/m^3"),
-    ]
-    .iter()
-    .find(|(s, _)| key.ends_with(s))
-    .map_or("-", |(_, u)| u);
-    format!("{key} [{unit}]")
 }
 
 /// File name of a heatmap's cells table: `<stem>_cells.csv`.
@@ -111,7 +95,8 @@ fn write_cells(
     write().with_context(|| format!("writing {}", path.display()))
 }
 
-/// Writes the CSVs and PNG of one heatmap into `dir`; `marker` is the optimum design.
+/// Writes the CSVs, PNG and SVG of one heatmap into `dir`; `marker` is the optimum
+/// design.
 pub fn write_heatmap(
     dir: &Path,
     sweep: &Sweep,
@@ -145,26 +130,49 @@ pub fn write_heatmap(
     write().with_context(|| format!("writing {}", path.display()))?;
     write_cells(dir, sweep, acc, precision)?;
 
-    let others: Vec<&str> = other_axes(sweep, acc).iter().map(|(_, p)| p.key()).collect();
-    let title = if others.is_empty() {
-        format!("{} — {}", acc.spec.value, sweep.name)
-    } else {
-        format!("{}, {} over {} — {}", acc.spec.value, acc.spec.reduce.name(), others.join(", "), sweep.name)
-    };
-    let unit = columns::find(&acc.spec.value).map_or("-", |c| c.unit);
-    let value_label = format!("{} [{unit}]", acc.spec.value);
     let marker = marker.map(|i| (sweep.axis_digit(i, x_pos), sweep.axis_digit(i, y_pos)));
-    write_heatmap_png(
-        &dir.join(format!("{stem}.png")),
-        &HeatmapPicture {
-            title: &title,
-            x_label: &axis_title(acc.spec.x),
-            y_label: &axis_title(acc.spec.y),
-            value_label: &value_label,
-            x_values: &x_axis.values,
-            y_values: &y_axis.values,
-            cells: &cells,
-            marker,
-        },
-    )
+    let at = |p: Param, v: f64| {
+        let label = human_label(p.key());
+        let unit = if label.unit == "-" { String::new() } else { format!(" {}", label.unit) };
+        format!("{} {}{unit}", label.in_sentence(), format_value(v))
+    };
+    let legend = marker.map(|(ix, iy)| {
+        format!(
+            "{}: {}, {}",
+            optimum_name(sweep),
+            at(acc.spec.x, x_axis.values[ix]),
+            at(acc.spec.y, y_axis.values[iy])
+        )
+    });
+    let others: Vec<String> =
+        other_axes(sweep, acc).iter().map(|(_, p)| human_label(p.key()).in_sentence()).collect();
+    let value = human_label(&acc.spec.value);
+    let title = if others.is_empty() {
+        value.name.clone()
+    } else {
+        format!("{}, {} over {}", value.name, acc.spec.reduce.name(), others.join(", "))
+    };
+    let pic = HeatmapPicture {
+        title: &title,
+        subtitle: &sweep.name,
+        x_label: &human_label(acc.spec.x.key()).to_string(),
+        y_label: &human_label(acc.spec.y.key()).to_string(),
+        value_label: &value.to_string(),
+        x_values: &x_axis.values,
+        y_values: &y_axis.values,
+        cells: &cells,
+        marker: marker.zip(legend.as_deref()).map(|((ix, iy), legend)| Marker { ix, iy, legend }),
+        mask: None,
+        colour_map: None,
+    };
+    render_heatmap(&pic)?.save(&dir.join(stem))
+}
+
+/// What the optimum star stands for, e.g. "Optimum (max figure of merit, constraints
+/// met)".
+fn optimum_name(sweep: &Sweep) -> String {
+    let sense = if sweep.output.maximize { "max" } else { "min" };
+    let objective = human_label(&sweep.output.objective).in_sentence();
+    let met = if sweep.output.constraints.is_empty() { "" } else { ", constraints met" };
+    format!("Optimum ({sense} {objective}{met})")
 }

@@ -1,10 +1,11 @@
 //! Mission sweeps: `pareto.csv` (the front's designs, the columns of `optimum.csv`, by
-//! increasing cruise power), `pareto.png` (when the front has a point) and the `pareto`
-//! object of `summary.json`.
+//! increasing cruise power), `pareto.png` and `.svg` (when the front has a point) and
+//! the `pareto` object of `summary.json`.
 
 use crate::eval::Precision;
 use crate::model::result::HoverResult;
-use crate::output::png::pareto::{write_pareto_png, ParetoPicture};
+use crate::output::columns::human_label;
+use crate::output::png::pareto::{render_pareto, ParetoPicture};
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::design_json;
 use crate::reduce::pareto::ParetoFront;
@@ -37,8 +38,8 @@ pub fn format_front(
     })
 }
 
-/// Writes `pareto.csv` and, when the front has a point, `pareto.png` (the optimum
-/// design `best` starred where it lies on the front). Returns the files written and the
+/// Writes `pareto.csv` and, when the front has a point, `pareto.png` and `.svg` (the
+/// optimum design `best` starred where it lies on the front). Returns the files written and the
 /// `summary.json` object.
 pub fn write_pareto(
     dir: &Path,
@@ -64,22 +65,25 @@ pub fn write_pareto(
         let mu: Vec<String> =
             sweep.mission.iter().flat_map(|m| m.cruise.iter().map(|c| c.advance_ratio.to_string())).collect();
         let x_label = match mu.len() {
-            1 => format!("cruise power at mu = {} [kW]", mu[0]),
-            _ => format!("cruise power, weighted mean at mu = {} [kW]", mu.join(", ")),
+            1 => format!("Cruise power at μ = {}, kW", mu[0]),
+            _ => format!("Cruise power, weighted mean at μ = {}, kW", mu.join(", ")),
         };
         let n = points.len();
-        let title = format!("{}: Pareto front of {n} design{}", sweep.name, if n == 1 { "" } else { "s" });
-        let objective =
-            format!("{}:{}", if sweep.output.maximize { "max" } else { "min" }, sweep.output.objective);
+        let title = format!("Pareto front of {n} design{}", if n == 1 { "" } else { "s" });
+        let sense = if sweep.output.maximize { "max" } else { "min" };
+        let objective = human_label(&sweep.output.objective).in_sentence();
+        let optimum_legend = format!("optimum by {sense} {objective} (optimum.csv row 1)");
         let pic = ParetoPicture {
             title: &title,
+            subtitle: &sweep.name,
             x_label: &x_label,
+            y_label: "Hover figure of merit",
             points: &points,
             optimum: best.and_then(|b| points.iter().position(|p| p.2 == b)),
-            objective: &objective,
+            optimum_legend: &optimum_legend,
         };
-        write_pareto_png(&dir.join("pareto.png"), &pic)?;
-        files.push("pareto.png".into());
+        render_pareto(&pic)?.save(&dir.join("pareto"))?;
+        files.extend(["pareto.png".to_string(), "pareto.svg".to_string()]);
     }
     let summary = json!({
         "points": points.len(),

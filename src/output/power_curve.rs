@@ -1,11 +1,12 @@
 //! Forward sweeps with an `advance_ratio` axis: `power_curves.csv` (best endurance and
-//! best range of every curve), `power_curve.png` and the `power_curve` object of
-//! `summary.json` for the curve of the best design.
+//! best range of every curve), `power_curve.png` and `.svg` and the `power_curve`
+//! object of `summary.json` for the curve of the best design.
 
 use crate::cpu::evaluator::{evaluate_index, DesignScratch};
 use crate::eval::Precision;
 use crate::model::status::FAILED;
-use crate::output::png::power_curve::{write_power_curve_png, PowerCurvePicture};
+use crate::output::columns::human_label;
+use crate::output::png::power_curve::{render_power_curve, PowerCurvePicture};
 use crate::output::rows::format_number;
 use crate::reduce::power_curve::PowerCurves;
 use crate::sweep::Sweep;
@@ -13,8 +14,8 @@ use anyhow::Context;
 use serde_json::{json, Value};
 use std::path::Path;
 
-/// Writes `power_curves.csv` and, when there is a best design, `power_curve.png` (its
-/// curve, re-evaluated on the CPU path). Returns the files written and the
+/// Writes `power_curves.csv` and, when there is a best design, `power_curve.png` and
+/// `.svg` (its curve, re-evaluated on the CPU path). Returns the files written and the
 /// `summary.json` object.
 pub fn write_power_curves(
     dir: &Path,
@@ -105,9 +106,12 @@ pub fn write_power_curves(
         },
     });
     if let (Some(endurance), Some(range), true) = (endurance, range, mu.len() >= 2) {
-        let title = format!("{}: power curve of design {best}", sweep.name);
+        let title = format!("Power curve of the optimum design (design {best})");
         let pic = PowerCurvePicture {
             title: &title,
+            subtitle: &sweep.name,
+            x_label: &human_label("advance_ratio").to_string(),
+            y_label: &human_label("power_kw").to_string(),
             mu: &mu,
             induced_kw: &induced,
             profile_kw: &profile,
@@ -115,8 +119,8 @@ pub fn write_power_curves(
             endurance,
             range,
         };
-        write_power_curve_png(&dir.join("power_curve.png"), &pic)?;
-        files.push("power_curve.png".into());
+        render_power_curve(&pic)?.save(&dir.join("power_curve"))?;
+        files.extend(["power_curve.png".to_string(), "power_curve.svg".to_string()]);
     }
     Ok((files, summary))
 }
