@@ -64,6 +64,15 @@ fn look(k: usize, n: usize) -> (Rgb, Marker) {
     (colour, Marker::CYCLE[(k + k / TAB10.len()) % Marker::CYCLE.len()])
 }
 
+/// Marker size for a series of `n` points: smaller where they crowd.
+fn marker_size(n: usize) -> f32 {
+    match n {
+        0..=30 => 3.2,
+        31..=80 => 2.2,
+        _ => 1.5,
+    }
+}
+
 /// The finite points of a series.
 fn finite<'a>(s: &'a Series) -> impl Iterator<Item = (f64, f64)> + 'a {
     s.points.iter().filter_map(|&(x, y)| y.map(|y| (x, y))).filter(|(x, y)| x.is_finite() && y.is_finite())
@@ -147,8 +156,9 @@ pub fn render_line_chart(chart: &LineChart) -> Result<Canvas> {
             if piece.len() > 1 {
                 canvas.stroke(Path::polyline(&piece), stroke.clone());
             }
+            let size = marker_size(s.points.len());
             for p in &piece {
-                marker.draw(&mut canvas, p.x, p.y, 3.2, colour);
+                marker.draw(&mut canvas, p.x, p.y, size, colour);
             }
         }
     }

@@ -173,6 +173,28 @@ fn line_chart(curves: usize) -> Canvas {
     render_line_chart(&chart).unwrap()
 }
 
+/// Zigzags over the whole plot: no corner is free, the legend goes beside it.
+fn crowded() -> Canvas {
+    let data: Vec<Vec<(f64, Option<f64>)>> = (0..6)
+        .map(|k| {
+            (0..120)
+                .map(|i| (i as f64, Some(((i as f64) * 0.3 + k as f64).sin() * 10.0 + k as f64)))
+                .collect()
+        })
+        .collect();
+    let names = ["a", "b", "c", "d", "e", "f"];
+    let series: Vec<Series> = names.iter().zip(&data).map(|(n, d)| Series { name: n, points: d }).collect();
+    let chart = LineChart {
+        title: "Crowded",
+        subtitle: "",
+        x_label: "Index",
+        y_label: "Value, kW",
+        legend_title: "Series",
+        series: &series,
+    };
+    render_line_chart(&chart).unwrap()
+}
+
 /// Every sample figure, named.
 fn samples() -> Vec<(&'static str, Canvas)> {
     vec![
@@ -183,6 +205,7 @@ fn samples() -> Vec<(&'static str, Canvas)> {
         ("pareto", pareto()),
         ("plot_three", line_chart(3)),
         ("plot_twelve", line_chart(12)),
+        ("plot_crowded", crowded()),
     ]
 }
 

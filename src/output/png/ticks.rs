@@ -54,6 +54,25 @@ impl Scale {
         values.into_iter().map(|(value, label)| Tick { value, pos: self.pos(value), label }).collect()
     }
 
+    /// Positions of the minor ticks of a log scale (every 1 to 9 times a power of ten;
+    /// only the powers of ten when that would be more than 60); none on a linear scale.
+    pub fn minor_ticks(&self) -> Vec<f32> {
+        let (lo, hi) = (self.lo.min(self.hi), self.lo.max(self.hi));
+        if !self.log || lo <= 0.0 {
+            return Vec::new();
+        }
+        let (e0, e1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+        let within = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
+        let all = |ms: &[i64]| -> Vec<f64> {
+            (e0..=e1).flat_map(|e| ms.iter().map(move |&m| multiple(1, m, e))).filter(within).collect()
+        };
+        let mut values = all(&[1, 2, 3, 4, 5, 6, 7, 8, 9]);
+        if values.len() > 60 {
+            values = all(&[1]);
+        }
+        values.into_iter().map(|v| self.pos(v)).collect()
+    }
+
     /// The most ticks (up to `max`) whose labels at font size `size` keep a gap of
     /// half their size between them: laid along the axis (`along`, e.g. an x axis)
     /// or stacked across it (e.g. a y axis, where only their height counts).
@@ -272,6 +291,8 @@ mod tests {
         }
         let log = Scale { lo: 0.01, hi: 1.0, p0: 0.0, p1: 200.0, log: true };
         assert!((log.pos(0.1) - 100.0).abs() < 1e-3);
+        assert_eq!(log.minor_ticks().len(), 19, "1..9 x 0.01, 1..9 x 0.1, and 1");
+        assert!(Scale::linear(0.0, 1.0, 0.0, 1.0).minor_ticks().is_empty());
         // Fitting thins long labels on a short axis.
         let short = Scale::linear(1000.0, 1010.0, 0.0, 60.0);
         let fitted = short.fitted_ticks(10, 10.0, true);

@@ -9,6 +9,8 @@ use super::ticks::{Scale, Tick};
 
 /// Length of a tick mark, outwards.
 const TICK_LEN: f32 = 3.5;
+/// Length of a minor tick mark (log axes).
+const MINOR_LEN: f32 = 2.0;
 /// Gap between a tick mark and its label.
 const TICK_GAP: f32 = 3.0;
 /// Most ticks on an axis.
@@ -155,6 +157,14 @@ impl Axes {
             marks.move_to(p.x0, snap(t.pos));
             marks.line_to(p.x0 - TICK_LEN, snap(t.pos));
             canvas.text(&t.label, p.x0 - TICK_LEN - TICK_GAP, t.pos, style);
+        }
+        for x in self.x.minor_ticks() {
+            marks.move_to(snap(x), p.y1);
+            marks.line_to(snap(x), p.y1 + MINOR_LEN);
+        }
+        for y in self.y.minor_ticks() {
+            marks.move_to(p.x0, snap(y));
+            marks.line_to(p.x0 - MINOR_LEN, snap(y));
         }
         canvas.stroke(marks, Stroke { width: 0.8, colour: Colour::opaque(FRAME), dash: None, round: false });
         let fit = |text: &str, room: f32| {
