@@ -80,8 +80,9 @@ pub struct HeatmapPicture<'a> {
 struct Plan<'a> {
     /// The picture.
     pic: &'a HeatmapPicture<'a>,
-    /// Columns and rows, sorted by value.
+    /// Columns, sorted by value.
     xa: CellAxis,
+    /// Rows, sorted by value.
     ya: CellAxis,
     /// The axes.
     axes: Axes,
@@ -91,8 +92,9 @@ struct Plan<'a> {
     bar_ticks: Vec<Tick>,
     /// Left edge of the colour bar.
     bar_x: f32,
-    /// The legend and the y of its top.
+    /// The legend under the axes.
     legend: Legend,
+    /// The y of the legend's top.
     legend_top: f32,
 }
 
@@ -163,7 +165,7 @@ fn legend(pic: &HeatmapPicture) -> Legend {
     if pic.cells.iter().any(|c| !c.is_some_and(f64::is_finite)) {
         entries.push(Entry::new(Key::NoDesign, "no valid design"));
     }
-    Legend { entries, title: None, size: LEGEND_SIZE }
+    Legend { entries, title: None, size: LEGEND_SIZE }.fit_width(WIDTH - 2.0 * MARGIN)
 }
 
 /// The axis of the cells `a`, titled `title`.

@@ -66,6 +66,17 @@ impl Legend {
         1.55 * self.size
     }
 
+    /// The legend with its font shrunk so that no entry (nor the title) is wider than
+    /// `max_width` (every width is proportional to the font size).
+    pub fn fit_width(mut self, max_width: f32) -> Self {
+        let title = self.title.as_deref().map_or(0.0, |t| font().width(t, self.size));
+        let widest = self.entries.iter().map(|e| self.entry_width(e)).fold(title, f32::max);
+        if widest > max_width {
+            self.size *= max_width / widest;
+        }
+        self
+    }
+
     /// Width and height of the framed box.
     pub fn box_size(&self) -> (f32, f32) {
         let pad = 0.6 * self.size;

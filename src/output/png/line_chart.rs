@@ -129,7 +129,7 @@ pub fn render_line_chart(chart: &LineChart) -> Result<Canvas> {
         })
         .collect();
     let title = (!chart.legend_title.is_empty()).then(|| chart.legend_title.to_string());
-    let mut legend = Legend { entries, title, size: LEGEND_SIZE };
+    let mut legend = Legend { entries, title, size: LEGEND_SIZE }.fit_width(0.3 * WIDTH);
     let layout = |right: f32| {
         let area = Rect::new(MARGIN, top, right, HEIGHT - MARGIN);
         Axes::new(area, AxisSpec::linear(x0, x1, chart.x_label), AxisSpec::linear(y0, y1, chart.y_label))

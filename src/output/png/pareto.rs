@@ -118,7 +118,7 @@ fn draw_legend(canvas: &mut Canvas, pic: &ParetoPicture, axes: &Axes, occupied: 
     if pic.optimum.is_some() {
         entries.push(Entry::new(Key::Star, pic.optimum_legend));
     }
-    let legend = Legend { entries, title: None, size: LEGEND_SIZE };
+    let legend = Legend { entries, title: None, size: LEGEND_SIZE }.fit_width(0.8 * axes.plot.width());
     let (w, h) = legend.box_size();
     // Lower right first: the dominated region.
     let mut spots = legend_spots(axes.plot, w, h, 6.0);

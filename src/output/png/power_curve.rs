@@ -157,7 +157,7 @@ fn draw_legend(canvas: &mut Canvas, axes: &Axes, tangent: bool, occupied: &mut O
         let dash = Stroke { width: 1.1, colour: Colour::opaque(INK), dash: Some([5.0, 3.5]), round: false };
         entries.push(Entry::new(Key::Line(dash, None), "best-range tangent"));
     }
-    let legend = Legend { entries, title: None, size: LEGEND_SIZE };
+    let legend = Legend { entries, title: None, size: LEGEND_SIZE }.fit_width(0.8 * axes.plot.width());
     let (w, h) = legend.box_size();
     let spots = legend_spots(axes.plot, w, h, 6.0);
     if let Some(r) = occupied.take_best(spots, axes.plot) {

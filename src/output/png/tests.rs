@@ -62,12 +62,14 @@ fn bump() -> Canvas {
     render_heatmap(&pic).unwrap()
 }
 
-/// A signed field (a power that changes sign) on descending rows: the diverging map.
+/// A signed field (a power that changes sign) on descending rows: the diverging map;
+/// two masked cells with a legend too long for one line.
 fn signed() -> Canvas {
     let xs: Vec<f64> = (0..12).map(|i| 0.025 * i as f64).collect();
     let ys = [1.0, 0.8, 0.6, 0.4];
     let cells: Vec<Option<f64>> =
         (0..48).map(|k| Some(400.0 * (xs[k % 12] - 0.1) * ys[k / 12] - 20.0 * (k / 12) as f64)).collect();
+    let mask: Vec<bool> = (0..48).map(|k| k == 47 || k == 46).collect();
     let pic = HeatmapPicture {
         title: "Parasite power",
         subtitle: "",
@@ -78,7 +80,7 @@ fn signed() -> Canvas {
         y_values: &ys,
         cells: &cells,
         marker: Some(Marker { ix: 0, iy: 0, legend: "Optimum (min parasite power)" }),
-        mask: None,
+        mask: Some(Mask { cells: &mask, legend: &"no design meets the constraints ".repeat(6) }),
         colour_map: None,
     };
     render_heatmap(&pic).unwrap()

@@ -11,8 +11,9 @@ use crate::output::png::ticks::{Scale, Tick};
 pub const GAP: f32 = 14.0;
 /// Width of the bar.
 const BAR: f32 = 14.0;
-/// Tick length and the gap to its label.
+/// Tick length.
 const TICK: f32 = 3.5;
+/// Gap between a tick and its label.
 const TICK_GAP: f32 = 3.0;
 /// Steps of the bar's gradient.
 const STEPS: usize = 256;
