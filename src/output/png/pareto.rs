@@ -23,7 +23,7 @@ pub struct ParetoPicture<'a> {
     pub x_label: &'a str,
     /// Vertical axis title, e.g. "Hover figure of merit".
     pub y_label: &'a str,
-    /// The front: (cruise power [kW], figure of merit, design index), by increasing power.
+    /// The front: (cruise power in kW, figure of merit, design index), by increasing power.
     pub points: &'a [(f64, f64, u64)],
     /// Position in `points` of the optimum (row 1 of `optimum.csv`), when on the front.
     pub optimum: Option<usize>,

@@ -25,11 +25,11 @@ pub struct PowerCurvePicture<'a> {
     pub y_label: &'a str,
     /// Advance ratios, increasing.
     pub mu: &'a [f64],
-    /// Induced (plus climb) power [kW] at each advance ratio.
+    /// Induced (plus climb) power in kW at each advance ratio.
     pub induced_kw: &'a [f64],
-    /// Profile power [kW].
+    /// Profile power in kW.
     pub profile_kw: &'a [f64],
-    /// Parasite (propulsive) power [kW]; parts below zero are drawn as zero in the stack
+    /// Parasite (propulsive) power in kW; parts below zero are drawn as zero in the stack
     /// and lower the total line.
     pub parasite_kw: &'a [f64],
     /// Index of the best-endurance (minimum power) point.
