@@ -118,6 +118,14 @@ macro_rules! params {
             pub fn doc(self) -> &'static str {
                 match self { $( Param::$variant => $doc, )* }
             }
+
+            /// Its unit: the bracketed part of [`Param::doc`] (`-` when dimensionless).
+            pub fn unit(self) -> &'static str {
+                let doc = self.doc();
+                let open = doc.find('[').expect("every parameter's doc gives its unit");
+                let close = open + doc[open..].find(']').expect("a closed unit");
+                &doc[open + 1..close]
+            }
         }
     };
 }
@@ -193,6 +201,15 @@ mod tests {
         for (i, p) in Param::ALL.iter().enumerate() {
             assert_eq!(p.index(), i);
         }
+    }
+
+    #[test]
+    fn every_parameter_has_a_unit() {
+        for p in Param::ALL {
+            assert!(!p.unit().is_empty(), "{}", p.key());
+        }
+        assert_eq!(Param::TipSpeedMps.unit(), "m/s");
+        assert_eq!(Param::Solidity.unit(), "-");
     }
 
     #[test]

@@ -3,6 +3,7 @@
 
 pub mod folder;
 pub mod heatmap;
+pub mod labels;
 pub mod lock;
 pub mod pareto;
 pub mod png;
