@@ -147,7 +147,7 @@ pub fn bench(sweep: Option<&Path>, kind: BackendKind, cpu_designs: Option<u64>) 
             let d = compare(&cres, &res[..cres.len()]);
             println!("  gpu/cpu ratio: {:.2}", rate / cpu_rate);
             println!(
-                "  worst differences over {} designs (status ok or advancing_tip_mach on both): CT {:.2e} rel (floor 1e-4), CP {:.2e} rel (floor 1e-5), FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
+                "  worst differences over {} designs (status ok, or only the advancing-tip Mach flag, on both): CT {:.2e} rel (floor 1e-4), CP {:.2e} rel (floor 1e-5), FM {:.2e} abs, collective {:.2e} deg; status mismatches {}",
                 cres.len(),
                 d.ct,
                 d.cp,
