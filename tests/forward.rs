@@ -247,6 +247,26 @@ fn parasite_power_grows_as_mu_cubed() {
 }
 
 #[test]
+fn airspeed_is_the_free_stream_whose_component_in_the_reference_plane_is_mu_omega_r() {
+    let mus = [0.0f64, 0.1, 0.2, 0.3, 0.4];
+    let rs = evaluate(&sweep(&level_flight("[0.0, 0.1, 0.2, 0.3, 0.4]", "", "bemt")));
+    for (mu, r) in mus.iter().zip(&rs) {
+        let f = fwd(r);
+        let alpha = f.disk_angle_deg.to_radians();
+        // V cos(alpha_tpp) = mu Omega R (tip speed 221 m/s), and V sin(alpha_tpp) is the
+        // free stream through the disk, mu tan(alpha_tpp) Omega R.
+        let in_plane = mu * 221.0;
+        assert!((f.airspeed_mps * alpha.cos() - in_plane).abs() < 1e-9 * (1.0 + in_plane), "mu {mu}: {f:?}");
+        assert!((f.airspeed_mps * alpha.sin() - in_plane * alpha.tan()).abs() < 1e-9 * (1.0 + in_plane));
+        // 1 kt = 1852 m per hour.
+        assert!((f.airspeed_kt * 1852.0 / 3600.0 - f.airspeed_mps).abs() < 1e-12 * (1.0 + f.airspeed_mps));
+    }
+    assert_eq!(fwd(&rs[0]).airspeed_mps, 0.0);
+    // mu 0.3 at 221 m/s tip speed is about 66 m/s, some 129 kt.
+    assert!((fwd(&rs[3]).airspeed_kt - 128.9).abs() < 1.5, "{:?}", fwd(&rs[3]));
+}
+
+#[test]
 fn reverse_flow_fraction_is_the_circle_of_diameter_mu() {
     for mu in [0.2f64, 0.4] {
         let text = format!(

@@ -15,7 +15,8 @@
 //! dynamic pressure lies within `STALL_FLAG_EPS` of the flag's threshold (f32 sums).
 //! Value rule, on designs with identical status and no failure bit: CP within `CP_REL`
 //! relative (of max(|CPU|, `CP_FLOOR`)), CT within `CT_REL` (floor 1e-4), theta_75,
-//! theta_1c, theta_1s and the disk angle within `CONTROL_DEG`.
+//! theta_1c, theta_1s and the disk angle within `CONTROL_DEG`, the airspeed within
+//! `AIRSPEED_REL`.
 
 mod common;
 use common::gpu_context;
@@ -33,6 +34,9 @@ const CP_REL: f64 = 1e-3;
 const CP_FLOOR: f64 = 1e-5;
 const CT_REL: f64 = 1e-3;
 const CONTROL_DEG: f64 = 0.01;
+/// Airspeed, relative (of max(|CPU|, 1 m/s)): mu Omega R / cos(alpha_tpp) moves by
+/// tan(alpha_tpp) times the disk angle's difference.
+const AIRSPEED_REL: f64 = 1e-5;
 const STALL_FLAG_EPS: f64 = 2e-3;
 const MAX_EXCEPTION_FRACTION: f64 = 0.05;
 
@@ -116,10 +120,20 @@ impl Report {
             (gf.disk_angle_deg - cf.disk_angle_deg).abs(),
         ];
         let control = controls.iter().fold(0.0f64, |m, v| m.max(*v));
+        // Airspeed (m/s, floor 1 m/s) and its knots.
+        let airspeed =
+            rel(gf.airspeed_mps, cf.airspeed_mps, 1.0).max(rel(gf.airspeed_kt, cf.airspeed_kt, 2.0));
+        self.note("airspeed rel", airspeed, &both);
         self.note("CP rel", cp, &both);
         self.note("CT rel", ct, &both);
         self.note("controls deg", control, &both);
-        if cp > CP_REL || ct > CT_REL || control > CONTROL_DEG || !cp.is_finite() || !control.is_finite() {
+        if cp > CP_REL
+            || ct > CT_REL
+            || control > CONTROL_DEG
+            || airspeed > AIRSPEED_REL
+            || !cp.is_finite()
+            || !control.is_finite()
+        {
             self.mismatches.push(both);
         }
     }

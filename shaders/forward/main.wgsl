@@ -205,6 +205,9 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     set_shared(&head, COL_MAX_ALPHA_DEG, l.max_alpha / DEG_TO_RAD);
     set_shared(&head, COL_STALL_FRACTION, l.stall_fraction);
     rec.head = head;
+    let airspeed = mu * d.tip_speed_mps / cos(s.alpha);
+    set_forward(&rec, COL_AIRSPEED_MPS, airspeed);
+    set_forward(&rec, COL_AIRSPEED_KT, airspeed / KNOT_MPS);
     set_forward(&rec, COL_CP_PARASITE, cp_parasite);
     set_forward(&rec, COL_CP_CLIMB, cp_climb);
     let effective = cp - cp_parasite;

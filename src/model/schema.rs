@@ -269,6 +269,8 @@ output_schema! {
         stall_fraction: value, "-", Modes::ALL, "Fraction of the blade span (r0..1) beyond a stall angle (forward: share of the disk dynamic pressure, area weighted by u^2, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)";
     }
     forward {
+        airspeed_mps: value, "m/s", "Forward: flight speed mu Omega R / cos alpha_tpp (the free stream's component in the reference plane is mu Omega R; climb_speed_mps is apart)";
+        airspeed_kt: value, "kt", "Forward: airspeed_mps in knots (1 kt = 1852/3600 m/s)";
         cp_parasite: value, "-", "Forward: parasite (propulsive) power coefficient mu (CT tan alpha_tpp - CH); in propulsive trim the airframe drag power 1/2 (f/A) mu^3 / cos^2 alpha_tpp";
         cp_climb: value, "-", "Forward: climb power coefficient lambda_c CT (a part of cp_induced)";
         l_over_de: optional, "-", "Forward: rotor lift-to-effective-drag CT mu / (CP - cp_parasite); empty where the denominator is not positive";
@@ -293,6 +295,9 @@ output_schema! {
         cruise4_power_kw: optional, "kW", Some(3), "Mission: shaft power at the fourth cruise advance ratio";
     }
 }
+
+/// One knot in m/s (`airspeed_kt`; `KNOT_MPS` in the prelude).
+pub const KNOT_MPS: f64 = 1852.0 / 3600.0;
 
 /// The GPU record of one design's shared columns: slot `i` of `values` holds column `i`
 /// of [`COLUMNS`] in f32, `present` has bit `i` set where an optional column holds a value.
@@ -368,7 +373,7 @@ pub fn mode_columns(kind: ModeKind, cruise_points: usize) -> impl Iterator<Item 
 /// writes a column with), and `shared_column` / `forward_column` returning a `Value` (the
 /// value and whether it holds one).
 pub fn wgsl_records() -> String {
-    let mut s = String::new();
+    let mut s = format!("const KNOT_MPS: f32 = {KNOT_MPS:?};\n");
     for (i, c) in COLUMNS.iter().enumerate() {
         s.push_str(&format!("const COL_{}: u32 = {i}u;\n", c.name.to_uppercase()));
     }

@@ -23,7 +23,7 @@ use crate::cpu::rotor::stations;
 use crate::model::design::Design;
 use crate::model::options::ForwardSettings;
 use crate::model::params::{Param, ParamValues};
-use crate::model::schema::{DesignResult, ForwardOutputs};
+use crate::model::schema::{DesignResult, ForwardOutputs, KNOT_MPS};
 use crate::model::status;
 use disk::{fill_rings, fill_trig, Disk, FlightCase, Ring};
 use inflow::glauert_inflow;
@@ -95,6 +95,7 @@ pub fn evaluate_forward(
     let kappa = (ct > 0.0).then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
     let effective = cp - cp_parasite;
     let scale = d.thrust_scale_n();
+    let airspeed = mu * d.tip_speed_mps / s.alpha.cos();
     DesignResult {
         collective_deg: s.theta_75.to_degrees(),
         ct,
@@ -113,6 +114,8 @@ pub fn evaluate_forward(
         stall_fraction: l.stall_fraction,
         status: bits,
         forward: Some(ForwardOutputs {
+            airspeed_mps: airspeed,
+            airspeed_kt: airspeed / KNOT_MPS,
             theta_1c_deg: s.theta_1c.to_degrees(),
             theta_1s_deg: s.theta_1s.to_degrees(),
             beta0_deg: s.beta0.to_degrees(),
