@@ -3,12 +3,13 @@
 //! the f64 ones (`F32_*`). The forward-flight kernel's layout constants (`KIND_*`, `SUM_*`,
 //! `MAX_DENSE`, `N_SUMS`, its workgroup size) come from the same place.
 
-use crate::cpu::forward::disk::{Sum, Unknown, KIND_ANNULUS_INFLOW, MAX_DENSE, MIN_BALANCE_SLOPE, N_SUMS};
+use crate::cpu::forward::disk::MIN_BALANCE_SLOPE;
 use crate::cpu::forward::inflow::{KAPPA_F, MAX_GLAUERT_ITER};
 use crate::cpu::forward::trim::{
     ALPHA_MAX, CORRECTION_STEPS, CORRECT_ABOVE, MAX_HALVINGS, MAX_INFLOW_STEP, MAX_KX_STEP, MAX_NEWTON_ITER,
     MAX_PASSES, MAX_SETTLE_STEPS, MAX_STEP, SETTLE_RATIO,
 };
+use crate::cpu::forward::unknowns::{Sum, Unknown, KIND_ANNULUS_INFLOW, MAX_DENSE, N_SUMS};
 use crate::cpu::forward::STALL_FLAG_FRACTION;
 
 /// Invocations of the forward-flight kernel's workgroup: one workgroup per design.

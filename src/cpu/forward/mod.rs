@@ -16,7 +16,9 @@
 
 pub mod disk;
 pub mod inflow;
+mod moments;
 pub mod trim;
+pub mod unknowns;
 
 use crate::cpu::annulus::Station;
 use crate::cpu::rotor::stations;

@@ -44,11 +44,9 @@
 //! `kx`: `DREES_TOL`): every inflow balance converged at the reported state. Else
 //! `not_converged`.
 
-use crate::cpu::forward::disk::{mean_inflow, MAX_DENSE, N_SUMS};
-use crate::cpu::forward::disk::{
-    AnnulusBalance, Disk, DiskLoads, Inflow, Layout, PassSums, State, Sum, Unknown,
-};
+use crate::cpu::forward::disk::{mean_inflow, AnnulusBalance, Disk, DiskLoads, Inflow, PassSums, State};
 use crate::cpu::forward::inflow::{drees_kx, glauert_inflow, KAPPA_F};
+use crate::cpu::forward::unknowns::{Layout, Sum, Unknown, MAX_DENSE, N_SUMS};
 use crate::model::options::ForwardInflow;
 use nalgebra::{SMatrix, SVector};
 
