@@ -1,154 +1,98 @@
-//! Blade-element/momentum balance of one annulus in axial flight, solved for the inflow
-//! angle. Twin of `shaders/common/annulus.wgsl`.
+//! The annulus solve in axial flight: the inflow angle where the blade-element and
+//! momentum loadings balance (`cpu::element`). Twin of `shaders/common/annulus.wgsl`.
 //!
-//! The unknown is the inflow angle `phi` (Ning 2014): with swirl the tangential induction
-//! `a'` is explicit in `phi`, and `phi` lives on the bounded interval (-pi/2, pi/2).
-//! Residual: `sigma u^2 cn / (8 r) - F L(lambda - lambda_c)`, blade-element loading minus
-//! momentum loading (`cpu::inflow::momentum_loading`), both as `dCT/dr / (4 r)`.
+//! The physical root lies on the side of the zero-induction angle
+//! `phi_c = atan2(lambda_c, r)` that the blade-element loading there points to (positive
+//! loading: downwash, `phi > phi_c`; negative loading: upwash), before the zero-lift angle
+//! `phi_z = theta - alpha0`, where the blade-element loading has the opposite sign (zero
+//! lift, drag only) while the induction does not: the natural bracket. Where the
+//! residual is monotone over a part of it that holds a sign change, that part holds
+//! exactly one root, and safeguarded Newton finds it from any start inside (the
+//! closed-form estimate, or a warm start: the root at the previous collective, or at the
+//! stations inboard, extrapolated). That part is the whole natural bracket where its
+//! zero-induction end is in attached flow, and its attached part, from the stall angle
+//! to zero lift, where the residual at the stall angle still has the sign of zero
+//! induction's. Everywhere else (the root in stall, no natural bracket, or no sign change
+//! up to `phi_z`) the interval may hold several roots, and the bracket search that has
+//! always chosen among them chooses (`cpu::brackets`).
 //!
-//! The physical root is the one nearest the zero-induction angle `phi_c = atan2(lambda_c, r)`
-//! on the side the blade-element loading there points to (positive loading: downwash,
-//! `phi > phi_c`; negative loading: upwash). The bracket search walks outward from
-//! `phi_c`, so it can only land on the root continuous with the momentum solution.
+//! Newton: every correction `-R / R_phi` with the exact slope, inside the bracket (a step
+//! that would leave it, or fails to halve every second step, bisects instead once a sign
+//! change is known, else goes to `phi_z`). Converged when a correction is within `tol1`
+//! (the point is then within `PHI_TOL` of the root); a correction within `DX_LINEAR`
+//! whose error estimate `K dx^2` is below `tol1 / 4` is taken without evaluating its
+//! point (the element stepped to it to first order); else the point after a correction
+//! within `DX_FINAL` is evaluated without slopes and confirmed by its own correction.
 
-use crate::cpu::brent::brent;
-use crate::cpu::inflow::momentum_loading;
-use crate::cpu::polar::{lift_slope_at, section};
+use crate::cpu::brackets::solve_by_brackets;
+use crate::cpu::element::{evaluate, Evaluation};
+use crate::cpu::polar::lift_slope_at;
 use crate::model::design::Design;
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::FRAC_PI_2;
+
+pub use crate::cpu::element::{element, prandtl, Angle, Element, Station};
 
 /// Absolute tolerance of the inflow angle [rad] on the CPU path.
 pub const PHI_TOL: f64 = 1e-13;
-/// Iteration bound of the Brent solve.
-pub const MAX_BRENT_ITER: u32 = 100;
-/// Iteration bound of the outward bracket search.
+/// Bound on the residual evaluations of one Newton solve.
+pub const MAX_NEWTON_EVALS: u32 = 100;
+/// Newton correction within which the corrected point is taken as the root: its error is
+/// about `K dx^2` (`K = |R'' / (2 R')|`, of order 1 to 10 here), below `PHI_TOL`. That
+/// point is evaluated without slopes, and its correction from the last slope confirms it
+/// (else the search goes on from it, with slopes).
+pub const DX_FINAL: f64 = 1e-7;
+/// Newton correction that is taken without evaluating its point when its error estimate
+/// `K dx^2` is below `tol1 / 4` and the residual is smooth over twice the step
+/// ([`Kinks::smooth`](crate::cpu::element::Kinks::smooth)): the element there is the
+/// first-order step of the element from the last point (its error, `O(dx^2)`, is far
+/// below what the integrals resolve).
+pub const DX_LINEAR: f64 = 1e-7;
+/// Bound on the outward steps of the bracket search's walk.
 pub const MAX_BRACKET_STEPS: u32 = 60;
 /// Closest approach of `phi` to +-pi/2 (edge-on flow) in full-angle mode.
 pub const PHI_EDGE: f64 = FRAC_PI_2 - 1e-9;
-/// Lower bound of `k'` in the swirl relation `a' = k'/(1 + k')`: keeps `a' >= -1` in
-/// strongly windmilling annuli (deep descent), where the relation has a pole.
-pub const SWIRL_K_MIN: f64 = -0.5;
-
-/// One radial station: the fixed geometry of its annulus.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Station {
-    /// Radius r = y/R of the midpoint.
-    pub r: f64,
-    /// Width dr of the annulus.
-    pub dr: f64,
-    /// Local solidity sigma(r).
-    pub sigma: f64,
-    /// Tip-loss exponent factor `(N/2)(1 - r)/r` (0: no tip loss).
-    pub tip_k: f64,
-    /// Hub-loss exponent factor `(N/2)(r - r0)/r0` (0: no hub loss).
-    pub hub_k: f64,
-}
-
-/// The flow at one station for one inflow angle.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Element {
-    /// Inflow angle [rad].
-    pub phi: f64,
-    /// Inflow ratio lambda = lambda_c + lambda_i.
-    pub lambda: f64,
-    /// Resultant velocity squared u^2 (non-dimensional).
-    pub u2: f64,
-    /// Angle of attack [rad].
-    pub alpha: f64,
-    /// Lift coefficient.
-    pub cl: f64,
-    /// Drag coefficient.
-    pub cd: f64,
-    /// Prandtl loss factor F.
-    pub loss: f64,
-    /// Normal force coefficient `cl cos phi - cd sin phi`.
-    pub cn: f64,
-    /// In-plane force coefficient `cl sin phi + cd cos phi`.
-    pub cq: f64,
-    /// Beyond a stall angle.
-    pub stalled: bool,
-    /// The empirical vortex-ring curve set the momentum loading.
-    pub vortex_ring: bool,
-}
 
 /// A solved annulus.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AnnulusSolution {
     /// The flow at the root.
     pub element: Element,
+    /// The root with its sine and cosine.
+    pub angle: Angle,
     /// Whether the solve met its tolerance.
     pub converged: bool,
+    /// `dphi/dtheta` of the root (implicit differentiation, `-R_theta / R_phi`).
+    pub dphi_dtheta: f64,
+    /// `dB/dtheta` of the blade-element loading along the root (`B_phi dphi/dtheta +
+    /// B_theta`): `dCT/dr = 4 r B`.
+    pub dblade_dtheta: f64,
+    /// Residual evaluations the solve took.
+    pub evaluations: u32,
+    /// Of those, the ones with slopes.
+    pub sloped_evaluations: u32,
 }
 
-/// Prandtl's loss factor `(2/pi) acos(exp(-k / |sin phi|))`, 1 where `k = 0`.
-pub fn prandtl(k: f64, abs_sin_phi: f64) -> f64 {
-    if k <= 0.0 {
-        return 1.0;
-    }
-    if abs_sin_phi <= 1e-300 {
-        return 1.0;
-    }
-    let f = k / abs_sin_phi;
-    let e = (-f).exp();
-    if e < 1e-8 {
-        // acos(e) = pi/2 - e - e^3/6 - ...: the cubic term is below f64 resolution here.
-        return 1.0 - (2.0 / PI) * e;
-    }
-    (2.0 / PI) * e.acos()
-}
-
-/// Blade element and momentum at inflow angle `phi`; returns the residual with the element.
-pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element) {
-    let r = st.r;
-    let (sin_phi, cos_phi) = if d.small_angle { (phi, 1.0) } else { phi.sin_cos() };
-    let alpha = theta - phi;
-    let loss = prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs());
-    // Local Mach from the resultant without swirl (swirl changes it by well under 1 %).
-    let mach = d.tip_mach() * r / cos_phi.abs().max(1e-12);
-    let sec = section(d, alpha, mach);
-    let (cn, cq) = if d.small_angle {
-        (sec.cl, sec.cl * phi + sec.cd)
-    } else {
-        (sec.cl * cos_phi - sec.cd * sin_phi, sec.cl * sin_phi + sec.cd * cos_phi)
-    };
-    let a_prime = if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * sin_phi.abs() * cos_phi;
-        if denom > 1e-300 {
-            let k = (st.sigma * cq / denom).max(SWIRL_K_MIN);
-            k / (1.0 + k)
-        } else {
-            0.0
+impl AnnulusSolution {
+    /// The solution at `ev`, with the slopes it holds (of its last point evaluated with
+    /// them: itself, or the point one correction before it).
+    pub(crate) fn at(ev: &Evaluation, converged: bool, counts: (u32, u32)) -> AnnulusSolution {
+        let slopes = &ev.slopes;
+        let dphi = -slopes.residual_theta / slopes.residual_phi;
+        let dphi_dtheta = if dphi.is_finite() { dphi } else { 0.0 };
+        AnnulusSolution {
+            element: ev.el,
+            angle: ev.angle,
+            converged,
+            dphi_dtheta,
+            dblade_dtheta: slopes.blade_phi * dphi_dtheta + slopes.blade_theta,
+            evaluations: counts.0,
+            sloped_evaluations: counts.1,
         }
-    } else {
-        0.0
-    };
-    let ut = r * (1.0 - a_prime);
-    let (lambda, u2) = if d.small_angle {
-        (r * phi, r * r)
-    } else {
-        (ut * sin_phi / cos_phi, ut * ut / (cos_phi * cos_phi))
-    };
-    let blade = st.sigma * u2 * cn / (8.0 * r);
-    let (momentum, vortex_ring) = momentum_loading(lambda - d.lambda_c, d.lambda_c);
-    let residual = blade - loss * momentum;
-    let el = Element {
-        phi,
-        lambda,
-        u2,
-        alpha,
-        cl: sec.cl,
-        cd: sec.cd,
-        loss,
-        cn,
-        cq,
-        stalled: sec.stalled,
-        vortex_ring,
-    };
-    (residual, el)
+    }
 }
 
 /// Zero-induction inflow angle `atan2(lambda_c, r)` (small-angle: `lambda_c / r`).
-fn zero_induction_phi(d: &Design, r: f64) -> f64 {
+pub fn zero_induction_phi(d: &Design, r: f64) -> f64 {
     if d.small_angle {
         d.lambda_c / r
     } else if d.lambda_c == 0.0 {
@@ -159,9 +103,9 @@ fn zero_induction_phi(d: &Design, r: f64) -> f64 {
     }
 }
 
-/// Starting inflow angle from the small-angle closed form (Leishman eq. 3.131) with the
+/// Starting inflow ratio from the small-angle closed form (Leishman eq. 3.131) with the
 /// loss factor of that estimate.
-fn closed_form_phi(d: &Design, st: &Station, theta: f64) -> f64 {
+pub(crate) fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
     let r = st.r;
     let a = lift_slope_at(&d.polar, d.tip_mach() * r);
     let pitch = theta - d.polar.alpha0;
@@ -174,113 +118,184 @@ fn closed_form_phi(d: &Design, st: &Station, theta: f64) -> f64 {
         let sin_phi = if d.small_angle { lambda / r } else { lambda / (r * r + lambda * lambda).sqrt() };
         loss = (prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs())).max(0.05);
     }
+    lambda
+}
+
+/// `phi` clamped to +-PHI_EDGE in full-angle mode.
+pub(crate) fn limit(d: &Design, phi: f64) -> f64 {
     if d.small_angle {
-        lambda / r
+        phi
     } else {
-        lambda.atan2(r)
+        phi.clamp(-PHI_EDGE, PHI_EDGE)
     }
 }
 
-/// Relative size of the first step from the closed-form estimate, as a fraction of its
-/// induced angle: the estimate is usually within a few per cent of the root, so the
-/// step closes a tight bracket and Brent needs only a few more evaluations.
-pub const GUESS_STEP: f64 = 0.05;
+/// `Angle::new` where the search jumps (to `phi_z`, a bisection midpoint, a walk step).
+/// Out of line: inlined, the compiler hoists the `sin_cos` of the loop-invariant `phi_z`
+/// out of the loop, paying it on every solve, where it is seldom needed.
+#[cold]
+#[inline(never)]
+fn jump_to(d: &Design, phi: f64) -> Angle {
+    Angle::new(d, phi)
+}
 
-/// Solves the annulus at pitch `theta`.
-///
-/// The bracket is natural where it exists: between the zero-induction angle `phi_c` and
-/// the zero-lift angle `phi_z = theta - alpha0`, where the blade-element loading has the
-/// opposite sign (zero lift, drag only) while the induction does not. Inside it, a step
-/// of `GUESS_STEP` from the closed-form estimate usually closes a tight bracket around
-/// the root; else the whole natural bracket is used. Where there is no natural bracket,
-/// the bracket is found by walking outward from `phi_c` with growing steps.
+/// Brent's tolerance form: `2 eps |x| + PHI_TOL / 2`.
+fn tol1(x: f64) -> f64 {
+    2.0 * f64::EPSILON * x.abs() + 0.5 * PHI_TOL
+}
+
+/// Solves the annulus at pitch `theta` from the closed-form estimate.
 pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
-    let phi_c = zero_induction_phi(d, st.r);
-    let (f_c, el_c) = element(d, st, theta, phi_c);
-    if f_c == 0.0 {
-        return AnnulusSolution { element: el_c, converged: true };
-    }
-    let s = f_c.signum();
-    let limit = |phi: f64| if d.small_angle { phi } else { phi.clamp(-PHI_EDGE, PHI_EDGE) };
-    let phi_z = limit(theta - d.polar.alpha0);
-    let bracket = |a: f64, fa: f64, ea: Element, b: f64, fb: f64, eb: Element| {
-        let root = brent(|phi| element(d, st, theta, phi), a, fa, ea, b, fb, eb, PHI_TOL, MAX_BRENT_ITER);
-        AnnulusSolution { element: root.aux, converged: root.converged }
-    };
-    let opposite = |f: f64| f.signum() != s || f == 0.0;
-    if s * (phi_z - phi_c) <= 0.0 {
-        let guess = limit(closed_form_phi(d, st, theta));
-        let start = if s * (guess - phi_c) > 0.0 { guess } else { limit(phi_c + s * 1e-3) };
-        return walk(d, st, theta, (phi_c, f_c, el_c), start);
-    }
-    // Inside the natural bracket (phi_c, phi_z): the estimate, then one step from it
-    // toward the side the root is on.
-    let guess = closed_form_phi(d, st, theta);
-    let inside = |phi: f64| s * (phi - phi_c) > 0.0 && s * (phi_z - phi) > 0.0;
-    if inside(guess) {
-        let (f_g, el_g) = element(d, st, theta, guess);
-        if f_g == 0.0 {
-            return AnnulusSolution { element: el_g, converged: true };
-        }
-        let step = GUESS_STEP * (guess - phi_c).abs();
-        if opposite(f_g) {
-            // The root lies between phi_c and the estimate.
-            let next = guess - s * step;
-            let (f_n, el_n) = element(d, st, theta, next);
-            if opposite(f_n) {
-                return bracket(phi_c, f_c, el_c, next, f_n, el_n);
-            }
-            return bracket(next, f_n, el_n, guess, f_g, el_g);
-        }
-        // The root lies between the estimate and phi_z.
-        let (mut lo, mut f_lo, mut el_lo) = (guess, f_g, el_g);
-        let next = guess + s * step;
-        if inside(next) {
-            let (f_n, el_n) = element(d, st, theta, next);
-            if opposite(f_n) {
-                return bracket(guess, f_g, el_g, next, f_n, el_n);
-            }
-            (lo, f_lo, el_lo) = (next, f_n, el_n);
-        }
-        let (f_z, el_z) = element(d, st, theta, phi_z);
-        if opposite(f_z) {
-            return bracket(lo, f_lo, el_lo, phi_z, f_z, el_z);
-        }
-        return walk(d, st, theta, (phi_c, f_c, el_c), phi_z);
-    }
-    let (f_z, el_z) = element(d, st, theta, phi_z);
-    if opposite(f_z) {
-        return bracket(phi_c, f_c, el_c, phi_z, f_z, el_z);
-    }
-    walk(d, st, theta, (phi_c, f_c, el_c), phi_z)
+    solve_annulus_from(d, st, theta, None, true)
 }
 
-/// Outward bracket search from `phi_c` through `start`, then Brent.
-fn walk(d: &Design, st: &Station, theta: f64, c: (f64, f64, Element), start: f64) -> AnnulusSolution {
-    let (phi_c, f_c, el_c) = c;
-    let s = f_c.signum();
-    let limit = |phi: f64| if d.small_angle { phi } else { phi.clamp(-PHI_EDGE, PHI_EDGE) };
-    let (mut a, mut f_a, mut el_a) = (phi_c, f_c, el_c);
-    let mut b = start;
-    let (mut f_b, mut el_b) = element(d, st, theta, b);
-    let mut step = (b - phi_c).abs().max(1e-3);
-    let mut steps = 0;
-    while f_b.signum() == s && f_b != 0.0 {
-        if steps == MAX_BRACKET_STEPS || (!d.small_angle && b.abs() >= PHI_EDGE) {
-            return AnnulusSolution { element: el_b, converged: false };
-        }
-        // Secant extrapolation from the last two points with 50 % overshoot, at least
-        // a doubling step, so that the bracket closes in one or two steps.
-        let secant = if f_a != f_b { (b - a) * f_b / (f_a - f_b) } else { 0.0 };
-        let jump = (1.5 * secant.abs()).max(step);
-        step *= 2.0;
-        a = b;
-        f_a = f_b;
-        el_a = el_b;
-        b = limit(b + s * jump);
-        (f_b, el_b) = element(d, st, theta, b);
-        steps += 1;
+/// Solves the annulus at pitch `theta`, by Newton from `start` (else the closed-form
+/// estimate) where one root is certain, else by brackets (see the module doc). With
+/// `slopes`, the solution has the root's slopes along the pitch (`dphi_dtheta`,
+/// `dblade_dtheta`) wherever it is found (Newton always has them).
+pub fn solve_annulus_from(
+    d: &Design,
+    st: &Station,
+    theta: f64,
+    start: Option<Angle>,
+    slopes: bool,
+) -> AnnulusSolution {
+    let phi_c = zero_induction_phi(d, st.r);
+    let mut c = Evaluation::default();
+    evaluate::<false>(d, st, theta, Angle::new(d, phi_c), &mut c);
+    if c.residual == 0.0 {
+        return AnnulusSolution::at(&c, true, (1, 0));
     }
-    let root = brent(|phi| element(d, st, theta, phi), a, f_a, el_a, b, f_b, el_b, PHI_TOL, MAX_BRENT_ITER);
-    AnnulusSolution { element: root.aux, converged: root.converged }
+    let s = c.residual.signum();
+    let phi_z = limit(d, theta - d.polar.alpha0);
+    // The loss factor peaks at phi = 0 (where |sin phi| does): a bracket across it may hold
+    // several roots even in attached flow.
+    let lossy = st.tip_k > 0.0 || st.hub_k > 0.0;
+    let across_zero = lossy && phi_c != 0.0 && (phi_c > 0.0) != (phi_z > 0.0);
+    if s * (phi_z - phi_c) <= 0.0 || c.el.stalled || across_zero {
+        return solve_by_brackets(d, st, theta, &c, slopes, start);
+    }
+    // From zero induction to zero lift the angle of attack only moves toward zero lift
+    // (the stall angles move with the Mach number, 1/cos phi, far more slowly): attached
+    // flow all along, so the blade-element loading falls with phi as the lift does, and
+    // the momentum loading rises faster than the loss factor falls away from phi = 0.
+    // One root, if any.
+    let bracket = Bracket { s, lo: (phi_c, c.residual), far: phi_z, far_opposite: false, counts: (1, 0) };
+    let inside = |x: f64| s * (x - phi_c) > 0.0 && s * (phi_z - x) > 0.0;
+    let x = match start.filter(|w| inside(w.phi)) {
+        Some(w) => w,
+        None => {
+            let g = Angle::of_inflow(d, closed_form(d, st, theta), st.r);
+            if inside(g.phi) {
+                g
+            } else {
+                jump_to(d, phi_z)
+            }
+        }
+    };
+    match newton(d, st, theta, &bracket, x) {
+        Ok(sol) => sol,
+        Err((n, n_sloped)) => {
+            // No sign change up to zero lift: the bracket search walks on.
+            let mut sol = solve_by_brackets(d, st, theta, &c, slopes, None);
+            (sol.evaluations, sol.sloped_evaluations) =
+                (sol.evaluations + n - 1, sol.sloped_evaluations + n_sloped);
+            sol
+        }
+    }
+}
+
+/// A bracket that Newton searches: from `lo` (angle and residual, of sign `s`) to `far`,
+/// whose residual is of the opposite sign where `far_opposite`, else unknown until
+/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far. It holds at most
+/// one root.
+pub(crate) struct Bracket {
+    pub s: f64,
+    pub lo: (f64, f64),
+    pub far: f64,
+    pub far_opposite: bool,
+    pub counts: (u32, u32),
+}
+
+/// Newton inside `br` from `start`: a step leaving the bracket, or failing to halve
+/// every second step, bisects once the far end or a point has shown the sign change,
+/// else goes to the far end. `Err` with the counts where the far end, evaluated, shows
+/// no sign change.
+pub(crate) fn newton(
+    d: &Design,
+    st: &Station,
+    theta: f64,
+    br: &Bracket,
+    start: Angle,
+) -> Result<AnnulusSolution, (u32, u32)> {
+    let (s, far) = (br.s, br.far);
+    let beyond = |x: f64, y: f64| s * (x - y) > 0.0;
+    let mut x = start;
+    // The bracket: `a` (residual of sign s) and `b` (opposite sign, once seen).
+    let (mut a, mut b) = (br.lo.0, br.far_opposite.then_some(far));
+    // The point evaluated before `x` (for the curvature estimate) and the last two
+    // corrections taken (Newton's progress test).
+    let (mut y, mut f_y) = br.lo;
+    let (mut dx_last, mut dx_before) = (f64::INFINITY, f64::INFINITY);
+    // Whether `x` is evaluated with slopes (else it is a final point: `ev.slopes` are
+    // those of the point before it); whether it is the start or a Newton step, not a jump
+    // (the far end, a bisection midpoint): only there does Newton's local model vouch for
+    // a correction taken unseen (beside the pole of the residual at +-pi/2, R / R_phi is
+    // small far from any root).
+    let (mut sloped, mut newton_point) = (true, true);
+    let (mut n, mut n_sloped) = br.counts;
+    let mut ev = Evaluation::default();
+    while n < MAX_NEWTON_EVALS {
+        n += 1;
+        if sloped {
+            evaluate::<true>(d, st, theta, x, &mut ev);
+            n_sloped += 1;
+        } else {
+            evaluate::<false>(d, st, theta, x, &mut ev);
+        }
+        let f = ev.residual;
+        if f == 0.0 {
+            return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
+        }
+        if f.signum() == s {
+            if x.phi == far {
+                return Err((n, n_sloped));
+            }
+            a = x.phi;
+        } else {
+            b = Some(x.phi);
+        }
+        let slopes = &ev.slopes;
+        let dx = -f / slopes.residual_phi;
+        if dx.abs() <= tol1(x.phi) {
+            return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
+        }
+        if sloped && newton_point && dx.abs() <= DX_LINEAR && 2.0 * dx.abs() <= slopes.kinks.smooth() {
+            let h = y - x.phi;
+            let curvature = 2.0 * (f_y - f - slopes.residual_phi * h) / (h * h);
+            if (curvature / (2.0 * slopes.residual_phi)).abs() * dx * dx <= 0.25 * tol1(x.phi) {
+                (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
+                return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
+            }
+        }
+        (y, f_y) = (x.phi, f);
+        // A final point that its correction does not confirm is followed by one with slopes.
+        let last = sloped && dx.abs() <= DX_FINAL;
+        let next = x.phi + dx;
+        if b.is_some_and(|b| (b - a).abs() <= 2.0 * tol1(x.phi)) {
+            return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
+        }
+        // Newton while it stays inside and at least halves every second step.
+        if beyond(next, a) && beyond(b.unwrap_or(far), next) && dx.abs() <= 0.5 * dx_before.abs() {
+            (dx_before, dx_last) = (dx_last, dx);
+            (sloped, newton_point) = (!last, true);
+            x = x.step(d, dx);
+        } else {
+            let to = b.map_or(far, |b| 0.5 * (a + b));
+            (dx_before, dx_last) = (dx_last, to - x.phi);
+            (sloped, newton_point) = (true, false);
+            x = jump_to(d, to);
+        }
+    }
+    Ok(AnnulusSolution::at(&ev, false, (n, n_sloped)))
 }

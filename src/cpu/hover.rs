@@ -3,7 +3,7 @@
 
 use crate::cpu::annulus::Station;
 use crate::cpu::inflow::ideal_induced_inflow;
-use crate::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
+use crate::cpu::rotor::{rotor_loads, stations, WarmStart, MAX_STATIONS};
 use crate::cpu::trim::trim;
 use crate::model::design::Design;
 use crate::model::result::HoverResult;
@@ -12,12 +12,14 @@ use crate::model::status;
 /// Per-thread working memory, reused across designs (no allocation per design).
 pub struct Scratch {
     stations: Vec<Station>,
+    /// The trim's per-annulus memory between its rotor passes.
+    warm: Vec<WarmStart>,
 }
 
 impl Default for Scratch {
     fn default() -> Self {
         let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
-        Scratch { stations: vec![zero; MAX_STATIONS] }
+        Scratch { stations: vec![zero; MAX_STATIONS], warm: vec![WarmStart::default(); MAX_STATIONS] }
     }
 }
 
@@ -28,7 +30,7 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> HoverResult {
     let mut bits = 0;
     let (theta_75, loads) = match (d.ct_target, d.collective) {
         (Some(ct), _) => {
-            let t = trim(d, st, ct);
+            let t = trim(d, st, &mut scratch.warm[..n], ct);
             if t.unreachable {
                 bits |= status::THRUST_UNREACHABLE;
             }

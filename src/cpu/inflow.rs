@@ -82,23 +82,42 @@ fn vrs_invert(rho: f64) -> f64 {
     x
 }
 
+/// Momentum loading of an annulus with its slope along the induced inflow.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Momentum {
+    /// `L = dCT/dr / (4 F r)`.
+    pub loading: f64,
+    /// `dL / d lambda_i` at constant `lambda_c`.
+    pub slope: f64,
+    /// The empirical vortex-ring range was used.
+    pub vortex_ring: bool,
+}
+
 /// Momentum loading `L = dCT/dr / (4 F r)` of an annulus with induced inflow `lambda_i`
-/// at climb inflow `lambda_c`; `vortex_ring` says whether the empirical range was used.
-pub fn momentum_loading(lambda_i: f64, lambda_c: f64) -> (f64, bool) {
+/// at climb inflow `lambda_c`, and its slope. With `li = |lambda_i|`, `lc = lambda_c`
+/// signed like `lambda_i`: `L = lambda_i (lc + li)` (normal state, slope `lc + 2 li`),
+/// `-lambda_i (lc + li)` (windmill brake, slope `-(lc + 2 li)`); on the vortex-ring range
+/// `L = +-lambda_h^2` with `lc = x lambda_h`, `li = M(x) lambda_h`, so at constant `lc`
+/// `d lambda_h / d li = 1 / (M - x M')` and the slope is `2 lambda_h / (M - x M')` (the
+/// same formula gives `lc + 2 li` in the normal state). At `lambda_i = 0` every branch
+/// meets with slope `|lambda_c|`.
+#[inline]
+pub fn momentum_loading(lambda_i: f64, lambda_c: f64) -> Momentum {
     if lambda_i == 0.0 {
-        return (0.0, false);
+        return Momentum { loading: 0.0, slope: lambda_c.abs(), vortex_ring: false };
     }
     let s = lambda_i.signum();
     let li = lambda_i.abs();
     let lc = s * lambda_c;
     if lc >= 0.0 {
-        (s * li * (lc + li), false)
+        Momentum { loading: s * li * (lc + li), slope: lc + 2.0 * li, vortex_ring: false }
     } else if lc <= -2.0 * li {
-        (-s * li * (lc + li), false)
+        Momentum { loading: -s * li * (lc + li), slope: -(lc + 2.0 * li), vortex_ring: false }
     } else {
         let x = vrs_invert(lc / li);
-        let lh = li / vrs_curve(x).0;
-        (s * lh * lh, true)
+        let (m, dm) = vrs_curve(x);
+        let lh = li / m;
+        Momentum { loading: s * lh * lh, slope: 2.0 * lh / (m - x * dm), vortex_ring: true }
     }
 }
 
@@ -127,12 +146,36 @@ mod tests {
         for &x in &[2.0, 0.5, 0.0, -0.3, -1.0, -1.7, -1.9, -2.0, -2.5, -4.0] {
             let lh = 0.07;
             let li = lh * induced_ratio(x);
-            let (l, _) = momentum_loading(li, x * lh);
+            let l = momentum_loading(li, x * lh).loading;
             assert!((l - lh * lh).abs() < 1e-14, "x = {x}: {l} vs {}", lh * lh);
             // Upwash: the same flow seen from below.
-            let (l, _) = momentum_loading(-li, -x * lh);
+            let l = momentum_loading(-li, -x * lh).loading;
             assert!((l + lh * lh).abs() < 1e-14);
         }
+    }
+
+    /// The slope against central differences of the loading in every state, both signs
+    /// of the loading (away from the kinks at `x = 0`, `-1.8` and `-2`).
+    #[test]
+    fn slope_is_the_derivative_of_the_loading() {
+        let lh = 0.05;
+        for &x in &[3.0, 0.7, -0.4, -1.0, -1.6, -1.9, -2.6, -5.0] {
+            for sign in [1.0, -1.0] {
+                let li = sign * lh * induced_ratio(x);
+                let lc = sign * x * lh;
+                let h = 1e-7 * li.abs();
+                let m = momentum_loading(li, lc);
+                let up = momentum_loading(li + h, lc).loading;
+                let down = momentum_loading(li - h, lc).loading;
+                let fd = (up - down) / (2.0 * h);
+                assert!((m.slope - fd).abs() < 1e-6 * fd.abs(), "x = {x}, sign {sign}: {} vs {fd}", m.slope);
+            }
+        }
+        // Zero induction: every branch meets with slope |lambda_c|.
+        assert_eq!(momentum_loading(0.0, -0.03).slope, 0.03);
+        let h = 1e-9;
+        let fd = (momentum_loading(h, 0.03).loading - momentum_loading(-h, 0.03).loading) / (2.0 * h);
+        assert!((fd - 0.03).abs() < 1e-6);
     }
 
     #[test]

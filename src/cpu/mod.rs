@@ -1,7 +1,9 @@
 //! The CPU reference path (f64): each module the twin of a WGSL kernel or snippet.
 
 pub mod annulus;
+pub mod brackets;
 pub mod brent;
+pub mod element;
 pub mod evaluator;
 pub mod forward;
 pub mod hover;

@@ -10,7 +10,9 @@ pub const STALL_BLEND: f64 = 5.0 * PI / 180.0;
 pub const PG_MACH_CAP: f64 = 0.95;
 
 /// Lift and drag of a section at one angle of attack, with their slopes along the angle
-/// of attack (at constant Mach number): what the Newton solves differentiate.
+/// of attack (at constant Mach number) and along the Mach number (at constant angle):
+/// what the Newton solves differentiate (the local Mach number of an annulus moves with
+/// its inflow angle).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectionLoads {
     /// Lift coefficient.
@@ -21,6 +23,16 @@ pub struct SectionLoads {
     pub dcl: f64,
     /// `d cd / d alpha` [1/rad].
     pub dcd: f64,
+    /// `d cl / d M`.
+    pub dcl_dmach: f64,
+    /// `d cd / d M`.
+    pub dcd_dmach: f64,
+    /// Distance along the angle of attack (at this Mach number) to the nearest angle
+    /// where the slopes jump [rad]: within it the loads are smooth.
+    pub smooth_alpha: f64,
+    /// Distance along the Mach number (at this angle) to the nearest Mach number where
+    /// the slopes jump.
+    pub smooth_mach: f64,
     /// Whether the angle is beyond a stall angle.
     pub stalled: bool,
 }
@@ -49,10 +61,28 @@ pub fn lift_slope_at(p: &PolarCoeffs, mach: f64) -> f64 {
     }
 }
 
+/// `d a_M / d M` at lift slope `a_m`: `a_M M / (1 - M^2)` below the cap, 0 above it.
+fn lift_slope_dmach(p: &PolarCoeffs, a_m: f64, mach: f64) -> f64 {
+    if p.compressibility && mach < PG_MACH_CAP {
+        a_m * mach / (1.0 - mach * mach)
+    } else {
+        0.0
+    }
+}
+
 /// Drag-divergence increment `20 (M - M_crit)^4` above `M_crit` (compressibility on).
 pub fn drag_rise(p: &PolarCoeffs, mach: f64) -> f64 {
     if p.compressibility && mach > p.mach_crit {
         20.0 * (mach - p.mach_crit).powi(4)
+    } else {
+        0.0
+    }
+}
+
+/// `d/dM` of [`drag_rise`]: `80 (M - M_crit)^3` above `M_crit`.
+fn drag_rise_dmach(p: &PolarCoeffs, mach: f64) -> f64 {
+    if p.compressibility && mach > p.mach_crit {
+        80.0 * (mach - p.mach_crit).powi(3)
     } else {
         0.0
     }
@@ -63,45 +93,80 @@ pub fn stall_angles(p: &PolarCoeffs, a_m: f64) -> (f64, f64) {
     (p.alpha0 + p.cl_min / a_m, p.alpha0 + p.cl_max / a_m)
 }
 
-/// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`.
+/// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`, with
+/// their slopes. Along the Mach number the lift slope moves (Prandtl-Glauert), and with
+/// it the stall angles `alpha0 + cl_max / a_M`, so the blend weight moves too.
+#[inline(always)]
 pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
     let a_m = lift_slope_at(p, mach);
+    let da_m = lift_slope_dmach(p, a_m, mach);
     let rise = drag_rise(p, mach);
+    let drise = drag_rise_dmach(p, mach);
     if p.small_angle {
         // Textbook mode: linear lift, no stall, attached drag polar.
         let cl = a_m * (alpha - p.alpha0);
         let cd = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha + rise;
         let dcd = p.cd1 + 2.0 * p.cd2 * alpha;
-        return SectionLoads { cl, cd, dcl: a_m, dcd, stalled: false };
+        let dcl_dmach = da_m * (alpha - p.alpha0);
+        let (smooth_alpha, smooth_mach) = (f64::INFINITY, mach_kink_distance(p, mach));
+        return SectionLoads {
+            cl,
+            cd,
+            dcl: a_m,
+            dcd,
+            dcl_dmach,
+            dcd_dmach: drise,
+            smooth_alpha,
+            smooth_mach,
+            stalled: false,
+        };
     }
     let alpha = wrap_angle(alpha);
     let cl_a = a_m * (alpha - p.alpha0);
     let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
     let dcd_a = p.cd1 + 2.0 * p.cd2 * alpha;
     let (alpha_lo, alpha_hi) = stall_angles(p, a_m);
-    // `past` grows away from the stall angle: d past / d alpha is `side`.
-    let (past, side) = if alpha > alpha_hi {
-        (alpha - alpha_hi, 1.0)
+    // The lift clamp binds, and the blend starts, at the stall angles (the blend's end is
+    // smooth: dw = 0 there); along the Mach number only the Prandtl-Glauert cap is a kink.
+    let smooth_alpha = (alpha - alpha_hi).abs().min((alpha - alpha_lo).abs());
+    let smooth_mach = mach_kink_distance(p, mach);
+    // `past` grows away from the stall angle: d past / d alpha is `side`; along the Mach
+    // number the stall angle `alpha0 + cl / a_M` moves by `-cl da_M / a_M^2`.
+    let (past, side, dpast_dmach) = if alpha > alpha_hi {
+        (alpha - alpha_hi, 1.0, p.cl_max * da_m / (a_m * a_m))
     } else if alpha < alpha_lo {
-        (alpha_lo - alpha, -1.0)
+        (alpha_lo - alpha, -1.0, -p.cl_min * da_m / (a_m * a_m))
     } else {
-        (0.0, 0.0)
+        (0.0, 0.0, 0.0)
     };
     // The clamp of the attached lift: flat (no slope) where it binds.
-    let (cl_c, dcl_c) = if cl_a > p.cl_max {
-        (p.cl_max, 0.0)
+    let (cl_c, dcl_c, dcl_c_dmach) = if cl_a > p.cl_max {
+        (p.cl_max, 0.0, 0.0)
     } else if cl_a < p.cl_min {
-        (p.cl_min, 0.0)
+        (p.cl_min, 0.0, 0.0)
     } else {
-        (cl_a, a_m)
+        (cl_a, a_m, da_m * (alpha - p.alpha0))
     };
     if past == 0.0 {
         // Attached flow: the blend weight is zero (and the flat plate is not needed).
-        return SectionLoads { cl: cl_c, cd: cd_a + rise, dcl: dcl_c, dcd: dcd_a, stalled: false };
+        return SectionLoads {
+            cl: cl_c,
+            cd: cd_a + rise,
+            dcl: dcl_c,
+            dcd: dcd_a,
+            dcl_dmach: dcl_c_dmach,
+            dcd_dmach: drise,
+            smooth_alpha,
+            smooth_mach,
+            stalled: false,
+        };
     }
     let t = (past / STALL_BLEND).clamp(0.0, 1.0);
     let w = t * t * (3.0 - 2.0 * t);
-    let dw = if t < 1.0 { 6.0 * t * (1.0 - t) * side / STALL_BLEND } else { 0.0 };
+    // dw / d past, zero where the blend is complete.
+    let dw_dpast = if t < 1.0 { 6.0 * t * (1.0 - t) / STALL_BLEND } else { 0.0 };
+    let dw = dw_dpast * side;
+    let dw_dmach = dw_dpast * dpast_dmach;
     let (sin_a, cos_a) = alpha.sin_cos();
     let cl_f = 2.0 * sin_a * cos_a;
     let cd_f = p.cd0 + 2.0 * sin_a * sin_a;
@@ -112,10 +177,24 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
     let cd = (1.0 - w) * cd_a + w * cd_f + rise;
     let dcl = (1.0 - w) * dcl_c + w * dcl_f + dw * (cl_f - cl_c);
     let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
-    SectionLoads { cl, cd, dcl, dcd, stalled: true }
+    let dcl_dmach = (1.0 - w) * dcl_c_dmach + dw_dmach * (cl_f - cl_c);
+    let dcd_dmach = dw_dmach * (cd_f - cd_a) + drise;
+    SectionLoads { cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, smooth_mach, stalled: true }
+}
+
+/// Distance of `mach` from the Prandtl-Glauert cap, where the lift slope stops changing
+/// (the drag rise at `M_crit` is smooth to its third derivative); none without
+/// compressibility.
+fn mach_kink_distance(p: &PolarCoeffs, mach: f64) -> f64 {
+    if p.compressibility {
+        (mach - PG_MACH_CAP).abs()
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Section loads of design `d`: its table when it has one, else the parametric polar.
+#[inline(always)]
 pub fn section(d: &Design, alpha: f64, mach: f64) -> SectionLoads {
     match d.table {
         Some(t) => table_polar(t, alpha, mach),
@@ -158,19 +237,37 @@ pub fn alpha_interval(t: &PolarTable, a: f64) -> (usize, f64) {
 /// Mach interval `j` (the row below) and fraction `u`, clamped at the table's ends
 /// (`u = 0` on a single-Mach table).
 pub fn mach_interval(t: &PolarTable, mach: f64) -> (usize, f64) {
+    let (j, u, _) = mach_interval_slope(t, mach);
+    (j, u)
+}
+
+/// [`mach_interval`] with `du / dM`: `1 / (M[j+1] - M[j])` inside the table's Mach range,
+/// 0 where the fraction is clamped (beyond its ends, or a single-Mach table).
+fn mach_interval_slope(t: &PolarTable, mach: f64) -> (usize, f64, f64) {
     let m = &t.mach;
     let n = m.len();
     if n == 1 || mach <= m[0] {
-        return (0, 0.0);
+        return (0, 0.0, 0.0);
     }
     if mach >= m[n - 1] {
-        return (n - 2, 1.0);
+        return (n - 2, 1.0, 0.0);
     }
     let mut j = 0;
     while j + 2 < n && m[j + 1] <= mach {
         j += 1;
     }
-    (j, ((mach - m[j]) / (m[j + 1] - m[j])).clamp(0.0, 1.0))
+    let inv = 1.0 / (m[j + 1] - m[j]);
+    (j, ((mach - m[j]) * inv).clamp(0.0, 1.0), inv)
+}
+
+/// Distance of `mach` from the nearest Mach number of the table (of the interval `j`
+/// holding it, or the end it is clamped to); none on a single-Mach table.
+fn mach_node_distance(t: &PolarTable, j: usize, mach: f64) -> f64 {
+    let m = &t.mach;
+    if m.len() == 1 {
+        return f64::INFINITY;
+    }
+    (mach - m[j]).abs().min((m[j + 1] - mach).abs())
 }
 
 /// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]) and in Mach (clamped
@@ -180,7 +277,7 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
     let alpha = wrap_angle(alpha);
     let na = t.alpha.len();
     let (i, f) = alpha_interval(t, alpha);
-    let (j, u) = mach_interval(t, mach);
+    let (j, u, du) = mach_interval_slope(t, mach);
     let k = (j + 1).min(t.mach.len() - 1);
     let at = |v: &[f64], row: usize| v[row * na + i] + f * (v[row * na + i + 1] - v[row * na + i]);
     // The slope of the interval (piecewise linear in alpha), interpolated in Mach.
@@ -192,13 +289,20 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
             0.0
         }
     };
-    let cl = at(&t.cl, j) + u * (at(&t.cl, k) - at(&t.cl, j));
-    let cd = at(&t.cd, j) + u * (at(&t.cd, k) - at(&t.cd, j));
+    let (cl_j, cl_k) = (at(&t.cl, j), at(&t.cl, k));
+    let (cd_j, cd_k) = (at(&t.cd, j), at(&t.cd, k));
+    let cl = cl_j + u * (cl_k - cl_j);
+    let cd = cd_j + u * (cd_k - cd_j);
     let dcl = slope(&t.cl, j) + u * (slope(&t.cl, k) - slope(&t.cl, j));
     let dcd = slope(&t.cd, j) + u * (slope(&t.cd, k) - slope(&t.cd, j));
+    let (dcl_dmach, dcd_dmach) = (du * (cl_k - cl_j), du * (cd_k - cd_j));
     let lo = t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]);
     let hi = t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]);
-    SectionLoads { cl, cd, dcl, dcd, stalled: alpha > hi || alpha < lo }
+    // Piecewise linear: the slopes jump at every node, in angle and in Mach number.
+    let smooth_alpha = (alpha - t.alpha[i]).abs().min((t.alpha[i + 1] - alpha).abs());
+    let smooth_mach = mach_node_distance(t, j, mach);
+    let stalled = alpha > hi || alpha < lo;
+    SectionLoads { cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, smooth_mach, stalled }
 }
 
 #[cfg(test)]

@@ -164,6 +164,15 @@ impl Design<'_> {
         }
     }
 
+    /// `d theta(r) / d theta_75`: 1 for linear twist, `0.75 / r` for ideal twist.
+    pub fn theta_slope(&self, r: f64) -> f64 {
+        if self.ideal_twist {
+            0.75 / r
+        } else {
+            1.0
+        }
+    }
+
     /// rho A (Omega R)^2 [N]: thrust per unit CT.
     pub fn thrust_scale_n(&self) -> f64 {
         self.density_kgm3 * std::f64::consts::PI * self.radius_m.powi(2) * self.tip_speed_mps.powi(2)
