@@ -18,21 +18,64 @@ struct RotorLoads {
     lambda_i_mean: f32,
     converged: bool,
     vortex_ring: bool,
+    dct_dtheta: f32,
 }
 
-// Solves every annulus at collective `theta_75` [rad] from scratch and integrates. The
-// stations are recomputed (`station_at`) rather than stored: cheaper than 20 KiB of
-// private memory per invocation.
-fn rotor_loads(d: Design, theta_75: f32) -> RotorLoads {
+// Roots the trail extrapolates from (twin of `TRAIL`).
+const TRAIL: u32 = 5u;
+
+// The trim's memory of each annulus between its rotor passes (twin of `WarmStart`): the
+// root and its slope along the local pitch at the previous pass, whose collective the
+// trim keeps; |phi| > 10 marks none (phi is within +-pi/2). One invocation's own.
+var<private> warm: array<vec2<f32>, MAX_STATIONS>;
+
+// The next root from the trail's last `len` roots `p` (newest first; twin of
+// `Trail::predict`).
+fn trail_predict(p: array<f32, 5>, len: u32) -> f32 {
+    if len == 2u {
+        return 2.0 * p[0] - p[1];
+    } else if len == 3u {
+        return 3.0 * (p[0] - p[1]) + p[2];
+    } else if len == 4u {
+        return 4.0 * (p[0] + p[2]) - 6.0 * p[1] - p[3];
+    }
+    return 5.0 * (p[0] - p[3]) + 10.0 * (p[2] - p[1]) + p[4];
+}
+
+// Solves every annulus at collective `theta_75` [rad] and integrates (twin of
+// `rotor_loads`, and with `warm_from` set, of `rotor_loads_warm`: the annuli start from
+// their roots at the collective `warm_from`, extrapolated, and leave theirs). Each
+// annulus otherwise starts from the roots of the stations inboard, extrapolated (the
+// CPU's `Trail`). The stations are recomputed (`station_at`) rather than stored.
+fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> RotorLoads {
     // -3e38 stands for the CPU's -inf (every wrapped alpha is > -pi).
-    var out = RotorLoads(0.0, 0.0, 0.0, -3.0e38, 0.0, 0.0, true, false);
+    var out = RotorLoads(0.0, 0.0, 0.0, -3.0e38, 0.0, 0.0, true, false, 0.0);
     let r0 = d.root_cutout;
     let n = min(d.radial_stations, MAX_STATIONS);
+    var trail = array<f32, 5>(0.0, 0.0, 0.0, 0.0, 0.0);
+    var trail_len = 0u;
     for (var i = 0u; i < n; i++) {
         let st = station_at(d, i);
         let theta = theta_at(d, theta_75, st.r);
-        let sol = solve_annulus(d, st, theta);
+        var start = 0.0;
+        var has_start = false;
+        if use_warm && abs(warm[i].x) < 10.0 {
+            start = warm[i].x + warm[i].y * (theta - theta_at(d, warm_from, st.r));
+            has_start = true;
+        } else if trail_len >= 2u {
+            start = trail_predict(trail, trail_len);
+            has_start = true;
+        }
+        let sol = solve_annulus(d, st, theta, start, has_start);
         let el = sol.element;
+        if sol.converged {
+            warm[i] = vec2<f32>(el.phi, sol.dphi_dtheta);
+            trail = array<f32, 5>(el.phi, trail[0], trail[1], trail[2], trail[3]);
+            trail_len = min(trail_len + 1u, TRAIL);
+        } else {
+            warm[i] = vec2<f32>(100.0, 0.0);
+            trail_len = 0u;
+        }
         let dct = 0.5 * st.sigma * el.u2 * el.cn * st.dr;
         out.ct += dct;
         out.cq += 0.5 * st.sigma * el.u2 * el.cq * st.r * st.dr;
@@ -44,6 +87,7 @@ fn rotor_loads(d: Design, theta_75: f32) -> RotorLoads {
         }
         out.converged = out.converged && sol.converged;
         out.vortex_ring = out.vortex_ring || el.vortex_ring;
+        out.dct_dtheta += 4.0 * st.r * st.dr * sol.dblade_dtheta * theta_slope(d, st.r);
     }
     // r0 < 1 (validated): both denominators are positive.
     out.stall_fraction /= max(1.0 - r0, 1e-12);
@@ -56,21 +100,35 @@ fn rotor_loads(d: Design, theta_75: f32) -> RotorLoads {
 // Highest and lowest collective the trim searches [rad] (60 deg, -30 deg).
 const THETA_MAX: f32 = 1.04719755;
 const THETA_MIN: f32 = -0.523598776;
-// Collective tolerance of the Brent refinement [rad]; the CPU's 1e-12 is below f32
+// Collective tolerance of the bracketed refinement [rad]; the CPU's 1e-12 is below f32
 // resolution of theta.
 const THETA_TOL: f32 = 1e-6;
 // Relative tolerance on CT at the trimmed collective: the CPU's 1e-10 is below the f32
 // noise of the rotor integral (~1e-6 relative); 1e-4 is well inside the 1e-3 the
 // GPU path is held to.
 const CT_REL_TOL: f32 = 1e-4;
-// Bound on secant steps while bracketing (the CPU's `trim::MAX_BRACKET_STEPS`; renamed,
-// WGSL has one namespace and annulus.wgsl has its own `MAX_BRACKET_STEPS`).
+// Largest Newton step on the collective at the trimmed collective [rad]: the CPU's 1e-9
+// is below f32 resolution; 1e-5 rad (6e-4 deg) holds the collective well inside the
+// 0.01 deg the GPU path is held to where CT(theta) is flat.
+const THETA_STEP_TOL: f32 = 1e-5;
+// Largest collective step while searching upward [rad] (3 deg).
+const MAX_UP_STEP: f32 = 0.0523598776;
+// Step down from a point above the target where CT does not rise [rad] (1 deg).
+const DOWN_STEP: f32 = 0.0174532925;
+// Bound on the search steps before the target is bracketed (the CPU's
+// `trim::MAX_BRACKET_STEPS`; renamed, WGSL has one namespace and annulus.wgsl has its own
+// `MAX_BRACKET_STEPS`).
 const TRIM_MAX_BRACKET_STEPS: u32 = 40u;
+// Bound on the rotor passes of the bracketed refinement.
+const MAX_REFINE_PASSES: u32 = 100u;
 // Golden-section iterations of the maximum-thrust search: 40 instead of the CPU's 60,
 // 0.618^40 ~ 4e-9 of the interval is already below f32 resolution of theta.
 const GOLDEN_ITER: u32 = 40u;
-// One degree [rad].
-const ONE_DEG: f32 = 0.0174532925;
+// How much steeper than the slopes at its ends a fall of CT must be to be a jump.
+const JUMP_RATIO: f32 = 10.0;
+// Most rotor passes of one trim: the search, the golden section with its extra points,
+// the refinement.
+const MAX_TRIM_PASSES: u32 = TRIM_MAX_BRACKET_STEPS + GOLDEN_ITER + MAX_REFINE_PASSES + 8u;
 
 // The trimmed state.
 struct TrimOutcome {
@@ -80,189 +138,274 @@ struct TrimOutcome {
     unreachable: bool,
 }
 
-// One evaluation of the trim: the CPU's tuple `(theta, f, loads)`.
+// One iterate of the trim: the CPU's `Point`.
 struct TrimPoint {
     theta: f32,
     f: f32,
     loads: RotorLoads,
 }
 
-// Closed-form starting collective and dCT/dtheta_75 (the CPU's tuple).
-struct Estimate {
-    theta: f32,
-    slope: f32,
-}
-
-// The CPU's `eval` closure: loads at `theta` and the distance to the target.
-fn trim_eval(d: Design, theta: f32, ct_target: f32) -> TrimPoint {
-    let loads = rotor_loads(d, theta);
-    return TrimPoint(theta, loads.ct - ct_target, loads);
-}
-
-// Closed-form starting collective and dCT/dtheta_75 (uniform inflow, linear lift).
-fn initial_estimate(d: Design, ct: f32) -> Estimate {
+// Closed-form starting collective (uniform inflow, linear lift).
+fn initial_estimate(d: Design, ct: f32) -> f32 {
     let a = lift_slope_at(d.polar, 0.75 * tip_mach(d));
     let sa = d.solidity * a;
-    let li = max(ideal_induced_inflow(ct, d.lambda_c), 1e-4);
-    let theta = 6.0 * ct / sa + 1.5 * (d.lambda_c + li) + d.polar.alpha0;
-    let slope = (sa / 6.0) / (1.0 + sa / (16.0 * li));
-    return Estimate(clamp(theta, THETA_MIN, THETA_MAX), slope);
+    // A mean lift coefficient 6 CT / sigma beyond 0.9 cl_max is past the stall peak.
+    let ct_c = min(ct, 0.15 * d.solidity * d.polar.cl_max);
+    let li = max(ideal_induced_inflow(ct_c, d.lambda_c), 1e-4);
+    let theta = 6.0 * ct_c / sa + 1.5 * (d.lambda_c + li) + d.polar.alpha0;
+    return clamp(theta, THETA_MIN, THETA_MAX);
 }
 
-// Solves CT(theta_75) = ct_target. Converged means the collective bracket closed and
-// CT meets the target to CT_REL_TOL.
+// Phases of `trim`: what the point just evaluated is.
+const TR_SEARCH: u32 = 0u;
+const TR_REFINE: u32 = 1u;
+// The maximum-thrust search: its lower point, its two first points, its iterations, the
+// point one step beyond, the left end of the refinement.
+const TR_MAX_LO: u32 = 2u;
+const TR_GOLDEN_1: u32 = 3u;
+const TR_GOLDEN_2: u32 = 4u;
+const TR_GOLDEN: u32 = 5u;
+const TR_BEYOND: u32 = 6u;
+const TR_LEFT: u32 = 7u;
+
+// The refinement's state (twin of `refine`): the bracket and the last two steps.
+struct Refine {
+    lo: TrimPoint,
+    hi: TrimPoint,
+    step_last: f32,
+    step_before: f32,
+    passes: u32,
+}
+
+// The start of the refinement of the bracket `other`, `start` (opposite signs).
+fn refine_begin(other: TrimPoint, start: TrimPoint) -> Refine {
+    if start.f < 0.0 {
+        return Refine(start, other, 3.0e38, 3.0e38, 0u);
+    }
+    return Refine(other, start, 3.0e38, 3.0e38, 0u);
+}
+
+// One pass of the refinement at `p`: the next collective, or -1e30 where `p` ends it.
+fn refine_next(rf: ptr<function, Refine>, p: TrimPoint, ct_target: f32) -> f32 {
+    if p.f == 0.0 || met(p, ct_target) {
+        return -1.0e30;
+    }
+    if p.f < 0.0 {
+        (*rf).lo = p;
+    } else {
+        (*rf).hi = p;
+    }
+    (*rf).passes += 1u;
+    if abs((*rf).hi.theta - (*rf).lo.theta) <= THETA_TOL || (*rf).passes > MAX_REFINE_PASSES {
+        return -1.0e30;
+    }
+    var step = 3.0e38;
+    if abs(p.loads.dct_dtheta) > 1e-30 {
+        step = -p.f / p.loads.dct_dtheta;
+    }
+    let next = p.theta + step;
+    let inside = (next - (*rf).lo.theta) * (next - (*rf).hi.theta) < 0.0;
+    var theta = 0.5 * ((*rf).lo.theta + (*rf).hi.theta);
+    if inside && abs(step) <= 0.5 * abs((*rf).step_before) {
+        theta = next;
+    }
+    (*rf).step_before = (*rf).step_last;
+    (*rf).step_last = theta - p.theta;
+    return theta;
+}
+
+// Every annulus converged, CT meets the target to CT_REL_TOL, and the Newton step is
+// within THETA_STEP_TOL.
+fn met(p: TrimPoint, ct_target: f32) -> bool {
+    return p.loads.converged && abs(p.f) <= CT_REL_TOL * ct_target
+        && abs(p.f) <= THETA_STEP_TOL * abs(p.loads.dct_dtheta);
+}
+
+// The golden section's state (twin of `max_thrust`): the interval, its two points and
+// which of them the point being evaluated replaces, the search's points below (`lo`)
+// and at (`hi_theta`) the fall of CT, and the interval's extended start `a0`.
+struct Golden {
+    a: f32,
+    b: f32,
+    p1: TrimPoint,
+    p2: TrimPoint,
+    new_is_p1: bool,
+    lo: TrimPoint,
+    hi_theta: f32,
+    a0: f32,
+    it: u32,
+}
+
+// The golden section between the points before (`lo`) and after (`hi`) a fall of CT:
+// the maximum lies left of `hi`; the interval widens left by one width so it is inside.
+fn golden_begin(lo: TrimPoint, hi: TrimPoint) -> Golden {
+    let a0 = max(lo.theta - (hi.theta - lo.theta), THETA_MIN);
+    return Golden(a0, hi.theta, lo, lo, true, lo, hi.theta, a0, 0u);
+}
+
+// Solves CT(theta_75) = ct_target (twin of `trim`, with `refine` and `max_thrust`), as
+// one loop around a single rotor pass, each warm-started from the one before.
 fn trim(d: Design, ct_target: f32) -> TrimOutcome {
-    let est = initial_estimate(d, ct_target);
-    let theta0 = est.theta;
-    let p0 = trim_eval(d, theta0, ct_target);
-    // (theta, f, loads) of the two latest points, `lo` below `hi` in theta.
-    // slope > 0: solidity and lift slope are validated positive.
-    let theta1 = clamp(theta0 - p0.f / est.slope, THETA_MIN, THETA_MAX);
-    var p1 = p0;
-    if theta1 != theta0 {
-        p1 = trim_eval(d, theta1, ct_target);
-    }
-    var lo = p0;
-    var hi = p1;
-    if lo.theta > hi.theta {
-        let t = lo; lo = hi; hi = t;
-    }
-    var steps = 0u;
-    // Bounded: every pass either returns or takes a step, and steps > 40 returns.
-    while (lo.f > 0.0) == (hi.f > 0.0) && lo.f != 0.0 && hi.f != 0.0 {
-        steps += 1u;
-        let rising = hi.f > lo.f;
-        if lo.f < 0.0 {
-            // Below target: go up, unless CT stopped rising (a maximum lies near).
-            if !rising && hi.theta > lo.theta {
-                return max_thrust(d, lo, hi, ct_target);
-            }
-            if hi.theta >= THETA_MAX || steps > TRIM_MAX_BRACKET_STEPS {
-                return TrimOutcome(hi.theta, hi.loads, true, true);
-            }
-            // rising: hi.f > lo.f, the denominator is positive.
-            var secant = 0.0;
-            if rising {
-                secant = -hi.f * (hi.theta - lo.theta) / (hi.f - lo.f);
-            }
-            let step = max(max(1.5 * secant, ONE_DEG), hi.theta - lo.theta);
-            let theta = min(hi.theta + step, THETA_MAX);
-            let p = trim_eval(d, theta, ct_target);
-            lo = hi;
-            hi = p;
-        } else {
-            // Above target: go down.
-            if lo.theta <= THETA_MIN || steps > TRIM_MAX_BRACKET_STEPS {
-                return TrimOutcome(lo.theta, lo.loads, true, true);
-            }
-            var secant = 0.0;
-            if rising {
-                secant = lo.f * (hi.theta - lo.theta) / (hi.f - lo.f);
-            }
-            let step = max(max(1.5 * secant, ONE_DEG), hi.theta - lo.theta);
-            let theta = max(lo.theta - step, THETA_MIN);
-            let p = trim_eval(d, theta, ct_target);
-            hi = lo;
-            lo = p;
-        }
-    }
-    let root = brent_theta(d, ct_target, lo, hi);
-    return TrimOutcome(root.x, root.aux, met(root, ct_target), false);
-}
-
-// The CPU's `met` closure: Brent converged, every annulus converged, CT on target.
-fn met(root: ThetaRoot, ct_target: f32) -> bool {
-    return root.converged && root.aux.converged && abs(root.fx) <= CT_REL_TOL * ct_target;
-}
-
-// Golden-section search for the maximum of CT between the points before and after a
-// fall of CT; then either refines the trim below the maximum or flags the target
-// unreachable at the maximum.
-fn max_thrust(d: Design, lo: TrimPoint, hi: TrimPoint, ct_target: f32) -> TrimOutcome {
-    // The maximum lies left of `hi`; widen left by one interval so it is inside.
-    let width = hi.theta - lo.theta;
-    let a0 = max(lo.theta - width, THETA_MIN);
-    var a = a0;
-    var b = hi.theta;
     let g = 0.618033989;
-    var x1 = b - g * (b - a);
-    var x2 = a + g * (b - a);
-    var p1 = trim_eval(d, x1, ct_target);
-    var p2 = trim_eval(d, x2, ct_target);
-    for (var it = 0u; it < GOLDEN_ITER; it++) {
-        if p1.f > p2.f {
-            b = x2;
-            x2 = x1;
-            p2 = p1;
-            x1 = b - g * (b - a);
-            p1 = trim_eval(d, x1, ct_target);
-        } else {
-            a = x1;
-            x1 = x2;
-            p1 = p2;
-            x2 = a + g * (b - a);
-            p2 = trim_eval(d, x2, ct_target);
+    var phase = TR_SEARCH;
+    var theta = initial_estimate(d, ct_target);
+    var warm_from = theta;
+    var use_warm = false;
+    var p: TrimPoint;
+    var prev: TrimPoint;
+    var has_prev = false;
+    var steps = 0u;
+    var rf: Refine;
+    var gs: Golden;
+    for (var k = 0u; k < MAX_TRIM_PASSES; k++) {
+        let loads = rotor_loads(d, theta, warm_from, use_warm);
+        warm_from = theta;
+        use_warm = true;
+        let q = TrimPoint(theta, loads.ct - ct_target, loads);
+        switch phase {
+            case TR_SEARCH: {
+                p = q;
+                if p.f == 0.0 || met(p, ct_target) {
+                    return TrimOutcome(p.theta, p.loads, met(p, ct_target), false);
+                }
+                if has_prev && (prev.f > 0.0) != (p.f > 0.0) {
+                    // The target lies between the last two iterates.
+                    rf = refine_begin(prev, p);
+                    theta = refine_next(&rf, p, ct_target);
+                    phase = TR_REFINE;
+                } else if steps > TRIM_MAX_BRACKET_STEPS {
+                    return TrimOutcome(p.theta, p.loads, true, true);
+                } else {
+                    steps += 1u;
+                    let dct = p.loads.dct_dtheta;
+                    if p.f < 0.0 {
+                        // Below target: go up, unless CT stopped rising (its slope, or a
+                        // fall from the iterate below that is not a jump).
+                        var falls = false;
+                        if has_prev && prev.theta < p.theta {
+                            let fall = (prev.f - p.f) / (p.theta - prev.theta);
+                            falls = fall >= 0.0 && fall <= JUMP_RATIO * max(prev.loads.dct_dtheta, dct);
+                        }
+                        if dct <= 0.0 || falls {
+                            if has_prev && prev.theta < p.theta {
+                                gs = golden_begin(prev, p);
+                                theta = gs.b - g * (gs.b - gs.a);
+                                phase = TR_GOLDEN_1;
+                            } else {
+                                theta = max(p.theta - MAX_UP_STEP, THETA_MIN);
+                                phase = TR_MAX_LO;
+                            }
+                        } else if p.theta >= THETA_MAX {
+                            return TrimOutcome(p.theta, p.loads, true, true);
+                        } else {
+                            theta = min(p.theta + min(-p.f / dct, MAX_UP_STEP), THETA_MAX);
+                        }
+                    } else {
+                        // Above target: go down.
+                        if p.theta <= THETA_MIN {
+                            return TrimOutcome(p.theta, p.loads, true, true);
+                        }
+                        var step = -DOWN_STEP;
+                        if dct > 0.0 {
+                            step = -p.f / dct;
+                        }
+                        theta = max(p.theta + step, THETA_MIN);
+                    }
+                    prev = p;
+                    has_prev = true;
+                }
+            }
+            case TR_REFINE: {
+                p = q;
+                theta = refine_next(&rf, p, ct_target);
+                if theta < -1.0e29 {
+                    return TrimOutcome(p.theta, p.loads, met(p, ct_target), false);
+                }
+            }
+            case TR_MAX_LO: {
+                gs = golden_begin(q, p);
+                theta = gs.b - g * (gs.b - gs.a);
+                phase = TR_GOLDEN_1;
+            }
+            case TR_GOLDEN_1: {
+                gs.p1 = q;
+                theta = gs.a + g * (gs.b - gs.a);
+                phase = TR_GOLDEN_2;
+            }
+            case TR_GOLDEN_2, TR_GOLDEN: {
+                if phase == TR_GOLDEN_2 || !gs.new_is_p1 {
+                    gs.p2 = q;
+                } else {
+                    gs.p1 = q;
+                }
+                phase = TR_GOLDEN;
+                if gs.it < GOLDEN_ITER {
+                    gs.it += 1u;
+                    // Narrow toward the larger CT and evaluate the new inner point.
+                    if gs.p1.f > gs.p2.f {
+                        gs.b = gs.p2.theta;
+                        gs.p2 = gs.p1;
+                        theta = gs.b - g * (gs.b - gs.a);
+                        gs.new_is_p1 = true;
+                    } else {
+                        gs.a = gs.p1.theta;
+                        gs.p1 = gs.p2;
+                        theta = gs.a + g * (gs.b - gs.a);
+                        gs.new_is_p1 = false;
+                    }
+                } else {
+                    p = gs.p2;
+                    if gs.p1.f > gs.p2.f {
+                        p = gs.p1;
+                    }
+                    if p.f < 0.0 {
+                        // A maximum below the target, unless CT rises above it one upward
+                        // step further.
+                        theta = min(gs.hi_theta + MAX_UP_STEP, THETA_MAX);
+                        if theta <= gs.hi_theta {
+                            return TrimOutcome(p.theta, p.loads, true, true);
+                        }
+                        phase = TR_BEYOND;
+                    } else if gs.lo.theta < p.theta {
+                        // Reachable: CT crosses the target left of the maximum.
+                        if gs.lo.f > 0.0 {
+                            return TrimOutcome(p.theta, p.loads, false, false);
+                        }
+                        rf = refine_begin(p, gs.lo);
+                        theta = refine_next(&rf, gs.lo, ct_target);
+                        phase = TR_REFINE;
+                    } else {
+                        theta = gs.a0;
+                        phase = TR_LEFT;
+                    }
+                }
+            }
+            case TR_BEYOND: {
+                if q.f <= p.f {
+                    return TrimOutcome(p.theta, p.loads, true, true);
+                }
+                // CT rises past a dip: the search goes on from there (the point is taken
+                // again as a search point, from its own warm start).
+                prev = p;
+                has_prev = true;
+                theta = q.theta;
+                phase = TR_SEARCH;
+            }
+            default: {
+                // TR_LEFT: the interval's extended start, left of the maximum.
+                if q.f > 0.0 {
+                    return TrimOutcome(p.theta, p.loads, false, false);
+                }
+                rf = refine_begin(p, q);
+                theta = refine_next(&rf, q, ct_target);
+                if theta < -1.0e29 {
+                    return TrimOutcome(q.theta, q.loads, met(q, ct_target), false);
+                }
+                phase = TR_REFINE;
+            }
         }
     }
-    var best = p2;
-    if p1.f > p2.f {
-        best = p1;
-    }
-    let theta_max = best.theta;
-    if best.f < 0.0 {
-        return TrimOutcome(theta_max, best.loads, true, true);
-    }
-    // Reachable: CT crosses the target left of the maximum, from a point below target.
-    var left = lo;
-    if !(lo.theta < theta_max) {
-        left = trim_eval(d, a0, ct_target);
-    }
-    if left.f > 0.0 {
-        return TrimOutcome(theta_max, best.loads, false, false);
-    }
-    let root = brent_theta(d, ct_target, left, best);
-    return TrimOutcome(root.x, root.aux, met(root, ct_target), false);
-}
-
-// A root of the trim (twin of `cpu::brent::Root<RotorLoads>`).
-struct ThetaRoot {
-    x: f32,
-    fx: f32,
-    aux: RotorLoads,
-    converged: bool,
-}
-
-// `cpu::brent::brent` on the trim residual with tol = THETA_TOL and at most 100
-// iterations (the shared `common/brent.wgsl`); `aux` (the loads) follows the point b,
-// `aux_a` and `aux_c` the points a and c.
-fn brent_theta(d: Design, ct_target: f32, lo: TrimPoint, hi: TrimPoint) -> ThetaRoot {
-    var br = brent_begin(lo.theta, lo.f, hi.theta, hi.f);
-    var aux_a = lo.loads;
-    var aux = hi.loads;
-    if brent_swaps(lo.f, hi.f) {
-        aux_a = hi.loads;
-        aux = lo.loads;
-    }
-    var aux_c = aux_a;
-    for (var it = 0u; it < 100u; it++) {
-        let moves = brent_step(&br, THETA_TOL, false);
-        if (moves & BRENT_C_FROM_A) != 0u {
-            aux_c = aux_a;
-        }
-        if (moves & BRENT_ROTATE) != 0u {
-            aux_a = aux;
-            aux = aux_c;
-            aux_c = aux_a;
-        }
-        if (moves & BRENT_CONVERGED) != 0u {
-            return ThetaRoot(br.b, br.fb, aux, true);
-        }
-        aux_a = aux;
-        let p = trim_eval(d, br.b, ct_target);
-        br.fb = p.f;
-        aux = p.loads;
-    }
-    return ThetaRoot(br.b, br.fb, aux, false);
+    return TrimOutcome(p.theta, p.loads, false, false);
 }
 
 // ---- cpu/hover.rs ----
@@ -285,7 +428,7 @@ fn evaluate_hover(d: Design) -> HoverRecord {
         loads = t.loads;
     } else {
         theta_75 = d.collective;
-        loads = rotor_loads(d, theta_75);
+        loads = rotor_loads(d, theta_75, theta_75, false);
     }
     if !loads.converged {
         bits |= STATUS_NOT_CONVERGED;

@@ -1,151 +1,50 @@
-// Blade-element/momentum balance of one annulus in axial flight, solved for the inflow
-// angle. Twin of `src/cpu/annulus.rs` (see there for the residual and the physical-root
-// rule: the natural bracket [phi_c, phi_z] between the zero-induction and zero-lift
-// angles, else a walk outward from phi_c), with the Brent loop of `src/cpu/brent.rs`
-// shared as `common/brent.wgsl` (driven by `brent_start`, `brent_advance`), since WGSL
-// cannot pass the residual as a function. `solve_annulus` visits the CPU's points in the
-// CPU's order, as one loop.
+// The annulus solve in axial flight. Twin of `src/cpu/annulus.rs` (Newton where the
+// bracket holds one root) and `src/cpu/brackets.rs` (the bracket search elsewhere; see
+// there for the rules), with the Brent loop of `src/cpu/brent.rs` shared as
+// `common/brent.wgsl` (driven by `brent_start`, `brent_advance`), since WGSL cannot pass
+// the residual as a function. `solve_annulus` is one loop around a single `element`
+// call, a state machine (`phase`) over the CPU's points in the CPU's order: drivers
+// inline every function, and a dozen call sites of `element`, inlined at each of the
+// trim's evaluations, made the kernel's code, and its compile time, many times larger.
 
 // Absolute tolerance of the inflow angle [rad]: f32 resolves phi to ~1e-7, the CPU's
 // 1e-13 is out of reach.
 const PHI_TOL: f32 = 1e-6;
 // Iteration bound of the Brent solve.
 const MAX_BRENT_ITER: u32 = 100u;
+// Bound on the evaluations of one Newton solve.
+const MAX_NEWTON_EVALS: u32 = 100u;
 // Twin of GUESS_STEP: the first step from the closed-form estimate, as a fraction of its
 // induced angle.
 const GUESS_STEP: f32 = 0.05;
 // Iteration bound of the outward bracket search.
 const MAX_BRACKET_STEPS: u32 = 60u;
+// Twin of DX_LINEAR for f32: a correction taken unseen where K dx^2 < tol1 / 4 (the
+// CPU's 1e-7 scaled with sqrt(PHI_TOL)).
+const DX_LINEAR: f32 = 3e-4;
 // Most passes of the loop of one annulus solve: phi_c, the estimate, its step, phi_z, the
-// pass that reuses phi_z, the walk's start and steps, the Brent iterations (one spare).
-const MAX_ANNULUS_EVALS: u32 = 7u + MAX_BRACKET_STEPS + MAX_BRENT_ITER;
+// pass that reuses phi_z, the walk's steps, the Brent and Newton iterations (one spare).
+const MAX_ANNULUS_EVALS: u32 = 8u + MAX_BRACKET_STEPS + MAX_BRENT_ITER + MAX_NEWTON_EVALS;
 // Closest approach of phi to +-pi/2 in full-angle mode. The CPU's pi/2 - 1e-9 rounds to
 // f32(pi/2) > pi/2, where cos(phi) < 0; pi/2 - 1e-4 keeps cos(phi) >= ~1e-4 > 0.
 const PHI_EDGE: f32 = 1.5707;
-// Lower bound of k' in the swirl relation a' = k'/(1 + k').
-const SWIRL_K_MIN: f32 = -0.5;
 
-// One radial station: the fixed geometry of its annulus.
-struct Station {
-    r: f32,
-    dr: f32,
-    sigma: f32,
-    tip_k: f32,
-    hub_k: f32,
-}
-
-// The flow at one station for one inflow angle.
-struct Element {
-    phi: f32,
-    lambda: f32,
-    u2: f32,
-    alpha: f32,
-    cl: f32,
-    cd: f32,
-    loss: f32,
-    cn: f32,
-    cq: f32,
-    stalled: bool,
-    vortex_ring: bool,
-}
-
-// Station `i` of `radial_stations` equal annuli from the cut-out to the tip: the body of
-// the CPU's `stations` loop (`src/cpu/rotor.rs`).
-fn station_at(d: Design, i: u32) -> Station {
-    let n = f32(d.radial_stations);
-    let r0 = d.root_cutout;
-    let dr = (1.0 - r0) / n;
-    let half_n = 0.5 * d.blades;
-    let r = r0 + (f32(i) + 0.5) * dr;
-    var tip_k = 0.0;
-    if d.tip_loss {
-        tip_k = half_n * (1.0 - r) / r;
-    }
-    var hub_k = 0.0;
-    if d.hub_loss && r0 > 0.0 {
-        hub_k = half_n * (r - r0) / r0;
-    }
-    return Station(r, dr, sigma_at(d, r), tip_k, hub_k);
-}
-
-// Residual with its element (twin of the tuple returned by `element`).
-struct ElementEval {
-    residual: f32,
-    el: Element,
-}
-
-// A solved annulus.
+// A solved annulus (twin of `AnnulusSolution`).
 struct AnnulusSolution {
     element: Element,
     converged: bool,
+    dphi_dtheta: f32,
+    dblade_dtheta: f32,
 }
 
-// Prandtl's loss factor (2/pi) acos(exp(-k / |sin phi|)), 1 where k = 0.
-fn prandtl(k: f32, abs_sin_phi: f32) -> f32 {
-    if k <= 0.0 {
-        return 1.0;
+// The solution at `ev`, with its slopes (twin of `AnnulusSolution::at`).
+fn solution_at(ev: ElementEval, converged: bool) -> AnnulusSolution {
+    let s = ev.slopes;
+    var dphi = 0.0;
+    if abs(s.residual_phi) > 1e-30 {
+        dphi = -s.residual_theta / s.residual_phi;
     }
-    // f32 twin of the CPU's 1e-300: below it k / |sin phi| is huge and F = 1 anyway.
-    if abs_sin_phi <= 1e-30 {
-        return 1.0;
-    }
-    let f = k / abs_sin_phi;
-    // exp(-f) is in [0, 1] for f > 0; the clamp keeps acos in its domain regardless.
-    return (2.0 / PI) * acos(clamp(exp(-f), 0.0, 1.0));
-}
-
-// Blade element and momentum at inflow angle `phi`; the residual with the element.
-fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
-    let r = st.r;
-    // phi is within +-PHI_EDGE in full-angle mode: sin/cos need no further reduction.
-    var sin_phi = phi;
-    var cos_phi = 1.0;
-    if !d.small_angle {
-        sin_phi = sin(phi);
-        cos_phi = cos(phi);
-    }
-    let alpha = theta - phi;
-    let loss = prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi));
-    // Local Mach from the resultant without swirl (swirl changes it by well under 1 %).
-    let mach = tip_mach(d) * r / max(abs(cos_phi), 1e-12);
-    let sec = section_polar(d, alpha, mach);
-    var cn: f32;
-    var cq: f32;
-    if d.small_angle {
-        cn = sec.cl;
-        cq = sec.cl * phi + sec.cd;
-    } else {
-        cn = sec.cl * cos_phi - sec.cd * sin_phi;
-        cq = sec.cl * sin_phi + sec.cd * cos_phi;
-    }
-    var a_prime = 0.0;
-    if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * abs(sin_phi) * cos_phi;
-        // f32 twin of the CPU's 1e-300.
-        if denom > 1e-30 {
-            // k >= -1/2, so 1 + k >= 1/2.
-            let k = max(st.sigma * cq / denom, SWIRL_K_MIN);
-            a_prime = k / (1.0 + k);
-        }
-    }
-    let ut = r * (1.0 - a_prime);
-    var lambda: f32;
-    var u2: f32;
-    if d.small_angle {
-        lambda = r * phi;
-        u2 = r * r;
-    } else {
-        // cos(phi) >= cos(PHI_EDGE) > 0 here; the floor only documents it.
-        let c = max(cos_phi, 1e-6);
-        lambda = ut * sin_phi / c;
-        u2 = ut * ut / (c * c);
-    }
-    // r > 0 at every midpoint station.
-    let blade = st.sigma * u2 * cn / (8.0 * r);
-    let mom = momentum_loading(lambda - d.lambda_c, d.lambda_c);
-    let residual = blade - loss * mom.loading;
-    let el = Element(phi, lambda, u2, alpha, sec.cl, sec.cd, loss, cn, cq, sec.stalled, mom.vortex_ring);
-    return ElementEval(residual, el);
+    return AnnulusSolution(ev.el, converged, dphi, s.blade_phi * dphi + s.blade_theta);
 }
 
 // Zero-induction inflow angle atan2(lambda_c, r) (small-angle: lambda_c / r).
@@ -187,7 +86,7 @@ fn closed_form_phi(d: Design, st: Station, theta: f32) -> f32 {
     return atan2(lambda, r);
 }
 
-// `phi` clamped to +-PHI_EDGE in full-angle mode (the CPU's `limit` closure).
+// `phi` clamped to +-PHI_EDGE in full-angle mode (the CPU's `limit`).
 fn limit(d: Design, phi: f32) -> f32 {
     if d.small_angle {
         return phi;
@@ -195,9 +94,14 @@ fn limit(d: Design, phi: f32) -> f32 {
     return clamp(phi, -PHI_EDGE, PHI_EDGE);
 }
 
-// Whether `phi` lies strictly between `phi_c` and `far` on side `s` (the CPU's `inside`).
-fn inside(phi: f32, far: f32, phi_c: f32, s: f32) -> bool {
-    return s * (phi - phi_c) > 0.0 && s * (far - phi) > 0.0;
+// Brent's tolerance form 2 eps |x| + PHI_TOL / 2 (the CPU's `tol1`).
+fn tol1(x: f32) -> f32 {
+    return 2.0 * F32_EPSILON * abs(x) + 0.5 * PHI_TOL;
+}
+
+// Whether `phi` lies strictly between `lo` and `hi` on side `s`.
+fn inside(phi: f32, lo: f32, hi: f32, s: f32) -> bool {
+    return s * (phi - lo) > 0.0 && s * (hi - phi) > 0.0;
 }
 
 // `f` is zero or of the sign opposite to `s` (the CPU's `opposite`).
@@ -213,28 +117,35 @@ const PH_STEP_TOWARD_Z: u32 = 3u;
 const PH_ZERO_LIFT: u32 = 4u;
 const PH_WALK: u32 = 5u;
 const PH_BRENT: u32 = 6u;
+const PH_NEWTON: u32 = 7u;
+
+// Where a Newton solve that finds no sign change up to zero lift hands over: the
+// bracket search from the estimate (the attached case), or on from the estimate, whose
+// residual had the sign of zero induction's (its fast path).
+const FROM_ATTACHED: u32 = 0u;
+const FROM_ESTIMATE: u32 = 1u;
 
 // The Brent solve of an annulus (`cpu::brent::brent` with tol = PHI_TOL, the shared
-// `common/brent.wgsl`) with the elements of its points: `el_a`, `el_b`, `el_cc` belong to
-// a, b, c.
+// `common/brent.wgsl`) with the evaluations of its points: `ev_a`, `ev_b`, `ev_cc` belong
+// to a, b, c.
 struct BrentState {
     core: Brent,
-    el_a: Element,
-    el_b: Element,
-    el_cc: Element,
+    ev_a: ElementEval,
+    ev_b: ElementEval,
+    ev_cc: ElementEval,
     it: u32,
 }
 
-// The start of `brent` on [a, b] with the elements of both ends.
-fn brent_start(a: f32, fa: f32, el_a: Element, b: f32, fb: f32, el_b: Element) -> BrentState {
-    let core = brent_begin(a, fa, b, fb);
-    if brent_swaps(fa, fb) {
-        return BrentState(core, el_b, el_a, el_b, 0u);
+// The start of `brent` on [a, b] with the evaluations of both ends.
+fn brent_start(a: f32, ev_a: ElementEval, b: f32, ev_b: ElementEval) -> BrentState {
+    let core = brent_begin(a, ev_a.residual, b, ev_b.residual);
+    if brent_swaps(ev_a.residual, ev_b.residual) {
+        return BrentState(core, ev_b, ev_a, ev_b, 0u);
     }
-    return BrentState(core, el_a, el_b, el_a, 0u);
+    return BrentState(core, ev_a, ev_b, ev_a, 0u);
 }
 
-// One Brent iteration up to its evaluation, the elements following their points: true
+// One Brent iteration up to its evaluation, the evaluations following their points: true
 // when b has converged; else b moved on to the next point to evaluate.
 fn brent_advance(st: ptr<function, BrentState>) -> bool {
     // Through a local: naga's SPIR-V writer cannot pass `&(*st).core` on.
@@ -242,49 +153,160 @@ fn brent_advance(st: ptr<function, BrentState>) -> bool {
     let moves = brent_step(&core, PHI_TOL, false);
     (*st).core = core;
     if (moves & BRENT_C_FROM_A) != 0u {
-        (*st).el_cc = (*st).el_a;
+        (*st).ev_cc = (*st).ev_a;
     }
     if (moves & BRENT_ROTATE) != 0u {
-        (*st).el_a = (*st).el_b;
-        (*st).el_b = (*st).el_cc;
-        (*st).el_cc = (*st).el_a;
+        (*st).ev_a = (*st).ev_b;
+        (*st).ev_b = (*st).ev_cc;
+        (*st).ev_cc = (*st).ev_a;
     }
     if (moves & BRENT_CONVERGED) != 0u {
         return true;
     }
-    (*st).el_a = (*st).el_b;
+    (*st).ev_a = (*st).ev_b;
     return false;
 }
 
-// Solves the annulus at pitch `theta`: the natural bracket [phi_c, phi_z] where it
-// exists, tightened by a GUESS_STEP step from the closed-form estimate; else the
-// outward walk; then Brent. The same points in the same order as the CPU's
-// `solve_annulus` (with its `brent`), written as one loop around a single `element`
-// call: every pipeline inlines all functions, and the CPU's shape (a dozen call sites
-// of `element`, inlined at each of the trim's evaluations) made the kernel's code, and
-// its compile time, many times larger. `phase` says what the point `x` just evaluated
-// is; the walk's first point phi_z reuses the element already evaluated there.
-fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
+// A Newton solve inside a bracket that holds at most one root (twin of `Bracket` and the
+// state of `newton`): `a` of the sign s, `b` of the opposite sign once seen (`has_b`),
+// the far end `far` (of the opposite sign where `has_b` from the start), the point `y`
+// (residual `f_y`) before the current one, the last two corrections, and whether the
+// current point is the start or a Newton step.
+struct NewtonState {
+    a: f32,
+    b: f32,
+    has_b: bool,
+    far: f32,
+    y: f32,
+    f_y: f32,
+    dx_last: f32,
+    dx_before: f32,
+    newton_point: bool,
+    evals: u32,
+    origin: u32,
+}
+
+// A Newton solve from `lo` (angle, residual) to `far`.
+fn newton_begin(lo: f32, f_lo: f32, far: f32, far_opposite: bool, origin: u32) -> NewtonState {
+    return NewtonState(lo, far, far_opposite, far, lo, f_lo, 3.0e38, 3.0e38, true, 0u, origin);
+}
+
+// What one Newton iteration on the point `x` just evaluated decided (twin of the body of
+// `newton`'s loop).
+struct NewtonStep {
+    // The solve ended: `root` (the point, or its first-order step) converged or not.
+    done: bool,
+    converged: bool,
+    root: ElementEval,
+    // The far end showed no sign change: hand over (`origin`).
+    hand_over: bool,
+    // Else the next point.
+    next: f32,
+}
+
+// One Newton iteration at `x` (evaluation `ev`) inside `nt` on side `s`.
+fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32) -> NewtonStep {
+    let f = ev.residual;
+    (*nt).evals += 1u;
+    if f == 0.0 {
+        return NewtonStep(true, true, ev, false, x);
+    }
+    if sign(f) == s {
+        if x == (*nt).far && !(*nt).has_b {
+            return NewtonStep(false, false, ev, true, x);
+        }
+        (*nt).a = x;
+    } else {
+        (*nt).b = x;
+        (*nt).has_b = true;
+    }
+    let slopes = ev.slopes;
+    // slope 0: an infinite correction, which the bracket test below refuses.
+    var dx = 3.0e38;
+    if abs(slopes.residual_phi) > 1e-30 {
+        dx = -f / slopes.residual_phi;
+    }
+    if abs(dx) <= tol1(x) {
+        // Converged: the last correction applied to the element (to first order).
+        return NewtonStep(true, true, ElementEval(f, advanced(ev.el, slopes.el, dx), slopes), false, x + dx);
+    }
+    if (*nt).newton_point && abs(dx) <= DX_LINEAR && 2.0 * abs(dx) <= slopes.smooth_phi {
+        let h = (*nt).y - x;
+        let curvature = 2.0 * ((*nt).f_y - f - slopes.residual_phi * h) / max(h * h, 1e-30);
+        if abs(curvature / (2.0 * slopes.residual_phi)) * dx * dx <= 0.25 * tol1(x) {
+            let root = ElementEval(f, advanced(ev.el, slopes.el, dx), slopes);
+            return NewtonStep(true, true, root, false, x + dx);
+        }
+    }
+    (*nt).y = x;
+    (*nt).f_y = f;
+    if (*nt).has_b && abs((*nt).b - (*nt).a) <= 2.0 * tol1(x) {
+        return NewtonStep(true, true, ev, false, x);
+    }
+    if (*nt).evals >= MAX_NEWTON_EVALS {
+        return NewtonStep(true, false, ev, false, x);
+    }
+    let next = x + dx;
+    var hi = (*nt).far;
+    if (*nt).has_b {
+        hi = (*nt).b;
+    }
+    // Newton while it stays inside and at least halves every second step.
+    if inside(next, (*nt).a, hi, s) && abs(dx) <= 0.5 * abs((*nt).dx_before) {
+        (*nt).dx_before = (*nt).dx_last;
+        (*nt).dx_last = dx;
+        (*nt).newton_point = true;
+        return NewtonStep(false, false, ev, false, next);
+    }
+    var to = (*nt).far;
+    if (*nt).has_b {
+        to = 0.5 * ((*nt).a + (*nt).b);
+    }
+    (*nt).dx_before = (*nt).dx_last;
+    (*nt).dx_last = to - x;
+    (*nt).newton_point = false;
+    return NewtonStep(false, false, ev, false, to);
+}
+
+// The Newton start inside (lo, hi): the warm start `start` (valid where `has_start`) if
+// it lies there, else `fallback` if it does, else `other`.
+fn newton_start(start: f32, has_start: bool, lo: f32, hi: f32, s: f32, fallback: f32, other: f32) -> f32 {
+    if has_start && inside(start, lo, hi, s) {
+        return start;
+    }
+    if inside(fallback, lo, hi, s) {
+        return fallback;
+    }
+    return other;
+}
+
+// Solves the annulus at pitch `theta`, from the warm start `start` where `has_start`
+// (twin of `solve_annulus_from`; the GPU's evaluations always have slopes). Phases:
+// zero induction decides between Newton on the natural bracket (attached there, and not
+// across phi = 0 with a loss factor: one root) and the bracket search; that starts at the
+// estimate (the fast path: Newton beyond it, where it is attached with the sign of zero
+// induction's residual), its step of GUESS_STEP (a tight bracket in attached flow: Newton;
+// else Brent), phi_z and the walk.
+fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool) -> AnnulusSolution {
     let phi_c = zero_induction_phi(d, st.r);
     let phi_z = limit(d, theta - d.polar.alpha0);
     var phase = PH_ZERO_INDUCTION;
     var x = phi_c;
     var s = 0.0;
-    var f_c = 0.0;
-    var el_c: Element;
+    var ev_c: ElementEval;
     var guess = 0.0;
-    var f_g = 0.0;
-    var el_g: Element;
+    var ev_g: ElementEval;
+    // phi_z is the zero-lift angle itself, not clamped to the edge.
+    var zero_lift = false;
+    // The bracket search's lower point toward phi_z, and the walk: last point, step, count.
     var lo = 0.0;
-    var f_lo = 0.0;
-    var el_lo: Element;
-    // The walk: last two points (a, b), step and count.
+    var ev_lo: ElementEval;
     var wa = 0.0;
-    var f_wa = 0.0;
-    var el_wa: Element;
+    var ev_wa: ElementEval;
     var step = 0.0;
     var steps = 0u;
     var br: BrentState;
+    var nt: NewtonState;
     // A point to evaluate next, or `br` set up with its first point evaluated.
     var brent_now = false;
     // The last evaluation, and whether the next pass takes it again instead of a new one.
@@ -294,7 +316,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
         if brent_now {
             brent_now = false;
             if brent_advance(&br) {
-                return AnnulusSolution(br.el_b, true);
+                return solution_at(br.ev_b, true);
             }
             x = br.core.b;
             phase = PH_BRENT;
@@ -306,95 +328,110 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
         let f = ev.residual;
         switch phase {
             case PH_ZERO_INDUCTION: {
-                f_c = f;
-                el_c = ev.el;
+                ev_c = ev;
                 if f == 0.0 {
-                    return AnnulusSolution(ev.el, true);
+                    return solution_at(ev, true);
                 }
                 s = sign(f);
-                if s * (phi_z - phi_c) <= 0.0 {
+                guess = closed_form_phi(d, st, theta);
+                lo = phi_c;
+                ev_lo = ev;
+                let natural = s * (phi_z - phi_c) > 0.0;
+                let lossy = st.tip_k > 0.0 || st.hub_k > 0.0;
+                let across_zero = lossy && phi_c != 0.0 && (phi_c > 0.0) != (phi_z > 0.0);
+                // Where the zero-lift angle lies beyond the edge, phi_z is clamped.
+                zero_lift = phi_z == theta - d.polar.alpha0;
+                if natural && !ev.el.stalled && !across_zero && zero_lift {
+                    // Attached flow from zero induction to zero lift: one root, if any.
+                    nt = newton_begin(phi_c, f, phi_z, false, FROM_ATTACHED);
+                    x = newton_start(start, has_start, phi_c, phi_z, s, guess, phi_z);
+                    phase = PH_NEWTON;
+                } else if !natural {
                     // No natural bracket: walk outward from phi_c.
-                    let g = limit(d, closed_form_phi(d, st, theta));
-                    var start = limit(d, phi_c + s * 1e-3);
+                    let g = limit(d, guess);
+                    var w = limit(d, phi_c + s * 1e-3);
                     if s * (g - phi_c) > 0.0 {
-                        start = g;
+                        w = g;
                     }
                     wa = phi_c;
-                    f_wa = f;
-                    el_wa = ev.el;
-                    step = max(abs(start - phi_c), 1e-3);
-                    x = start;
+                    ev_wa = ev;
+                    step = max(abs(w - phi_c), 1e-3);
+                    x = w;
                     phase = PH_WALK;
+                } else if inside(guess, phi_c, phi_z, s) {
+                    x = guess;
+                    phase = PH_GUESS;
                 } else {
-                    guess = closed_form_phi(d, st, theta);
-                    lo = phi_c;
-                    f_lo = f;
-                    el_lo = ev.el;
-                    if inside(guess, phi_z, phi_c, s) {
-                        x = guess;
-                        phase = PH_GUESS;
-                    } else {
-                        x = phi_z;
-                        phase = PH_ZERO_LIFT;
-                    }
+                    x = phi_z;
+                    phase = PH_ZERO_LIFT;
                 }
             }
             case PH_GUESS: {
-                f_g = f;
-                el_g = ev.el;
+                ev_g = ev;
                 if f == 0.0 {
-                    return AnnulusSolution(ev.el, true);
+                    return solution_at(ev, true);
                 }
-                let gstep = GUESS_STEP * abs(guess - phi_c);
-                if opposite(f, s) {
-                    // The root lies between phi_c and the estimate.
-                    x = guess - s * gstep;
-                    phase = PH_STEP_TOWARD_C;
+                if zero_lift && sign(f) == s && !ev.el.stalled {
+                    // The fast path: beyond the estimate, attached to zero lift.
+                    nt = newton_begin(guess, f, phi_z, false, FROM_ESTIMATE);
+                    var newton = 0.5 * (guess + phi_z);
+                    if abs(ev.slopes.residual_phi) > 1e-30 {
+                        let next = guess - f / ev.slopes.residual_phi;
+                        if inside(next, guess, phi_z, s) {
+                            newton = next;
+                        }
+                    }
+                    x = newton_start(start, has_start, guess, phi_z, s, newton, newton);
+                    phase = PH_NEWTON;
                 } else {
-                    // The root lies between the estimate and phi_z.
-                    lo = guess;
-                    f_lo = f;
-                    el_lo = ev.el;
-                    let next = guess + s * gstep;
-                    if inside(next, phi_z, phi_c, s) {
-                        x = next;
-                        phase = PH_STEP_TOWARD_Z;
-                    } else {
-                        x = phi_z;
-                        phase = PH_ZERO_LIFT;
+                    phase = guess_decide(d, s, phi_c, phi_z, guess, f, &x);
+                    if phase == PH_STEP_TOWARD_Z || phase == PH_ZERO_LIFT {
+                        lo = guess;
+                        ev_lo = ev;
                     }
                 }
             }
             case PH_STEP_TOWARD_C: {
                 if opposite(f, s) {
-                    br = brent_start(phi_c, f_c, el_c, x, f, ev.el);
+                    br = brent_start(phi_c, ev_c, x, ev);
+                    brent_now = true;
+                } else if !ev.el.stalled && !ev_g.el.stalled {
+                    // A tight bracket [x, guess] in attached flow: one root, Newton.
+                    // From the secant point, never a warm start (the CPU's reason).
+                    nt = newton_begin(x, f, guess, true, FROM_ESTIMATE);
+                    x = x - f * (guess - x) / (ev_g.residual - f);
+                    phase = PH_NEWTON;
                 } else {
-                    br = brent_start(x, f, ev.el, guess, f_g, el_g);
+                    br = brent_start(x, ev, guess, ev_g);
+                    brent_now = true;
                 }
-                brent_now = true;
             }
             case PH_STEP_TOWARD_Z: {
                 if opposite(f, s) {
-                    br = brent_start(guess, f_g, el_g, x, f, ev.el);
-                    brent_now = true;
+                    if !ev.el.stalled && !ev_g.el.stalled {
+                        nt = newton_begin(guess, ev_g.residual, x, true, FROM_ESTIMATE);
+                        x = guess - ev_g.residual * (x - guess) / (f - ev_g.residual);
+                        phase = PH_NEWTON;
+                    } else {
+                        br = brent_start(guess, ev_g, x, ev);
+                        brent_now = true;
+                    }
                 } else {
                     lo = x;
-                    f_lo = f;
-                    el_lo = ev.el;
+                    ev_lo = ev;
                     x = phi_z;
                     phase = PH_ZERO_LIFT;
                 }
             }
             case PH_ZERO_LIFT: {
                 if opposite(f, s) {
-                    br = brent_start(lo, f_lo, el_lo, phi_z, f, ev.el);
+                    br = brent_start(lo, ev_lo, phi_z, ev);
                     brent_now = true;
                 } else {
                     // No sign change up to phi_z: walk on from there (the walk's first
                     // point is phi_z, evaluated just now: reused on the next pass).
                     wa = phi_c;
-                    f_wa = f_c;
-                    el_wa = el_c;
+                    ev_wa = ev_c;
                     step = max(abs(phi_z - phi_c), 1e-3);
                     steps = 0u;
                     phase = PH_WALK;
@@ -402,31 +439,80 @@ fn solve_annulus(d: Design, st: Station, theta: f32) -> AnnulusSolution {
                 }
             }
             case PH_WALK: {
-                let w = walk_step(d, s, &wa, &f_wa, &el_wa, x, f, ev.el, &step, &steps);
+                let w = walk_step(d, s, &wa, &ev_wa, x, ev, &step, &steps);
                 if w.done {
-                    return AnnulusSolution(ev.el, false);
+                    return solution_at(ev, false);
                 }
                 if w.bracketed {
-                    br = brent_start(wa, f_wa, el_wa, x, f, ev.el);
+                    br = brent_start(wa, ev_wa, x, ev);
                     brent_now = true;
                 } else {
                     x = w.next;
                 }
             }
+            case PH_NEWTON: {
+                let t = newton_step(&nt, x, ev, s);
+                if t.done {
+                    return solution_at(t.root, t.converged);
+                }
+                if t.hand_over {
+                    // No sign change up to zero lift (phi_z just evaluated, of sign s).
+                    if nt.origin == FROM_ATTACHED && inside(guess, phi_c, phi_z, s) {
+                        x = guess;
+                        phase = PH_GUESS;
+                    } else {
+                        // phi_z is evaluated (this pass): the zero-lift phase takes it,
+                        // unless the estimate's step lies before it.
+                        phase = PH_ZERO_LIFT;
+                        reuse = true;
+                        if nt.origin == FROM_ESTIMATE {
+                            lo = guess;
+                            ev_lo = ev_g;
+                            let next = guess + s * GUESS_STEP * abs(guess - phi_c);
+                            if inside(next, phi_c, phi_z, s) {
+                                x = next;
+                                phase = PH_STEP_TOWARD_Z;
+                                reuse = false;
+                            }
+                        }
+                    }
+                } else {
+                    x = t.next;
+                }
+            }
             default: {
                 // PH_BRENT: the point b of the Brent loop.
                 br.core.fb = f;
-                br.el_b = ev.el;
+                br.ev_b = ev;
                 br.it += 1u;
                 if br.it >= MAX_BRENT_ITER {
-                    return AnnulusSolution(ev.el, false);
+                    return solution_at(ev, false);
                 }
                 brent_now = true;
             }
         }
     }
     // Not reached: every phase ends within MAX_ANNULUS_EVALS evaluations.
-    return AnnulusSolution(el_c, false);
+    return solution_at(ev_c, false);
+}
+
+// The bracket search's decision at the estimate (residual `f_g` nonzero, not on the fast
+// path): the phase of the next point, written to `x` (the CPU's `search`).
+fn guess_decide(d: Design, s: f32, phi_c: f32, phi_z: f32, guess: f32, f_g: f32, x: ptr<function, f32>) -> u32 {
+    let gstep = GUESS_STEP * abs(guess - phi_c);
+    if opposite(f_g, s) {
+        // The root lies between phi_c and the estimate.
+        *x = guess - s * gstep;
+        return PH_STEP_TOWARD_C;
+    }
+    // The root lies between the estimate and phi_z.
+    let next = guess + s * gstep;
+    if inside(next, phi_c, phi_z, s) {
+        *x = next;
+        return PH_STEP_TOWARD_Z;
+    }
+    *x = phi_z;
+    return PH_ZERO_LIFT;
 }
 
 // What one step of the outward walk decided.
@@ -439,12 +525,14 @@ struct WalkStep {
     next: f32,
 }
 
-// The body of the CPU's walk loop for the point `b` just evaluated (residual `f_b`,
-// element `el_b`): bracketed when `f_b` is zero or of the sign opposite to `s`; else the
-// secant extrapolation from the last two points with 50 % overshoot, at least a doubling
-// step, so that the bracket closes in one or two steps. `a` moves on to `b` then.
-fn walk_step(d: Design, s: f32, a: ptr<function, f32>, f_a: ptr<function, f32>, el_a: ptr<function, Element>,
-    b: f32, f_b: f32, el_b: Element, step: ptr<function, f32>, steps: ptr<function, u32>) -> WalkStep {
+// The body of the CPU's walk loop for the point `b` just evaluated (evaluation `ev_b`):
+// bracketed when its residual is zero or of the sign opposite to `s`; else the secant
+// extrapolation from the last two points with 50 % overshoot, at least a doubling step,
+// so that the bracket closes in one or two steps. `a` moves on to `b` then.
+fn walk_step(d: Design, s: f32, a: ptr<function, f32>, ev_a: ptr<function, ElementEval>,
+    b: f32, ev_b: ElementEval, step: ptr<function, f32>, steps: ptr<function, u32>) -> WalkStep {
+    let f_b = ev_b.residual;
+    let f_a = (*ev_a).residual;
     // `sign(f_b) == s` with f_b != 0 is the CPU's `f_b.signum() == s && f_b != 0.0`.
     if !(sign(f_b) == s && f_b != 0.0) {
         return WalkStep(false, true, b);
@@ -453,14 +541,13 @@ fn walk_step(d: Design, s: f32, a: ptr<function, f32>, f_a: ptr<function, f32>, 
         return WalkStep(true, false, b);
     }
     var secant = 0.0;
-    if *f_a != f_b {
-        secant = (b - *a) * f_b / (*f_a - f_b);
+    if f_a != f_b {
+        secant = (b - *a) * f_b / (f_a - f_b);
     }
     let jump = max(1.5 * abs(secant), *step);
     *step = *step * 2.0;
     *a = b;
-    *f_a = f_b;
-    *el_a = el_b;
+    *ev_a = ev_b;
     *steps = *steps + 1u;
     return WalkStep(false, false, limit(d, b + s * jump));
 }

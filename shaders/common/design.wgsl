@@ -147,6 +147,15 @@ fn theta_at(d: Design, theta_75: f32, r: f32) -> f32 {
     return theta_75 + d.twist * (r - 0.75);
 }
 
+// d theta(r) / d theta_75: 1 for linear twist, 0.75 / r for ideal twist (twin of
+// `Design::theta_slope`).
+fn theta_slope(d: Design, r: f32) -> f32 {
+    if d.ideal_twist {
+        return 0.75 / max(r, 1e-12);
+    }
+    return 1.0;
+}
+
 // rho A (Omega R)^2 [N]: thrust per unit CT.
 fn thrust_scale_n(d: Design) -> f32 {
     return d.density_kgm3 * PI * d.radius_m * d.radius_m * d.tip_speed_mps * d.tip_speed_mps;

@@ -13,9 +13,11 @@ struct VrsPoint {
     dm: f32,
 }
 
-// Momentum loading and whether the empirical range was used (twin of the tuple).
+// Momentum loading, its slope along lambda_i, and whether the empirical range was used
+// (twin of `Momentum`).
 struct MomentumLoading {
     loading: f32,
+    slope: f32,
     vortex_ring: bool,
 }
 
@@ -91,23 +93,25 @@ fn vrs_invert(rho: f32) -> f32 {
 }
 
 // Momentum loading L = dCT/dr / (4 F r) of an annulus with induced inflow `lambda_i` at
-// climb inflow `lambda_c`.
+// climb inflow `lambda_c`, and its slope (see `cpu::inflow::momentum_loading`).
 fn momentum_loading(lambda_i: f32, lambda_c: f32) -> MomentumLoading {
     if lambda_i == 0.0 {
-        return MomentumLoading(0.0, false);
+        return MomentumLoading(0.0, abs(lambda_c), false);
     }
     let s = sign(lambda_i);
     let li = abs(lambda_i);
     let lc = s * lambda_c;
     if lc >= 0.0 {
-        return MomentumLoading(s * li * (lc + li), false);
+        return MomentumLoading(s * li * (lc + li), lc + 2.0 * li, false);
     } else if lc <= -2.0 * li {
-        return MomentumLoading(-s * li * (lc + li), false);
+        return MomentumLoading(-s * li * (lc + li), -(lc + 2.0 * li), false);
     }
     let x = vrs_invert(lc / li);
-    // M >= 1 on the vortex-ring range: the guard never binds.
-    let lh = li / max(vrs_curve(x).m, 1e-6);
-    return MomentumLoading(s * lh * lh, true);
+    let c = vrs_curve(x);
+    // M >= 1 on the vortex-ring range, and M - x M' = M^2 d(x/M)/dx > 0: the guards never
+    // bind.
+    let lh = li / max(c.m, 1e-6);
+    return MomentumLoading(s * lh * lh, 2.0 * lh / max(c.m - x * c.dm, 1e-6), true);
 }
 
 // Ideal (uniform, no tip loss) induced inflow at thrust `ct > 0` and climb inflow

@@ -23,14 +23,22 @@ struct PolarCoeffs {
 }
 
 // Lift and drag of a section at one angle of attack, with their slopes along it
-// (`dcl`, `dcd`: d/d alpha at constant Mach).
+// (`dcl`, `dcd`: d/d alpha at constant Mach) and along the Mach number (`dcl_dmach`,
+// `dcd_dmach`), and the distances in angle and in Mach number to the nearest kink.
 struct SectionLoads {
     cl: f32,
     cd: f32,
     dcl: f32,
     dcd: f32,
+    dcl_dmach: f32,
+    dcd_dmach: f32,
+    smooth_alpha: f32,
+    smooth_mach: f32,
     stalled: bool,
 }
+
+// An infinite distance (f32 max).
+const FAR: f32 = 3.0e38;
 
 // Stall angles (twin of the tuple `(alpha_lo, alpha_hi)`).
 struct StallAngles {
@@ -59,6 +67,32 @@ fn lift_slope_at(p: PolarCoeffs, mach: f32) -> f32 {
     return p.lift_slope;
 }
 
+// d a_M / d M at lift slope `a_m`: a_M M / (1 - M^2) below the cap, 0 above it.
+fn lift_slope_dmach(p: PolarCoeffs, a_m: f32, mach: f32) -> f32 {
+    if p.compressibility && mach < PG_MACH_CAP {
+        // mach < 0.95: the denominator is above 0.0975.
+        return a_m * mach / (1.0 - mach * mach);
+    }
+    return 0.0;
+}
+
+// d/dM of `drag_rise`: 80 (M - M_crit)^3 above M_crit.
+fn drag_rise_dmach(p: PolarCoeffs, mach: f32) -> f32 {
+    if p.compressibility && mach > p.mach_crit {
+        let dm = mach - p.mach_crit;
+        return 80.0 * dm * dm * dm;
+    }
+    return 0.0;
+}
+
+// Distance of `mach` from the Prandtl-Glauert cap (none without compressibility).
+fn mach_kink_distance(p: PolarCoeffs, mach: f32) -> f32 {
+    if p.compressibility {
+        return abs(mach - PG_MACH_CAP);
+    }
+    return FAR;
+}
+
 // Drag-divergence increment 20 (M - M_crit)^4 above M_crit (compressibility on).
 fn drag_rise(p: PolarCoeffs, mach: f32) -> f32 {
     if p.compressibility && mach > p.mach_crit {
@@ -74,15 +108,19 @@ fn stall_angles(p: PolarCoeffs, a_m: f32) -> StallAngles {
     return StallAngles(p.alpha0 + p.cl_min / a, p.alpha0 + p.cl_max / a);
 }
 
-// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`.
+// Section lift and drag at angle of attack `alpha` [rad] and local Mach `mach`, with
+// their slopes (along the Mach number the lift slope moves, and with it the stall angles).
 fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
     let a_m = lift_slope_at(p, mach);
+    let da_m = lift_slope_dmach(p, a_m, mach);
     let rise = drag_rise(p, mach);
+    let drise = drag_rise_dmach(p, mach);
     if p.small_angle {
         // Textbook mode: linear lift, no stall, attached drag polar.
         let cl = a_m * (alpha_in - p.alpha0);
         let cd = p.cd0 + p.cd1 * alpha_in + p.cd2 * alpha_in * alpha_in + rise;
-        return SectionLoads(cl, cd, a_m, p.cd1 + 2.0 * p.cd2 * alpha_in, false);
+        return SectionLoads(cl, cd, a_m, p.cd1 + 2.0 * p.cd2 * alpha_in, da_m * (alpha_in - p.alpha0), drise,
+            FAR, mach_kink_distance(p, mach), false);
     }
     // Reduced to (-pi, pi] before sin/cos (WGSL bounds their error only there).
     let alpha = wrap_angle(alpha_in);
@@ -90,22 +128,34 @@ fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
     let cd_a = p.cd0 + p.cd1 * alpha + p.cd2 * alpha * alpha;
     let dcd_a = p.cd1 + 2.0 * p.cd2 * alpha;
     let stall = stall_angles(p, a_m);
-    // `past` grows away from the stall angle: d past / d alpha is `side`.
+    // The lift clamp binds, and the blend starts, at the stall angles.
+    let smooth_alpha = min(abs(alpha - stall.alpha_hi), abs(alpha - stall.alpha_lo));
+    // `past` grows away from the stall angle: d past / d alpha is `side`; along the Mach
+    // number the stall angle alpha0 + cl / a_M moves by -cl da_M / a_M^2.
     var past = 0.0;
     var side = 0.0;
+    var dpast_dmach = 0.0;
+    let a2 = max(a_m * a_m, 1e-12);
     if alpha > stall.alpha_hi {
         past = alpha - stall.alpha_hi;
         side = 1.0;
+        dpast_dmach = p.cl_max * da_m / a2;
     } else if alpha < stall.alpha_lo {
         past = stall.alpha_lo - alpha;
         side = -1.0;
+        dpast_dmach = -p.cl_min * da_m / a2;
     }
     // The clamp of the attached lift: flat (no slope) where it binds.
     let cl_c = clamp(cl_a, p.cl_min, p.cl_max);
-    let dcl_c = select(0.0, a_m, cl_a >= p.cl_min && cl_a <= p.cl_max);
+    let unclamped = cl_a >= p.cl_min && cl_a <= p.cl_max;
+    let dcl_c = select(0.0, a_m, unclamped);
+    let dcl_c_dmach = select(0.0, da_m * (alpha - p.alpha0), unclamped);
     let t = clamp(past / STALL_BLEND, 0.0, 1.0);
     let w = t * t * (3.0 - 2.0 * t);
-    let dw = select(0.0, 6.0 * t * (1.0 - t) * side / STALL_BLEND, t < 1.0);
+    // dw / d past, zero where the blend is complete.
+    let dw_dpast = select(0.0, 6.0 * t * (1.0 - t) / STALL_BLEND, t < 1.0);
+    let dw = dw_dpast * side;
+    let dw_dmach = dw_dpast * dpast_dmach;
     let sin_a = sin(alpha);
     let cos_a = cos(alpha);
     let cl_f = 2.0 * sin_a * cos_a;
@@ -116,5 +166,7 @@ fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
     let cd = (1.0 - w) * cd_a + w * cd_f + rise;
     let dcl = (1.0 - w) * dcl_c + w * dcl_f + dw * (cl_f - cl_c);
     let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
-    return SectionLoads(cl, cd, dcl, dcd, past > 0.0);
+    let dcl_dmach = (1.0 - w) * dcl_c_dmach + dw_dmach * (cl_f - cl_c);
+    let dcd_dmach = dw_dmach * (cd_f - cd_a) + drise;
+    return SectionLoads(cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, mach_kink_distance(p, mach), past > 0.0);
 }

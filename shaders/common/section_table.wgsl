@@ -136,11 +136,29 @@ fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
     let dcd_k = (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i)) * inv_width;
     let lo = tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j));
     let hi = tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j));
+    // Along the Mach number: the slope of the row interval, where the fraction is not
+    // clamped (the CPU's `mach_interval_slope`).
+    var du = 0.0;
+    var smooth_mach = FAR;
+    if nm > 1u {
+        let mj = tab(j);
+        let mk = tab(j + 1u);
+        if mach > tab(0u) && mach < tab(nm - 1u) && mk > mj {
+            du = 1.0 / (mk - mj);
+        }
+        smooth_mach = min(abs(mach - mj), abs(mk - mach));
+    }
+    // Piecewise linear: the slopes jump at every node.
+    let smooth_alpha = min(abs(alpha - tab(nm + i)), abs(tab(nm + i + 1u) - alpha));
     return SectionLoads(
         cl_j + u * (cl_k - cl_j),
         cd_j + u * (cd_k - cd_j),
         dcl_j + u * (dcl_k - dcl_j),
         dcd_j + u * (dcd_k - dcd_j),
+        du * (cl_k - cl_j),
+        du * (cd_k - cd_j),
+        smooth_alpha,
+        smooth_mach,
         alpha > hi || alpha < lo,
     );
 }

@@ -19,7 +19,9 @@
 //! Newton: every correction `-R / R_phi` with the exact slope, inside the bracket (a step
 //! that would leave it, or fails to halve every second step, bisects instead once a sign
 //! change is known, else goes to `phi_z`). Converged when a correction is within `tol1`
-//! (the point is then within `PHI_TOL` of the root); a correction within `DX_LINEAR`
+//! (the point is then within `PHI_TOL` of the root, and that correction is applied to the
+//! element, to first order: on the GPU, in f32, `tol1` alone would leave the loads of a
+//! lightly loaded annulus off by a per cent); a correction within `DX_LINEAR`
 //! whose error estimate `K dx^2` is below `tol1 / 4` is taken without evaluating its
 //! point (the element stepped to it to first order); else the point after a correction
 //! within `DX_FINAL` is evaluated without slopes and confirmed by its own correction.
@@ -172,7 +174,9 @@ pub fn solve_annulus_from(
     // several roots even in attached flow.
     let lossy = st.tip_k > 0.0 || st.hub_k > 0.0;
     let across_zero = lossy && phi_c != 0.0 && (phi_c > 0.0) != (phi_z > 0.0);
-    if s * (phi_z - phi_c) <= 0.0 || c.el.stalled || across_zero {
+    // Where the zero-lift angle lies beyond the edge, phi_z is clamped: not zero lift.
+    let clamped = phi_z != theta - d.polar.alpha0;
+    if s * (phi_z - phi_c) <= 0.0 || c.el.stalled || across_zero || clamped {
         return solve_by_brackets(d, st, theta, &c, slopes, start);
     }
     // From zero induction to zero lift the angle of attack only moves toward zero lift
@@ -268,6 +272,9 @@ pub(crate) fn newton(
         let slopes = &ev.slopes;
         let dx = -f / slopes.residual_phi;
         if dx.abs() <= tol1(x.phi) {
+            // Converged: the last correction applied to the element (to first order; the
+            // point is within tol1 of the root, the step closes most of that).
+            (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
             return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
         }
         if sloped && newton_point && dx.abs() <= DX_LINEAR && 2.0 * dx.abs() <= slopes.kinks.smooth() {

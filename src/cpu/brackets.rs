@@ -37,7 +37,8 @@ type Point = (f64, f64, Evaluation);
 /// beyond it, in attached flow all the way to zero lift: one root, Newton from `start`
 /// (where it lies beyond `g`) or from `g`. Otherwise the search goes on as it always
 /// did, from the estimate's step of `GUESS_STEP`; a tight bracket (that step) in
-/// attached flow holds one root, for Newton; a wide one may hold several, for Brent.
+/// attached flow holds one root, for Newton from the secant point of its ends; a wide one
+/// may hold several, for Brent.
 pub fn solve_by_brackets(
     d: &Design,
     st: &Station,
@@ -56,7 +57,9 @@ pub fn solve_by_brackets(
     if s * (phi_z - phi_c) > 0.0 && inside(g.phi, phi_c, phi_z) {
         evaluate::<true>(d, st, theta, g, &mut ev_g);
         n += 1;
-        if ev_g.residual != 0.0 && ev_g.residual.signum() == s && !ev_g.el.stalled {
+        // The fast path needs phi_z at zero lift (not clamped to the edge).
+        let zero_lift = phi_z == theta - d.polar.alpha0;
+        if zero_lift && ev_g.residual != 0.0 && ev_g.residual.signum() == s && !ev_g.el.stalled {
             let x = match start.filter(|w| inside(w.phi, g.phi, phi_z)) {
                 Some(w) => w,
                 None => {
@@ -81,11 +84,10 @@ pub fn solve_by_brackets(
     };
     let (mut ev, converged) = match search(d, theta, c, (g, &ev_g), &mut eval) {
         Search::Tight(p, q) => {
+            // From the secant point of its ends, never a warm start: should the bracket
+            // hold two close roots after all, the root stays a function of the pitch.
             let (lo, far) = if p.1.signum() == s { (p, q) } else { (q, p) };
-            let x = match start.filter(|w| inside(w.phi, lo.0, far.0)) {
-                Some(w) => w,
-                None => lo.2.angle.toward(d, lo.0 - lo.1 * (far.0 - lo.0) / (far.1 - lo.1)),
-            };
+            let x = lo.2.angle.toward(d, lo.0 - lo.1 * (far.0 - lo.0) / (far.1 - lo.1));
             let bracket = Bracket { s, lo: (lo.0, lo.1), far: far.0, far_opposite: true, counts: (n, 1) };
             // The far end is known to have the opposite sign: Newton never gives up here.
             return newton(d, st, theta, &bracket, x).unwrap_or_default();

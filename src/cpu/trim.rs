@@ -27,6 +27,8 @@ pub const THETA_TOL: f64 = 1e-12;
 pub const MAX_UP_STEP: f64 = 3.0 * std::f64::consts::PI / 180.0;
 /// Relative tolerance on CT at the trimmed collective.
 pub const CT_REL_TOL: f64 = 1e-10;
+/// Largest Newton step on the collective at the trimmed collective [rad].
+pub const THETA_STEP_TOL: f64 = 1e-9;
 /// Bound on the search steps before the target is bracketed (30 steps of 3 deg span the
 /// whole range).
 pub const MAX_BRACKET_STEPS: u32 = 40;
@@ -98,9 +100,13 @@ impl Passes<'_, '_> {
         Point { theta, f: loads.ct - self.ct_target, loads }
     }
 
-    /// Every annulus converged and CT is on target.
+    /// Every annulus converged, CT is on target, and the Newton step from there is within
+    /// `THETA_STEP_TOL` (where CT(theta) is flat, CT on target alone leaves the collective
+    /// loose).
     fn met(&self, p: &Point) -> bool {
-        p.loads.converged && p.f.abs() <= CT_REL_TOL * self.ct_target
+        p.loads.converged
+            && p.f.abs() <= CT_REL_TOL * self.ct_target
+            && p.f.abs() <= THETA_STEP_TOL * p.loads.dct_dtheta.abs()
     }
 
     /// The outcome at `p`.
@@ -121,8 +127,8 @@ impl Passes<'_, '_> {
 }
 
 /// Solves `CT(theta_75) = ct_target`, with `warm` (one per station) as the annuli's
-/// memory between passes. Converged means every annulus converged and CT meets the
-/// target to `CT_REL_TOL`.
+/// memory between passes. Converged means every annulus converged, CT meets the target
+/// to `CT_REL_TOL` and the Newton step is within `THETA_STEP_TOL`.
 pub fn trim(d: &Design, stations: &[Station], warm: &mut [WarmStart], ct_target: f64) -> TrimOutcome {
     warm.iter_mut().for_each(|w| *w = WarmStart::default());
     let mut passes = Passes { d, stations, warm, ct_target, count: 0, evaluations: 0 };
