@@ -1,12 +1,14 @@
 //! Criterion benchmarks of the CPU reference path's kernels and of the host reducers:
 //! one annulus solve, one hover design (fixed collective and trimmed), and the reducers'
-//! cost per design. `cargo bench --bench cpu`; end-to-end rates of both paths come from
-//! `rotorsweep bench`.
+//! cost per design; first, the residual evaluations per annulus and per design over the
+//! bench grid (from the counts the solves return). `cargo bench --bench cpu`; end-to-end
+//! rates of both paths come from `rotorsweep bench`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
 use rotorsweep::cpu::annulus::{solve_annulus, Station};
 use rotorsweep::cpu::hover::{evaluate_hover, Scratch};
-use rotorsweep::cpu::rotor::{stations, MAX_STATIONS};
+use rotorsweep::cpu::rotor::{rotor_loads, stations, WarmStart, MAX_STATIONS};
+use rotorsweep::cpu::trim::trim;
 use rotorsweep::model::result::HoverResult;
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::{parse::parse_str, Sweep};
@@ -24,6 +26,41 @@ fn rotor(control: &str) -> Sweep {
          [[output.heatmap]]\nx = \"twist_deg\"\ny = \"solidity\"\nvalue = \"figure_of_merit\"\nreduce = \"max\"\n"
     );
     parse_str(Path::new("<bench>"), &text).expect("bench sweep parses")
+}
+
+/// Residual evaluations over every design of the bench grid, fixed collective and
+/// trimmed: per annulus, per design, and the trim's rotor passes per design.
+fn evaluations(_: &mut Criterion) {
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = [zero; MAX_STATIONS];
+    let mut warm = [WarmStart::default(); MAX_STATIONS];
+    for (label, control) in
+        [("fixed collective", "collective_deg = 10.0"), ("trimmed", "thrust_coefficient = 0.0065")]
+    {
+        let s = rotor(control);
+        let (mut evals, mut annuli, mut passes) = (0u64, 0u64, 0u64);
+        for i in 0..s.len() {
+            let d = s.design(i);
+            let n = stations(&d, &mut st);
+            annuli += n as u64;
+            match d.ct_target {
+                Some(ct) => {
+                    let t = trim(&d, &st[..n], &mut warm[..n], ct);
+                    evals += u64::from(t.evaluations);
+                    passes += u64::from(t.passes);
+                }
+                None => evals += u64::from(rotor_loads(&d, &st[..n], d.collective.unwrap()).evaluations),
+            }
+        }
+        let designs = s.len() as f64;
+        println!(
+            "residual evaluations, {label}, {} designs: {:.2} per annulus, {:.1} per design, {:.2} rotor passes per design",
+            s.len(),
+            evals as f64 / annuli as f64,
+            evals as f64 / designs,
+            if passes > 0 { passes as f64 / designs } else { 1.0 }
+        );
+    }
 }
 
 fn annulus(c: &mut Criterion) {
@@ -74,5 +111,5 @@ fn reducers(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, annulus, hover_design, reducers);
+criterion_group!(benches, evaluations, annulus, hover_design, reducers);
 criterion_main!(benches);
