@@ -167,6 +167,10 @@ const TR_GOLDEN_2: u32 = 4u;
 const TR_GOLDEN: u32 = 5u;
 const TR_BEYOND: u32 = 6u;
 const TR_LEFT: u32 = 7u;
+// `search_step`'s answer at a bound of the range (never a phase).
+const TR_UNREACHABLE: u32 = 8u;
+// The golden ratio's fractional part (sqrt 5 - 1) / 2.
+const GOLDEN: f32 = 0.618033989;
 
 // The refinement's state (twin of `refine`): the bracket and the last two steps.
 struct Refine {
@@ -243,10 +247,51 @@ fn golden_begin(lo: TrimPoint, hi: TrimPoint) -> Golden {
     return Golden(a0, hi.theta, lo, lo, true, lo, hi.theta, a0, 0u);
 }
 
+// One search step from `p` below or above the target, with the iterate `prev` before it
+// (where `has_prev`): the next collective (written to `theta`) and the phase of that
+// point: on with the search; the golden section (set up in `gs`) where CT stopped
+// rising (its slope, or a fall from the iterate below that is not a jump), first the
+// point below where there is none; TR_UNREACHABLE at a bound of the range.
+fn search_step(p: TrimPoint, prev: TrimPoint, has_prev: bool, gs: ptr<function, Golden>, theta: ptr<function, f32>) -> u32 {
+    let dct = p.loads.dct_dtheta;
+    if p.f < 0.0 {
+        // Below target: go up, unless CT stopped rising.
+        var falls = false;
+        if has_prev && prev.theta < p.theta {
+            let fall = (prev.f - p.f) / (p.theta - prev.theta);
+            falls = fall >= 0.0 && fall <= JUMP_RATIO * max(prev.loads.dct_dtheta, dct);
+        }
+        if dct <= 0.0 || falls {
+            if has_prev && prev.theta < p.theta {
+                *gs = golden_begin(prev, p);
+                *theta = (*gs).b - GOLDEN * ((*gs).b - (*gs).a);
+                return TR_GOLDEN_1;
+            }
+            *theta = max(p.theta - MAX_UP_STEP, THETA_MIN);
+            return TR_MAX_LO;
+        }
+        if p.theta >= THETA_MAX {
+            return TR_UNREACHABLE;
+        }
+        *theta = min(p.theta + min(-p.f / dct, MAX_UP_STEP), THETA_MAX);
+        return TR_SEARCH;
+    }
+    // Above target: go down.
+    if p.theta <= THETA_MIN {
+        return TR_UNREACHABLE;
+    }
+    var step = -DOWN_STEP;
+    if dct > 0.0 {
+        step = -p.f / dct;
+    }
+    *theta = max(p.theta + step, THETA_MIN);
+    return TR_SEARCH;
+}
+
 // Solves CT(theta_75) = ct_target (twin of `trim`, with `refine` and `max_thrust`), as
 // one loop around a single rotor pass, each warm-started from the one before.
 fn trim(d: Design, ct_target: f32) -> TrimOutcome {
-    let g = 0.618033989;
+    let g = GOLDEN;
     var phase = TR_SEARCH;
     var theta = initial_estimate(d, ct_target);
     var warm_from = theta;
@@ -277,39 +322,9 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
                     return TrimOutcome(p.theta, p.loads, true, true);
                 } else {
                     steps += 1u;
-                    let dct = p.loads.dct_dtheta;
-                    if p.f < 0.0 {
-                        // Below target: go up, unless CT stopped rising (its slope, or a
-                        // fall from the iterate below that is not a jump).
-                        var falls = false;
-                        if has_prev && prev.theta < p.theta {
-                            let fall = (prev.f - p.f) / (p.theta - prev.theta);
-                            falls = fall >= 0.0 && fall <= JUMP_RATIO * max(prev.loads.dct_dtheta, dct);
-                        }
-                        if dct <= 0.0 || falls {
-                            if has_prev && prev.theta < p.theta {
-                                gs = golden_begin(prev, p);
-                                theta = gs.b - g * (gs.b - gs.a);
-                                phase = TR_GOLDEN_1;
-                            } else {
-                                theta = max(p.theta - MAX_UP_STEP, THETA_MIN);
-                                phase = TR_MAX_LO;
-                            }
-                        } else if p.theta >= THETA_MAX {
-                            return TrimOutcome(p.theta, p.loads, true, true);
-                        } else {
-                            theta = min(p.theta + min(-p.f / dct, MAX_UP_STEP), THETA_MAX);
-                        }
-                    } else {
-                        // Above target: go down.
-                        if p.theta <= THETA_MIN {
-                            return TrimOutcome(p.theta, p.loads, true, true);
-                        }
-                        var step = -DOWN_STEP;
-                        if dct > 0.0 {
-                            step = -p.f / dct;
-                        }
-                        theta = max(p.theta + step, THETA_MIN);
+                    phase = search_step(p, prev, has_prev, &gs, &theta);
+                    if phase == TR_UNREACHABLE {
+                        return TrimOutcome(p.theta, p.loads, true, true);
                     }
                     prev = p;
                     has_prev = true;

@@ -167,6 +167,14 @@ fn brent_advance(st: ptr<function, BrentState>) -> bool {
     return false;
 }
 
+// The Brent loop's point b evaluated (`ev`): false where the iteration bound is spent.
+fn brent_took(st: ptr<function, BrentState>, ev: ElementEval) -> bool {
+    (*st).core.fb = ev.residual;
+    (*st).ev_b = ev;
+    (*st).it += 1u;
+    return (*st).it < MAX_BRENT_ITER;
+}
+
 // A Newton solve inside a bracket that holds at most one root (twin of `Bracket` and the
 // state of `newton`): `a` of the sign s, `b` of the opposite sign once seen (`has_b`),
 // the far end `far` (of the opposite sign where `has_b` from the start), the point `y`
@@ -297,19 +305,15 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
     var guess = 0.0;
     var ev_g: ElementEval;
     // phi_z is the zero-lift angle itself, not clamped to the edge.
-    var zero_lift = false;
-    // The bracket search's lower point toward phi_z, and the walk: last point, step, count.
+    let zero_lift = phi_z == theta - d.polar.alpha0;
+    // The bracket search's lower point toward phi_z, and the walk.
     var lo = 0.0;
     var ev_lo: ElementEval;
-    var wa = 0.0;
-    var ev_wa: ElementEval;
-    var step = 0.0;
-    var steps = 0u;
+    var wk: Walk;
     var br: BrentState;
     var nt: NewtonState;
-    // A point to evaluate next, or `br` set up with its first point evaluated.
+    // brent_now: br holds its first point; ev, reuse: the last evaluation, taken again.
     var brent_now = false;
-    // The last evaluation, and whether the next pass takes it again instead of a new one.
     var ev: ElementEval;
     var reuse = false;
     for (var n = 0u; n < MAX_ANNULUS_EVALS; n++) {
@@ -336,34 +340,13 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 guess = closed_form_phi(d, st, theta);
                 lo = phi_c;
                 ev_lo = ev;
-                let natural = s * (phi_z - phi_c) > 0.0;
-                let lossy = st.tip_k > 0.0 || st.hub_k > 0.0;
-                let across_zero = lossy && phi_c != 0.0 && (phi_c > 0.0) != (phi_z > 0.0);
-                // Where the zero-lift angle lies beyond the edge, phi_z is clamped.
-                zero_lift = phi_z == theta - d.polar.alpha0;
-                if natural && !ev.el.stalled && !across_zero && zero_lift {
+                phase = zero_induction_decide(d, st, s, phi_c, phi_z, guess, ev, zero_lift, &x);
+                if phase == PH_NEWTON {
                     // Attached flow from zero induction to zero lift: one root, if any.
                     nt = newton_begin(phi_c, f, phi_z, false, FROM_ATTACHED);
                     x = newton_start(start, has_start, phi_c, phi_z, s, guess, phi_z);
-                    phase = PH_NEWTON;
-                } else if !natural {
-                    // No natural bracket: walk outward from phi_c.
-                    let g = limit(d, guess);
-                    var w = limit(d, phi_c + s * 1e-3);
-                    if s * (g - phi_c) > 0.0 {
-                        w = g;
-                    }
-                    wa = phi_c;
-                    ev_wa = ev;
-                    step = max(abs(w - phi_c), 1e-3);
-                    x = w;
-                    phase = PH_WALK;
-                } else if inside(guess, phi_c, phi_z, s) {
-                    x = guess;
-                    phase = PH_GUESS;
-                } else {
-                    x = phi_z;
-                    phase = PH_ZERO_LIFT;
+                } else if phase == PH_WALK {
+                    wk = Walk(phi_c, ev, max(abs(x - phi_c), 1e-3), 0u);
                 }
             }
             case PH_GUESS: {
@@ -374,14 +357,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 if zero_lift && sign(f) == s && !ev.el.stalled {
                     // The fast path: beyond the estimate, attached to zero lift.
                     nt = newton_begin(guess, f, phi_z, false, FROM_ESTIMATE);
-                    var newton = 0.5 * (guess + phi_z);
-                    if abs(ev.slopes.residual_phi) > 1e-30 {
-                        let next = guess - f / ev.slopes.residual_phi;
-                        if inside(next, guess, phi_z, s) {
-                            newton = next;
-                        }
-                    }
-                    x = newton_start(start, has_start, guess, phi_z, s, newton, newton);
+                    x = fast_path_start(guess, ev, phi_z, s, start, has_start);
                     phase = PH_NEWTON;
                 } else {
                     phase = guess_decide(d, s, phi_c, phi_z, guess, f, &x);
@@ -395,25 +371,17 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 if opposite(f, s) {
                     br = brent_start(phi_c, ev_c, x, ev);
                     brent_now = true;
-                } else if !ev.el.stalled && !ev_g.el.stalled {
-                    // A tight bracket [x, guess] in attached flow: one root, Newton.
-                    // From the secant point, never a warm start (the CPU's reason).
-                    nt = newton_begin(x, f, guess, true, FROM_ESTIMATE);
-                    x = x - f * (guess - x) / (ev_g.residual - f);
+                } else if tight_bracket(x, ev, guess, ev_g, &nt, &br, &x) {
                     phase = PH_NEWTON;
                 } else {
-                    br = brent_start(x, ev, guess, ev_g);
                     brent_now = true;
                 }
             }
             case PH_STEP_TOWARD_Z: {
                 if opposite(f, s) {
-                    if !ev.el.stalled && !ev_g.el.stalled {
-                        nt = newton_begin(guess, ev_g.residual, x, true, FROM_ESTIMATE);
-                        x = guess - ev_g.residual * (x - guess) / (f - ev_g.residual);
+                    if tight_bracket(guess, ev_g, x, ev, &nt, &br, &x) {
                         phase = PH_NEWTON;
                     } else {
-                        br = brent_start(guess, ev_g, x, ev);
                         brent_now = true;
                     }
                 } else {
@@ -430,21 +398,18 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 } else {
                     // No sign change up to phi_z: walk on from there (the walk's first
                     // point is phi_z, evaluated just now: reused on the next pass).
-                    wa = phi_c;
-                    ev_wa = ev_c;
-                    step = max(abs(phi_z - phi_c), 1e-3);
-                    steps = 0u;
+                    wk = Walk(phi_c, ev_c, max(abs(phi_z - phi_c), 1e-3), 0u);
                     phase = PH_WALK;
                     reuse = true;
                 }
             }
             case PH_WALK: {
-                let w = walk_step(d, s, &wa, &ev_wa, x, ev, &step, &steps);
+                let w = walk_step(d, s, &wk, x, ev);
                 if w.done {
                     return solution_at(ev, false);
                 }
                 if w.bracketed {
-                    br = brent_start(wa, ev_wa, x, ev);
+                    br = brent_start(wk.a, wk.ev_a, x, ev);
                     brent_now = true;
                 } else {
                     x = w.next;
@@ -457,24 +422,12 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 }
                 if t.hand_over {
                     // No sign change up to zero lift (phi_z just evaluated, of sign s).
-                    if nt.origin == FROM_ATTACHED && inside(guess, phi_c, phi_z, s) {
-                        x = guess;
-                        phase = PH_GUESS;
-                    } else {
-                        // phi_z is evaluated (this pass): the zero-lift phase takes it,
-                        // unless the estimate's step lies before it.
-                        phase = PH_ZERO_LIFT;
-                        reuse = true;
-                        if nt.origin == FROM_ESTIMATE {
-                            lo = guess;
-                            ev_lo = ev_g;
-                            let next = guess + s * GUESS_STEP * abs(guess - phi_c);
-                            if inside(next, phi_c, phi_z, s) {
-                                x = next;
-                                phase = PH_STEP_TOWARD_Z;
-                                reuse = false;
-                            }
-                        }
+                    phase = hand_over(nt.origin, s, phi_c, phi_z, guess, &x);
+                    // phi_z is evaluated (this pass): the zero-lift phase takes it.
+                    reuse = phase == PH_ZERO_LIFT;
+                    if nt.origin == FROM_ESTIMATE {
+                        lo = guess;
+                        ev_lo = ev_g;
                     }
                 } else {
                     x = t.next;
@@ -482,10 +435,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
             }
             default: {
                 // PH_BRENT: the point b of the Brent loop.
-                br.core.fb = f;
-                br.ev_b = ev;
-                br.it += 1u;
-                if br.it >= MAX_BRENT_ITER {
+                if !brent_took(&br, ev) {
                     return solution_at(ev, false);
                 }
                 brent_now = true;
@@ -494,6 +444,84 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
     }
     // Not reached: every phase ends within MAX_ANNULUS_EVALS evaluations.
     return solution_at(ev_c, false);
+}
+
+// The Newton start of the estimate's fast path, inside (guess, phi_z): the warm start,
+// else the Newton step from the estimate (evaluation `ev`), else the midpoint.
+fn fast_path_start(guess: f32, ev: ElementEval, phi_z: f32, s: f32, start: f32, has_start: bool) -> f32 {
+    var newton = 0.5 * (guess + phi_z);
+    if abs(ev.slopes.residual_phi) > 1e-30 {
+        let next = guess - ev.residual / ev.slopes.residual_phi;
+        if inside(next, guess, phi_z, s) {
+            newton = next;
+        }
+    }
+    return newton_start(start, has_start, guess, phi_z, s, newton, newton);
+}
+
+// A tight bracket from `lo` (residual of the sign of zero induction's) to `far` (the
+// opposite sign): in attached flow it holds one root, for Newton (`nt`, its start, the
+// secant point of the ends, written to `x`: never a warm start, the CPU's reason);
+// else Brent (`br`). True for Newton.
+fn tight_bracket(lo: f32, ev_lo: ElementEval, far: f32, ev_far: ElementEval, nt: ptr<function, NewtonState>,
+    br: ptr<function, BrentState>, x: ptr<function, f32>) -> bool {
+    if ev_lo.el.stalled || ev_far.el.stalled {
+        *br = brent_start(lo, ev_lo, far, ev_far);
+        return false;
+    }
+    *nt = newton_begin(lo, ev_lo.residual, far, true, FROM_ESTIMATE);
+    *x = lo - ev_lo.residual * (far - lo) / (ev_far.residual - ev_lo.residual);
+    return true;
+}
+
+// The decision at zero induction (evaluation `ev`, residual of sign `s`): Newton on the
+// natural bracket where it is attached, not across phi = 0 with a loss factor, and ends
+// at zero lift itself; the walk without a natural bracket (its start written to `x`);
+// else the estimate, or phi_z where the estimate lies outside (written to `x`).
+fn zero_induction_decide(d: Design, st: Station, s: f32, phi_c: f32, phi_z: f32, guess: f32, ev: ElementEval,
+    zero_lift: bool, x: ptr<function, f32>) -> u32 {
+    let natural = s * (phi_z - phi_c) > 0.0;
+    let lossy = st.tip_k > 0.0 || st.hub_k > 0.0;
+    let across_zero = lossy && phi_c != 0.0 && (phi_c > 0.0) != (phi_z > 0.0);
+    if natural && !ev.el.stalled && !across_zero && zero_lift {
+        return PH_NEWTON;
+    }
+    if !natural {
+        // No natural bracket: walk outward from phi_c, through the estimate where it lies
+        // on the search side.
+        let g = limit(d, guess);
+        *x = limit(d, phi_c + s * 1e-3);
+        if s * (g - phi_c) > 0.0 {
+            *x = g;
+        }
+        return PH_WALK;
+    }
+    if inside(guess, phi_c, phi_z, s) {
+        *x = guess;
+        return PH_GUESS;
+    }
+    *x = phi_z;
+    return PH_ZERO_LIFT;
+}
+
+// Where a Newton solve that found no sign change up to zero lift hands over (the CPU's
+// fallback to the bracket search): from the attached case, the estimate where it lies
+// inside; from the estimate's fast path, the estimate's step toward phi_z where that
+// lies inside (written to `x`); else the zero-lift phase, which takes phi_z (just
+// evaluated) and walks on.
+fn hand_over(origin: u32, s: f32, phi_c: f32, phi_z: f32, guess: f32, x: ptr<function, f32>) -> u32 {
+    if origin == FROM_ATTACHED && inside(guess, phi_c, phi_z, s) {
+        *x = guess;
+        return PH_GUESS;
+    }
+    if origin == FROM_ESTIMATE {
+        let next = guess + s * GUESS_STEP * abs(guess - phi_c);
+        if inside(next, phi_c, phi_z, s) {
+            *x = next;
+            return PH_STEP_TOWARD_Z;
+        }
+    }
+    return PH_ZERO_LIFT;
 }
 
 // The bracket search's decision at the estimate (residual `f_g` nonzero, not on the fast
@@ -515,6 +543,15 @@ fn guess_decide(d: Design, s: f32, phi_c: f32, phi_z: f32, guess: f32, f_g: f32,
     return PH_ZERO_LIFT;
 }
 
+// The outward walk: its last point of the sign of zero induction's, with its
+// evaluation, the least step and the steps taken.
+struct Walk {
+    a: f32,
+    ev_a: ElementEval,
+    step: f32,
+    steps: u32,
+}
+
 // What one step of the outward walk decided.
 struct WalkStep {
     // The walk gave up (too many steps, or at the edge): not converged.
@@ -529,25 +566,24 @@ struct WalkStep {
 // bracketed when its residual is zero or of the sign opposite to `s`; else the secant
 // extrapolation from the last two points with 50 % overshoot, at least a doubling step,
 // so that the bracket closes in one or two steps. `a` moves on to `b` then.
-fn walk_step(d: Design, s: f32, a: ptr<function, f32>, ev_a: ptr<function, ElementEval>,
-    b: f32, ev_b: ElementEval, step: ptr<function, f32>, steps: ptr<function, u32>) -> WalkStep {
+fn walk_step(d: Design, s: f32, w: ptr<function, Walk>, b: f32, ev_b: ElementEval) -> WalkStep {
     let f_b = ev_b.residual;
-    let f_a = (*ev_a).residual;
+    let f_a = (*w).ev_a.residual;
     // `sign(f_b) == s` with f_b != 0 is the CPU's `f_b.signum() == s && f_b != 0.0`.
     if !(sign(f_b) == s && f_b != 0.0) {
         return WalkStep(false, true, b);
     }
-    if *steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= PHI_EDGE) {
+    if (*w).steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= PHI_EDGE) {
         return WalkStep(true, false, b);
     }
     var secant = 0.0;
     if f_a != f_b {
-        secant = (b - *a) * f_b / (f_a - f_b);
+        secant = (b - (*w).a) * f_b / (f_a - f_b);
     }
-    let jump = max(1.5 * abs(secant), *step);
-    *step = *step * 2.0;
-    *a = b;
-    *ev_a = ev_b;
-    *steps = *steps + 1u;
+    let jump = max(1.5 * abs(secant), (*w).step);
+    (*w).step = (*w).step * 2.0;
+    (*w).a = b;
+    (*w).ev_a = ev_b;
+    (*w).steps = (*w).steps + 1u;
     return WalkStep(false, false, limit(d, b + s * jump));
 }
