@@ -458,3 +458,98 @@ fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &m
     };
     (out.residual, out.angle, out.el) = (st.sigma * u2 * sec.cl / (8.0 * r), at, el);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::options::{AtmosphereSource, Control, Mode, Options, TwistKind};
+    use crate::model::params::{Param, N_PARAMS};
+
+    fn design(swirl: bool, small_angle: bool, climb: f64) -> Design<'static> {
+        let mut p = [0.0; N_PARAMS];
+        for q in Param::ALL {
+            p[q.index()] = q.default_value().unwrap_or(0.0);
+        }
+        p[Param::RadiusM.index()] = 8.0;
+        p[Param::Blades.index()] = 4.0;
+        p[Param::Solidity.index()] = 0.08;
+        p[Param::TipSpeedMps.index()] = 220.0;
+        p[Param::CollectiveDeg.index()] = 8.0;
+        p[Param::ClimbSpeedMps.index()] = climb;
+        let o = Options {
+            mode: Mode::Hover,
+            twist_kind: TwistKind::Linear,
+            control: Control::FixedCollective,
+            atmosphere: AtmosphereSource::Isa,
+            tip_loss: true,
+            hub_loss: false,
+            swirl,
+            compressibility: !small_angle,
+            small_angle,
+            radial_stations: 20,
+        };
+        Design::new(&p, &o)
+    }
+
+    /// The residual's slopes along phi and the pitch, and the element's along phi, against
+    /// central differences: attached and stalled, climb and descent (the vortex-ring
+    /// range), with swirl and in small-angle mode.
+    #[test]
+    fn slopes_are_the_derivatives_of_the_values() {
+        let st = Station { r: 0.8, dr: 0.05, sigma: 0.08, tip_k: 2.0 * 0.2 / 0.8, hub_k: 0.0 };
+        let h = 1e-7;
+        for (swirl, small, climb) in [
+            (false, false, 0.0),
+            (true, false, 0.0),
+            (false, true, 0.0),
+            (false, false, -8.0),
+            (false, false, 10.0),
+        ] {
+            let d = design(swirl, small, climb);
+            for &(theta, phi) in &[(0.14, 0.06), (0.4, 0.05), (0.1, -0.02), (0.3, 0.2)] {
+                let at = |x: f64| {
+                    let mut ev = Evaluation::default();
+                    evaluate::<true>(&d, &st, theta, Angle::new(&d, x), &mut ev);
+                    ev
+                };
+                let at_theta = |t: f64| {
+                    let mut ev = Evaluation::default();
+                    evaluate::<true>(&d, &st, t, Angle::new(&d, phi), &mut ev);
+                    ev
+                };
+                let ev = at(phi);
+                let (up, down) = (at(phi + h), at(phi - h));
+                let fd = |a: f64, b: f64| (a - b) / (2.0 * h);
+                let close = |x: f64, y: f64| (x - y).abs() <= 1e-5 * (1e-3 + y.abs());
+                let what = format!("swirl {swirl} small {small} climb {climb} at theta {theta}, phi {phi}");
+                assert!(close(ev.slopes.residual_phi, fd(up.residual, down.residual)), "R_phi {what}");
+                let (tu, td) = (at_theta(theta + h), at_theta(theta - h));
+                assert!(close(ev.slopes.residual_theta, fd(tu.residual, td.residual)), "R_theta {what}");
+                let blade = |e: &Evaluation| st.sigma * e.el.u2 * e.el.cn / (8.0 * st.r);
+                assert!(close(ev.slopes.blade_phi, fd(blade(&up), blade(&down))), "B_phi {what}");
+                assert!(close(ev.slopes.blade_theta, fd(blade(&tu), blade(&td))), "B_theta {what}");
+                let s = ev.slopes.el;
+                assert!(close(s.lambda, fd(up.el.lambda, down.el.lambda)), "lambda {what}");
+                assert!(close(s.u2, fd(up.el.u2, down.el.u2)), "u2 {what}");
+                assert!(close(s.cn, fd(up.el.cn, down.el.cn)), "cn {what}");
+                assert!(close(s.cq, fd(up.el.cq, down.el.cq)), "cq {what}");
+                assert!(close(s.loss, fd(up.el.loss, down.el.loss)), "loss {what}");
+                // Value-only evaluations give the same values.
+                let mut v = Evaluation::default();
+                evaluate::<false>(&d, &st, theta, Angle::new(&d, phi), &mut v);
+                assert_eq!(v.residual, ev.residual);
+            }
+        }
+    }
+
+    /// The angle stepped by the addition formulas against `sin_cos`.
+    #[test]
+    fn angle_steps_match_sin_cos() {
+        let d = design(false, false, 0.0);
+        for &dx in &[1e-9, 1e-4, -1.9e-3, 0.01, -0.06] {
+            let a = Angle::new(&d, 0.3).step(&d, dx);
+            let (sin, cos) = (0.3 + dx).sin_cos();
+            assert!((a.sin - sin).abs() < 4e-16 && (a.cos - cos).abs() < 4e-16, "dx {dx}");
+        }
+    }
+}

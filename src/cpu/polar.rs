@@ -416,6 +416,31 @@ mod tests {
         }
     }
 
+    /// The Mach slopes against central differences in Mach, attached, through the stall
+    /// blend (where the stall angles move with the Mach number) and above M_crit.
+    #[test]
+    fn mach_slopes_are_the_derivatives_of_the_values() {
+        let mut p = coeffs();
+        p.compressibility = true;
+        let h = 1e-6;
+        for &(alpha, mach) in &[(0.05, 0.4), (-0.1, 0.6), (0.27, 0.5), (-0.25, 0.3), (0.6, 0.8), (0.1, 0.85)]
+        {
+            let s = polar(&p, alpha, mach);
+            let (up, down) = (polar(&p, alpha, mach + h), polar(&p, alpha, mach - h));
+            let (dcl, dcd) = ((up.cl - down.cl) / (2.0 * h), (up.cd - down.cd) / (2.0 * h));
+            assert!(
+                (s.dcl_dmach - dcl).abs() < 1e-6 * (1.0 + dcl.abs()),
+                "at {alpha}, {mach}: {} vs {dcl}",
+                s.dcl_dmach
+            );
+            assert!(
+                (s.dcd_dmach - dcd).abs() < 1e-6 * (1.0 + dcd.abs()),
+                "at {alpha}, {mach}: {} vs {dcd}",
+                s.dcd_dmach
+            );
+        }
+    }
+
     #[test]
     fn compressibility_raises_slope_and_drag() {
         let mut p = coeffs();
