@@ -20,7 +20,9 @@
 //!   decides which (seen in descent, mostly with stall and swirl). These are bounded
 //!   separately (< 2 %): they are an ambiguity of the model, not of the GPU port. The
 //!   same count takes trimmed designs whose collectives differ while the GPU's collective
-//!   is also a trim solution of the CPU model (CT(theta) not monotonic).
+//!   is also a trim solution of the CPU model (CT(theta) not monotonic), or whose CPU
+//!   CT(theta) is not monotonic around the two collectives (an annulus jumps between two
+//!   solution branches there, and f32 against f64 decides where).
 //!
 //! Value rule, on designs with identical status and no failure bit: CT, CP within
 //! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
@@ -142,6 +144,28 @@ fn other_trim_root(sweep: &Sweep, index: u64, gpu: &DesignResult) -> bool {
     rel(ct, target, 0.0) <= REACH_EPS
 }
 
+/// Whether the CPU's CT(theta) of trimmed design `index` is not monotonic between the two
+/// paths' collectives, widened on each side by their difference: an annulus switches between two solution
+/// branches there, CT jumps, and the trim has more than one root in that range.
+fn trim_branch_jump(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
+    const SAMPLES: usize = 40;
+    let d = sweep.design(index);
+    if d.ct_target.is_none() {
+        return false;
+    }
+    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let mut st = vec![zero; MAX_STATIONS];
+    let n = stations(&d, &mut st);
+    let [a, b] = collectives_deg;
+    let pad = (a - b).abs().max(0.005);
+    let (lo, hi) = (a.min(b) - pad, a.max(b) + pad);
+    let ct: Vec<f64> = (0..=SAMPLES)
+        .map(|k| rotor_loads(&d, &st[..n], (lo + (hi - lo) * k as f64 / SAMPLES as f64).to_radians()).ct)
+        .collect();
+    let rising = ct.windows(2).filter(|w| w[1] > w[0]).count();
+    rising != 0 && rising != SAMPLES
+}
+
 /// The thrust target of design `index`, when trimmed.
 fn ct_target(sweep: &Sweep, index: u64) -> Option<f64> {
     sweep.design(index).ct_target
@@ -234,7 +258,11 @@ impl Report {
                 _ => f64::INFINITY,
             };
             let bad = ct > REL_EPS || cp > REL_EPS || fm > REL_EPS || collective > COLLECTIVE_EPS_DEG;
-            if bad && (multi_root(sweep, i, collectives) || (ct <= REL_EPS && other_trim_root(sweep, i, g))) {
+            if bad
+                && (multi_root(sweep, i, collectives)
+                    || (ct <= REL_EPS
+                        && (other_trim_root(sweep, i, g) || trim_branch_jump(sweep, i, collectives))))
+            {
                 self.root_exceptions += 1;
                 continue;
             }

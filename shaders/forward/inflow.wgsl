@@ -84,21 +84,6 @@ fn drees(mu: f32, lambda_bar: f32) -> vec2<f32> {
     return vec2<f32>(drees_kx(mu, lambda_bar).x, -2.0 * mu);
 }
 
-// Prandtl's factor and its derivative with respect to s = |sin phi|.
-fn prandtl_slope(k: f32, s: f32) -> vec2<f32> {
-    let f = prandtl(k, s);
-    if k <= 0.0 || s <= 1e-30 {
-        return vec2<f32>(f, 0.0);
-    }
-    let e = exp(-k / s);
-    let de = e * k / (s * s);
-    var slope = -de;
-    if e >= 1e-8 {
-        slope = -de / sqrt(max(1.0 - e * e, 1e-30));
-    }
-    return vec2<f32>(f, (2.0 / PI) * slope);
-}
-
 // Glauert's momentum of one annulus per unit span (the CPU's `AnnulusMomentum`).
 struct AnnulusMomentum {
     value: f32,
@@ -120,10 +105,10 @@ fn annulus_momentum(r: f32, tip_k: f32, hub_k: f32, mu: f32, lambda_0: f32, li: 
         abs_sin = abs(lambda) / rad;
         d_sin = sign(lambda) * r * r / (rad * rad * rad);
     }
-    let ft = prandtl_slope(tip_k, abs_sin);
-    let fh = prandtl_slope(hub_k, abs_sin);
+    let ft = prandtl_slope(tip_k, abs_sin, d_sin);
+    let fh = prandtl_slope(hub_k, abs_sin, d_sin);
     let loss = ft.x * fh.x;
-    let d_loss = (ft.y * fh.x + ft.x * fh.y) * d_sin;
+    let d_loss = ft.y * fh.x + ft.x * fh.y;
     let q = sqrt(mu * mu + lambda * lambda);
     var dq = 0.0;
     if q > 0.0 {

@@ -2,7 +2,7 @@
 //! `inflow = "bemt"`) and Drees' first-harmonic variation (docs/physics.md, "Inflow models"),
 //! each with the derivatives the coupled Newton solve of `trim` needs.
 
-use crate::cpu::annulus::prandtl;
+use crate::cpu::element::prandtl_slope;
 
 /// Glauert's induced power factor `kappa_f` of `inflow = "glauert"` and `"uniform"`.
 pub const KAPPA_F: f64 = 1.15;
@@ -86,20 +86,6 @@ pub fn drees_kx(mu: f64, lambda_bar: f64) -> (f64, f64) {
     (kx, (4.0 / 3.0) * (d_tan_half - 1.8 * mu * dh))
 }
 
-/// Prandtl's loss factor `(2/pi) acos(exp(-k / s))` (`cpu::annulus::prandtl`) and its
-/// derivative with respect to `s = |sin phi|`.
-pub fn prandtl_slope(k: f64, s: f64) -> (f64, f64) {
-    let f = prandtl(k, s);
-    if k <= 0.0 || s <= 1e-300 {
-        return (f, 0.0);
-    }
-    // d exp(-k/s) / ds = exp(-k/s) k / s^2; d acos(e) / de = -1 / sqrt(1 - e^2).
-    let e = (-k / s).exp();
-    let de = e * k / (s * s);
-    let slope = if e < 1e-8 { -de } else { -de / (1.0 - e * e).sqrt() };
-    (f, (2.0 / std::f64::consts::PI) * slope)
-}
-
 /// Glauert's momentum of one annulus, `4 F lambda_i sqrt(mu^2 + lambda^2) r` per unit span
 /// (the azimuth-mean `dCT/dr` it must carry), with `lambda = lambda_0 + lambda_i` and `F`
 /// Prandtl's factor of the annulus' mean inflow angle `atan(lambda / r)`.
@@ -131,10 +117,10 @@ pub fn annulus_momentum(
         let rad = (r * r + lambda * lambda).sqrt();
         (lambda.abs() / rad, lambda.signum() * r * r / (rad * rad * rad))
     };
-    let (ft, dft) = prandtl_slope(tip_k, abs_sin);
-    let (fh, dfh) = prandtl_slope(hub_k, abs_sin);
+    let (ft, dft) = prandtl_slope(tip_k, abs_sin, d_sin);
+    let (fh, dfh) = prandtl_slope(hub_k, abs_sin, d_sin);
     let loss = ft * fh;
-    let d_loss = (dft * fh + ft * dfh) * d_sin;
+    let d_loss = dft * fh + ft * dfh;
     let q = (mu * mu + lambda * lambda).sqrt();
     let dq = if q > 0.0 { lambda / q } else { 0.0 };
     let value = 4.0 * loss * li * q * r;
@@ -177,8 +163,8 @@ mod tests {
             assert!((d - fd).abs() < 1e-6 * (1.0 + fd.abs()), "drees at {mu}, {lb}: {d} vs {fd}");
         }
         for &(k, s) in &[(0.5, 0.05), (2.0, 0.08), (0.05, 0.3), (40.0, 0.5)] {
-            let (_, d) = prandtl_slope(k, s);
-            let fd = (prandtl(k, s + h) - prandtl(k, s - h)) / (2.0 * h);
+            let (_, d) = prandtl_slope(k, s, 1.0);
+            let fd = (prandtl_slope(k, s + h, 0.0).0 - prandtl_slope(k, s - h, 0.0).0) / (2.0 * h);
             assert!((d - fd).abs() < 1e-5 * (1.0 + fd.abs()), "prandtl at {k}, {s}: {d} vs {fd}");
         }
         for small in [false, true] {
