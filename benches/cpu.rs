@@ -8,7 +8,7 @@ use rotorsweep::cpu::annulus::{solve_annulus, Station};
 use rotorsweep::cpu::hover::{evaluate_hover, Scratch};
 use rotorsweep::cpu::rotor::{stations, MAX_STATIONS};
 use rotorsweep::model::schema::DesignResult;
-use rotorsweep::reduce::Reducers;
+use rotorsweep::reduce::{Reducer, Reducers};
 use rotorsweep::sweep::{parse::parse_str, Sweep};
 use std::hint::black_box;
 use std::path::Path;

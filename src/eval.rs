@@ -4,7 +4,7 @@
 pub mod chunk;
 
 use crate::model::schema::DesignResult;
-use crate::reduce::Reducers;
+use crate::reduce::{Reducer, Reducers};
 use crate::sweep::Sweep;
 use std::ops::Range;
 

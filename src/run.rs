@@ -1,21 +1,19 @@
-//! One run: sweep → evaluator → reducers → writers, into a staged output folder.
-//! A sharded run (`--shard I/N`) evaluates its share of the designs and writes a shard
-//! folder instead (`crate::shard`); `merge` turns shard folders into the same outputs
-//! through [`write_outputs`].
+//! One run: sweep → evaluator → reducers → post-reduction stage (`crate::post`: the
+//! chosen designs re-evaluated on the same evaluator) → writers, into a staged output
+//! folder. A sharded run (`--shard I/N`) evaluates its share of the designs and writes a
+//! shard folder of its reducers' state instead (`crate::shard`); `merge` merges those
+//! states and writes the same outputs through [`write_outputs`].
 
 use crate::eval::{BackendInfo, Evaluator, Sink};
 use crate::model::schema::DesignResult;
 use crate::output::folder::StagedFolder;
-use crate::output::heatmap::{cells_file, stem, write_heatmap};
-use crate::output::pareto::{format_front, write_pareto, FrontRow};
+use crate::output::heatmap::{cell_designs_file, stem, write_heatmap};
+use crate::output::pareto::write_pareto;
 use crate::output::power_curve::write_power_curves;
-use crate::output::rows::{fill_row, RowWriter};
+use crate::output::rows::RowWriter;
 use crate::output::summary::{design_json, summary_json, RunReport};
-use crate::reduce::counts::Counts;
-use crate::reduce::heatmap::HeatmapAccumulator;
-use crate::reduce::pareto::ParetoFront;
-use crate::reduce::power_curve::PowerCurves;
-use crate::reduce::Reducers;
+use crate::post::{reevaluate, Reevaluated};
+use crate::reduce::{Reducer, Reducers};
 use crate::shard::{self, ShardSpec};
 use crate::sweep::Sweep;
 use anyhow::{bail, Context};
@@ -38,34 +36,6 @@ pub struct RunOutcome {
     pub wall_time_s: f64,
     /// Designs ranked feasible in `optimum.csv`.
     pub optimum_rows: usize,
-}
-
-/// One ranked design, formatted: what `optimum.csv` and `summary.json` need of it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Candidate {
-    /// Objective value.
-    pub objective: f64,
-    /// Design index.
-    pub index: u64,
-    /// Its `optimum.csv` row.
-    pub fields: Vec<String>,
-    /// Its `summary.json` object.
-    pub design: serde_json::Value,
-}
-
-/// Everything reduced from a set of designs.
-pub struct Reduced {
-    /// Status counts and ranges.
-    pub counts: Counts,
-    /// The best feasible designs, best first (at most `output.top`).
-    pub candidates: Vec<Candidate>,
-    /// Heatmap envelopes.
-    pub maps: Vec<HeatmapAccumulator>,
-    /// Best endurance and best range along the `advance_ratio` axis (forward sweeps,
-    /// unsharded runs only).
-    pub curves: Option<PowerCurves>,
-    /// The Pareto front of hover figure of merit against cruise power (mission sweeps).
-    pub pareto: Option<ParetoFront<FrontRow>>,
 }
 
 /// Refuses a sweep whose `points.csv` would exceed `max_points` (before any work).
@@ -117,27 +87,29 @@ pub fn run(
     let bar = progress_bar(designs, progress);
     let reduced = evaluate(sweep, &folder, evaluator, (ranges, shard.is_none()), &bar, &interrupt);
     bar.finish_and_clear();
-    let (reduced, points_written) = reduced?;
+    let (reducers, points_written) = reduced?;
     let info = evaluator.info();
     let wall_time_s = started.elapsed().as_secs_f64();
     match shard {
         Some(spec) => {
             let rows = points_written.then_some(designs);
-            shard::write_shard(&folder, sweep, &info, &reduced, spec, (rows, wall_time_s))?
+            shard::write_shard(&folder, sweep, &info, &reducers.state(), spec, (rows, wall_time_s))?
         }
-        None => write_outputs(&folder, sweep, &info, &reduced, points_written, wall_time_s)?,
+        None => {
+            let post = reevaluate(sweep, &reducers, evaluator)?;
+            write_outputs(&folder, sweep, &info, (&reducers, &post), points_written, wall_time_s)?
+        }
     }
     if interrupt.load(Ordering::Relaxed) {
         bail!("interrupted: no output written");
     }
     folder.commit()?;
-    Ok(RunOutcome { designs, wall_time_s, optimum_rows: reduced.candidates.len() })
+    Ok(RunOutcome { designs, wall_time_s, optimum_rows: reducers.topk.ranked().len() })
 }
 
 /// Evaluates `ranges` (`whole`: the whole grid, unsharded) into reducers (and
 /// `points.csv` in `folder`, when enabled), ticking `bar`; stops at the first chunk
-/// after `interrupt` is set. Returns the reduced results and whether `points.csv` was
-/// written.
+/// after `interrupt` is set. Returns the reducers and whether `points.csv` was written.
 fn evaluate(
     sweep: &Sweep,
     folder: &StagedFolder,
@@ -145,7 +117,7 @@ fn evaluate(
     (ranges, whole): (Vec<std::ops::Range<u64>>, bool),
     bar: &ProgressBar,
     interrupt: &AtomicBool,
-) -> anyhow::Result<(Reduced, bool)> {
+) -> anyhow::Result<(Reducers, bool)> {
     let info = evaluator.info();
     let mut points = if sweep.output.points {
         let path = folder.file("points.csv");
@@ -182,32 +154,17 @@ fn evaluate(
         }
         None => false,
     };
-    let Reducers { counts, topk, maps, curves, pareto } = reducers;
-    let candidates = topk
-        .ranked()
-        .iter()
-        .map(|r| {
-            let mut fields = Vec::new();
-            fill_row(&mut fields, sweep, r.index, &r.result, info.precision);
-            Candidate {
-                objective: r.objective,
-                index: r.index,
-                fields,
-                design: design_json(sweep, r.index, &r.result),
-            }
-        })
-        .collect();
-    let pareto = pareto.map(|p| format_front(sweep, p.front(), info.precision));
-    Ok((Reduced { counts, candidates, maps, curves, pareto }, points_written))
+    Ok((reducers, points_written))
 }
 
-/// Writes `optimum.csv`, the heatmaps and `summary.json` of reduced results into the
-/// staged folder (`points.csv`, when written, is already there).
+/// Writes `optimum.csv`, the heatmaps, the power curves, the Pareto front and
+/// `summary.json` of `reducers` (and what the post-reduction stage re-evaluated for them,
+/// `post`) into the staged folder (`points.csv`, when written, is already there).
 pub fn write_outputs(
     folder: &StagedFolder,
     sweep: &Sweep,
     info: &BackendInfo,
-    reduced: &Reduced,
+    (reducers, post): (&Reducers, &Reevaluated),
     points_written: bool,
     wall_time_s: f64,
 ) -> anyhow::Result<()> {
@@ -218,44 +175,46 @@ pub fn write_outputs(
     let path = folder.file("optimum.csv");
     let write = || -> anyhow::Result<()> {
         let mut opt = RowWriter::new(BufWriter::new(File::create(&path)?), sweep, info.precision)?;
-        for c in &reduced.candidates {
-            opt.write_fields(&c.fields)?;
+        for r in reducers.topk.ranked() {
+            opt.write(sweep, r.index, &r.result)?;
         }
         opt.finish().map(drop)
     };
     write().with_context(|| format!("writing {}", path.display()))?;
     files.push("optimum.csv".into());
-    let best = reduced.candidates.first();
-    for m in &reduced.maps {
-        write_heatmap(&folder.file(""), sweep, m, best.map(|b| b.index), info.precision)?;
+    let best = reducers.topk.ranked().first();
+    let best_index = best.map(|b| b.index);
+    for m in &reducers.maps {
+        write_heatmap(&folder.file(""), sweep, m, best_index, info.precision)?;
         files.push(format!("{}.csv", stem(m)));
-        files.push(cells_file(m));
+        files.push(cell_designs_file(m));
         files.push(format!("{}.png", stem(m)));
     }
-    let power_curve = match &reduced.curves {
+    let power_curve = match &reducers.curves {
         Some(c) => {
             let (written, json) =
-                write_power_curves(&folder.file(""), sweep, c, best.map(|b| b.index), info.precision)?;
+                write_power_curves(&folder.file(""), sweep, c, post.best_curve.as_ref(), info.precision)?;
             files.extend(written);
             Some(json)
         }
         None => None,
     };
-    let pareto = match &reduced.pareto {
-        Some(front) => {
+    let pareto = match &reducers.pareto {
+        Some(p) => {
             let (written, json) =
-                write_pareto(&folder.file(""), sweep, front, best.map(|b| b.index), info.precision)?;
+                write_pareto(&folder.file(""), sweep, p.front(), best_index, info.precision)?;
             files.extend(written);
             Some(json)
         }
         None => None,
     };
     files.push("summary.json".into());
+    let best = best.map(|b| design_json(sweep, b.index, &b.result));
     let json = summary_json(&RunReport {
         sweep,
         backend: info,
-        counts: &reduced.counts,
-        best: best.map(|b| &b.design),
+        counts: &reducers.counts,
+        best: best.as_ref(),
         wall_time_s,
         files: &files,
         power_curve: power_curve.as_ref(),

@@ -48,7 +48,7 @@ use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::schema::DesignResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
-use rotorsweep::reduce::Reducers;
+use rotorsweep::reduce::{Reducer, Reducers};
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::{Constraint, HeatmapSpec, Reduce, Sweep};
 use std::ops::Range;

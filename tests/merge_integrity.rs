@@ -1,9 +1,11 @@
 //! Damaged shards are refused: `merge` checks every file of every shard folder against
 //! the checksums of its manifest (itself checked by the completion marker), and — for a
-//! manifest that is consistent but wrong, re-signed here as a hand-made one would be —
-//! the shard indices and counts, the design ranges against the sweep's grid, the row
-//! counts and design indices of every file, finite values. Every refusal is one line
-//! naming the shard folder and the file, exit 1, nothing written. Tables travel in the
+//! manifest or a reducers' state that is consistent but wrong, re-signed here as a
+//! hand-made one would be — the shard indices, the design ranges against the sweep's
+//! grid, the rows and design indices of `points.csv`, and the state (`state.json`): its
+//! layout version, counts, ranking and cells against the shard's designs and their
+//! results. Every refusal is one line naming the shard folder and the file, exit 1,
+//! nothing written. Tables travel in the
 //! shard folders: a merge reads their copies, wherever it runs and whatever happened to
 //! the originals.
 
@@ -93,17 +95,25 @@ fn refused(dir: &Path, s: &str, file: &str, needle: &str) {
     assert!(!err.contains("panicked"), "{err}");
 }
 
+/// The file without its last line (a file of one line: its first half).
 fn truncated(p: &Path) -> Vec<u8> {
     let b = std::fs::read(p).unwrap();
-    let cut = b[..b.len() - 2].iter().rposition(|&c| c == b'\n').unwrap() + 1;
+    let cut = b[..b.len() - 2].iter().rposition(|&c| c == b'\n').map_or(b.len() / 2, |k| k + 1);
     b[..cut].to_vec()
+}
+
+/// Rewrites shard `s`'s `state.json` by `edit` and signs it again.
+fn edit_state(s: &Path, edit: impl FnOnce(&mut Value)) {
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(s.join("state.json")).unwrap()).unwrap();
+    edit(&mut v);
+    replace(s, "state.json", (serde_json::to_string(&v).unwrap() + "\n").as_bytes(), true, None);
 }
 
 #[test]
 fn damaged_files_are_refused_by_their_checksums() {
     let dir = setup("sums", SWEEP);
     ok(bin(&dir, &["merge", "--out", "check", "s0", "s1", "s2"]));
-    for file in ["points.csv", "candidates.csv", "candidates.json", "cells_0.csv", "sweep.toml"] {
+    for file in ["points.csv", "state.json", "sweep.toml"] {
         let s1 = dir.join("s1");
         let original = std::fs::read(s1.join(file)).unwrap();
         replace(&s1, file, &truncated(&s1.join(file)), false, None);
@@ -138,12 +148,19 @@ fn consistent_but_wrong_manifests_are_refused() {
         (|m| m["shard"] = 7.into(), "shard 7 of 3"),
         (|m| m["of"] = serde_json::json!(1e15), "unreadable manifest"),
         (|m| m["of"] = 1_000_000_000_000_000u64.into(), "of <= 1048576"),
-        (|m| m["counts"]["total"] = 1000.into(), "counts: 1000 designs"),
+        // A shard folder of the previous layout (its manifest held the counts).
+        (
+            |m| {
+                m["format"] = 2.into();
+                m["counts"] = serde_json::json!({ "total": 4 });
+            },
+            "layout version 2 (this rotorsweep reads 3)",
+        ),
         (|m| m["designs"] = 1000.into(), "are not those of shard 1/3"),
         (|m| m["block"] = 2.into(), "are not those of shard 1/3"),
         (
-            |m| m["files"].as_object_mut().unwrap().remove("cells_0.csv").map(drop).unwrap(),
-            "lists no checksum of cells_0.csv",
+            |m| m["files"].as_object_mut().unwrap().remove("state.json").map(drop).unwrap(),
+            "lists no checksum of state.json",
         ),
         (
             |m| m["files"]["../../sweep.toml"] = m["files"]["sweep.toml"].clone(),
@@ -177,27 +194,47 @@ fn re_signed_damage_is_refused_by_the_rows() {
     replace(&s1, "points.csv", (lines.join("\n") + "\n").as_bytes(), true, None);
     refused(&dir, "s1", "points.csv", "expected");
     fresh(&dir);
-    // A truncated candidates file, an emptied one.
-    let cut = truncated(&s1.join("candidates.csv"));
-    replace(&s1, "candidates.csv", &cut, true, None);
-    refused(&dir, "s1", "candidates.csv", "rows, the manifest says");
-    fresh(&dir);
-    replace(&s1, "candidates.json", b"[]\n", true, Some(0));
-    refused(&dir, "s1", "candidates.json", "0 entries");
-    fresh(&dir);
-    // A NaN cell, a cell of another shard's design, a cell off the map.
-    let cells = std::fs::read_to_string(s1.join("cells_0.csv")).unwrap();
-    let mut rows: Vec<Vec<String>> =
-        cells.lines().map(|l| l.split(',').map(String::from).collect()).collect();
-    for (field, value, needle) in
-        [(2, "NaN", "value NaN"), (4, "0", "is not one of this shard"), (0, "99", "outside")]
-    {
-        let saved = rows[1][field].clone();
-        rows[1][field] = value.into();
-        let text: String = rows.iter().map(|r| r.join(",") + "\n").collect();
-        replace(&s1, "cells_0.csv", text.as_bytes(), true, None);
-        refused(&dir, "s1", "cells_0.csv", needle);
-        rows[1][field] = saved;
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn re_signed_wrong_states_are_refused() {
+    let dir = setup("states", SWEEP);
+    let s1 = dir.join("s1");
+    type Edit = fn(&mut Value);
+    let cases: [(Edit, &str); 13] = [
+        (|v| v["format"] = 2.into(), "state layout version 2 (this rotorsweep reads 1)"),
+        (|v| v["reducers"]["extra"] = 1.into(), "unreadable state"),
+        (|v| v["reducers"]["counts"]["total"] = 1000.into(), "counts: 1000 designs, its ranges hold 4"),
+        (|v| v["reducers"]["counts"]["per_flag"][0] = 5.into(), "more designs per status"),
+        // The ranking: too long, a design of another shard, a wrong objective, disorder.
+        (
+            |v| {
+                let t = v["reducers"]["topk"].as_array().unwrap().clone();
+                v["reducers"]["topk"] = t.iter().chain(&t).cloned().collect::<Vec<_>>().into();
+            },
+            "more than output.top = 5",
+        ),
+        (|v| v["reducers"]["topk"][0]["index"] = 0.into(), "design 0 is not one of this shard"),
+        (|v| v["reducers"]["topk"][0]["objective"] = 0.5.into(), "not its objective"),
+        (|v| v["reducers"]["topk"].as_array_mut().unwrap().swap(0, 1), "out of order"),
+        // A cell: a NaN value, no designs, another shard's design, off the map, another cell's design.
+        (|v| v["reducers"]["maps"][0]["cells"][0][1][0] = "NaN".into(), "unreadable state"),
+        (|v| v["reducers"]["maps"][0]["cells"][0][1][3] = 0.into(), "0 designs"),
+        (|v| v["reducers"]["maps"][0]["cells"][0][1][2] = 0.into(), "design 0 is not one of this shard"),
+        (|v| v["reducers"]["maps"][0]["cells"][0][0] = 99.into(), "outside the 4 x 3 map"),
+        (
+            |v| {
+                let cells = &mut v["reducers"]["maps"][0]["cells"];
+                let other = cells[1][1][2].clone();
+                cells[0][1][2] = other;
+            },
+            "lies in another cell",
+        ),
+    ];
+    for (edit, needle) in cases {
+        edit_state(&s1, edit);
+        refused(&dir, "s1", "state.json", needle);
         fresh(&dir);
     }
     std::fs::remove_dir_all(&dir).unwrap();

@@ -1,6 +1,7 @@
 //! Reductions on the device (`shaders/reduce.wgsl`): the plan of a sweep's reductions,
-//! the pipelines, and the merge of each chunk's reduced data (counts, ranges, heatmap
-//! cells, at most `top` candidate records) into the host's [`Reducers`]. The merged
+//! the pipelines, and each chunk's reduced data (counts, ranges, heatmap cells, at most
+//! `top` candidate records) as a state of the host's [`Reducers`] ([`ReducersState`]),
+//! which the run merges through the same `Reducer::merge` as shard states. The merged
 //! result equals what the host reducers make of the same records (a test checks it).
 
 use crate::gpu::bindings;
@@ -13,8 +14,8 @@ use crate::model::params::Param;
 use crate::model::schema::COLUMNS;
 use crate::model::status::{FAILED, FLAGS};
 use crate::reduce::counts::Counts;
-use crate::reduce::heatmap::{Cell, MEAN_SCALE_BITS};
-use crate::reduce::Reducers;
+use crate::reduce::heatmap::{Cell, HeatmapState, MEAN_SCALE_BITS};
+use crate::reduce::{Reducers, ReducersState};
 use crate::sweep::{Reduce, Sweep};
 use std::borrow::Cow;
 
@@ -296,47 +297,74 @@ impl DeviceReduction {
         h
     }
 
-    /// Merges one chunk's reduced data (`bytes`: the totals, then the candidates) of the
-    /// `count` designs from `first` into `reducers`.
-    pub fn merge(&self, sweep: &Sweep, first: u64, count: u32, bytes: &[u8], reducers: &mut Reducers) {
+    /// One chunk's reduced data (`bytes`: the totals, then the candidates) of the `count`
+    /// designs from `first`, as the state the host reducers `reducers` would have made of
+    /// those designs: their counts and ranges, each map's cells, and the ranking of the
+    /// candidates (no power curves or front: the device does not reduce those). The run
+    /// merges it with `Reducer::merge`.
+    pub fn chunk_state(
+        &self,
+        sweep: &Sweep,
+        (first, count): (u64, u32),
+        bytes: &[u8],
+        reducers: &Reducers,
+    ) -> ReducersState {
         let fixed = std::mem::size_of::<ReduceTotals>();
         let totals: ReduceTotals = bytemuck::pod_read_unaligned(&bytes[..fixed]);
         let cell_bytes = (self.cells * u64::from(CELL_WORDS) * 4) as usize;
-        let cells: Vec<u32> = bytes[fixed..fixed + cell_bytes]
+        let words: Vec<u32> = bytes[fixed..fixed + cell_bytes]
             .chunks_exact(4)
             .map(|w| u32::from_le_bytes(w.try_into().expect("4 bytes")))
             .collect();
-        reducers.counts.merge(&counts_of(&totals, count));
-        for ((m, map), acc) in self.header.maps.iter().enumerate().zip(&mut reducers.maps) {
-            let reduce = self.reduces[m];
-            let words = &cells[map.cells as usize..];
-            for (c, cell) in acc.cells_mut().iter_mut().enumerate() {
-                let w = &words[c * CELL_WORDS as usize..(c + 1) * CELL_WORDS as usize];
-                if w[2] == 0 {
-                    continue;
-                }
-                let sum = w[4..8].iter().rev().fold(0u128, |acc, &x| (acc << 32) | u128::from(x)) as i128;
-                let value = match reduce {
-                    Reduce::Max => f64::from(from_order_key(w[0])),
-                    Reduce::Min => f64::from(from_order_key(!w[0])),
-                    Reduce::Mean => 0.0,
-                };
-                let index = first + u64::from(!w[1]);
-                cell.merge(&Cell { value, sum, index, count: u64::from(w[2]) }, reduce);
-            }
-        }
+        let maps = self
+            .header
+            .maps
+            .iter()
+            .zip(&self.reduces)
+            .zip(&reducers.maps)
+            .map(|((map, &reduce), acc)| {
+                map_state(&words[map.cells as usize..], acc.cells().len(), reduce, first)
+            })
+            .collect();
         let written = totals.written.min(self.header.top_k) as usize;
         let size = candidate_size(self.kernel) as usize;
-        let candidates = &bytes[self.totals_bytes() as usize..];
-        for c in candidates.chunks_exact(size).take(written) {
+        let candidates = bytes[self.totals_bytes() as usize..].chunks_exact(size).take(written).map(|c| {
             let local = u32::from_le_bytes(c[..4].try_into().expect("4 bytes"));
             let result = match self.kernel {
                 Kernel::Hover => bytemuck::pod_read_unaligned::<SharedRecord>(&c[8..]).to_result(),
                 Kernel::Forward => bytemuck::pod_read_unaligned::<ForwardRecord>(&c[8..]).to_result(),
             };
-            reducers.topk.add(sweep, first + u64::from(local), &result);
+            (first + u64::from(local), result)
+        });
+        ReducersState {
+            counts: counts_of(&totals, count),
+            topk: reducers.topk.state_of(sweep, candidates),
+            maps,
+            curves: None,
+            pareto: None,
         }
     }
+}
+
+/// The state of one map's `cells` cells from the device's words (`CELL_WORDS` a cell,
+/// `gpu::layout`; design indices local to the chunk from `first`).
+fn map_state(words: &[u32], cells: usize, reduce: Reduce, first: u64) -> HeatmapState {
+    let cells = words
+        .chunks_exact(CELL_WORDS as usize)
+        .take(cells)
+        .enumerate()
+        .filter(|(_, w)| w[2] != 0)
+        .map(|(k, w)| {
+            let sum = w[4..8].iter().rev().fold(0u128, |acc, &x| (acc << 32) | u128::from(x)) as i128;
+            let value = match reduce {
+                Reduce::Max => f64::from(from_order_key(w[0])),
+                Reduce::Min => f64::from(from_order_key(!w[0])),
+                Reduce::Mean => 0.0,
+            };
+            (k, Cell { value, sum, index: first + u64::from(!w[1]), count: u64::from(w[2]) })
+        })
+        .collect();
+    HeatmapState { cells }
 }
 
 /// The counts and ranges of a chunk of `count` designs from its totals.

@@ -3,6 +3,7 @@
 
 pub mod atmosphere;
 pub mod design;
+pub mod exact;
 pub mod mission;
 pub mod mode;
 pub mod options;

@@ -128,10 +128,11 @@ macro_rules! output_schema {
         mission { $( $m:ident : $mk:ident, $mu:literal, $mc:expr, $md:literal; )* }
     ) => {
         /// The outputs of one evaluated design (the columns of `points.csv` after the
-        /// inputs): the shared columns, the status, and the mode's own outputs.
+        /// inputs): the shared columns, the status, and the mode's own outputs. Its JSON
+        /// (shard states) keeps every number exactly (`model::exact`).
         #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
         pub struct DesignResult {
-            $( #[doc = $sd] pub $s: schema_type!($sk), )*
+            $( #[doc = $sd] #[serde(with = "crate::model::exact")] pub $s: schema_type!($sk), )*
             /// Status bits (`model::status`).
             pub status: u32,
             /// Forward-flight outputs (`mode = "forward"` only).
@@ -143,13 +144,13 @@ macro_rules! output_schema {
         /// The outputs only forward flight has.
         #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
         pub struct ForwardOutputs {
-            $( #[doc = $fd] pub $f: schema_type!($fk), )*
+            $( #[doc = $fd] #[serde(with = "crate::model::exact")] pub $f: schema_type!($fk), )*
         }
 
         /// The outputs only mission mode has: the cruise powers and their weighted means.
         #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
         pub struct MissionOutputs {
-            $( #[doc = $md] pub $m: schema_type!($mk), )*
+            $( #[doc = $md] #[serde(with = "crate::model::exact")] pub $m: schema_type!($mk), )*
         }
 
         /// Positions of the shared columns (their slots in [`SharedRecord::values`]).

@@ -40,8 +40,9 @@ fn axis_title(p: Param) -> String {
     format!("{key} [{unit}]")
 }
 
-/// File name of a heatmap's cells table: `<stem>_cells.csv`.
-pub fn cells_file(acc: &HeatmapAccumulator) -> String {
+/// File name of a heatmap's table of cells with the design achieving each:
+/// `<stem>_cells.csv` (a shard's reduced cells are in its `state.json` instead).
+pub fn cell_designs_file(acc: &HeatmapAccumulator) -> String {
     format!("{}_cells.csv", stem(acc))
 }
 
@@ -67,7 +68,7 @@ fn write_cells(
     let (_, y_axis) = sweep.axis(acc.spec.y).expect("validated axis");
     let extremum = acc.spec.reduce != Reduce::Mean;
     let others = other_axes(sweep, acc);
-    let path = dir.join(cells_file(acc));
+    let path = dir.join(cell_designs_file(acc));
     let write = || -> anyhow::Result<()> {
         let mut w = csv::Writer::from_path(&path)?;
         let mut row = vec![

@@ -1,5 +1,6 @@
 //! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into (with
-//! its lock).
+//! its lock). Writers are functions of the reduced data (`reduce`), what the
+//! post-reduction stage re-evaluated (`post`) and the sweep: they never evaluate.
 
 pub mod folder;
 pub mod heatmap;

@@ -5,8 +5,7 @@
 use crate::eval::Precision;
 use crate::model::schema::DesignResult;
 use crate::output::png::pareto::{write_pareto_png, ParetoPicture};
-use crate::output::rows::{fill_row, RowWriter};
-use crate::output::summary::design_json;
+use crate::output::rows::RowWriter;
 use crate::reduce::pareto::ParetoFront;
 use crate::sweep::Sweep;
 use anyhow::Context;
@@ -15,35 +14,13 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::Path;
 
-/// A point of the front, formatted: its `pareto.csv` row and its `summary.json` object.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FrontRow {
-    /// Its row (the columns of `optimum.csv`).
-    pub fields: Vec<String>,
-    /// Its design as JSON (`summary::design_json`).
-    pub design: Value,
-}
-
-/// The front of results `front`, formatted at `precision`.
-pub fn format_front(
-    sweep: &Sweep,
-    front: &ParetoFront<DesignResult>,
-    precision: Precision,
-) -> ParetoFront<FrontRow> {
-    front.map(|p| {
-        let mut fields = Vec::new();
-        fill_row(&mut fields, sweep, p.index, &p.item, precision);
-        FrontRow { fields, design: design_json(sweep, p.index, &p.item) }
-    })
-}
-
 /// Writes `pareto.csv` and, when the front has a point, `pareto.png` (the optimum
 /// design `best` starred where it lies on the front). Returns the files written and the
 /// `summary.json` object.
 pub fn write_pareto(
     dir: &Path,
     sweep: &Sweep,
-    front: &ParetoFront<FrontRow>,
+    front: &ParetoFront<DesignResult>,
     best: Option<u64>,
     precision: Precision,
 ) -> anyhow::Result<(Vec<String>, Value)> {
@@ -52,7 +29,7 @@ pub fn write_pareto(
     let write = || -> anyhow::Result<()> {
         let mut w = RowWriter::new(BufWriter::new(File::create(&path)?), sweep, precision)?;
         for p in front.points() {
-            w.write_fields(&p.item.fields)?;
+            w.write(sweep, p.index, &p.item)?;
         }
         w.finish()?;
         Ok(())

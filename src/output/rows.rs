@@ -66,12 +66,6 @@ impl<W: Write> RowWriter<W> {
         Ok(())
     }
 
-    /// Writes a row already formatted (a candidate of a shard, when merging).
-    pub fn write_fields(&mut self, fields: &[String]) -> anyhow::Result<()> {
-        self.out.write_record(fields)?;
-        Ok(())
-    }
-
     /// Flushes (the underlying writer too, so that no error is left for its drop to
     /// swallow) and returns the underlying writer.
     pub fn finish(self) -> anyhow::Result<W> {

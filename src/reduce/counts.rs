@@ -1,8 +1,11 @@
-//! Counts of designs per status flag, and the range of every output column.
+//! Counts of designs per status flag, and the range of every output column (a
+//! [`Reducer`] that is its own state).
 
 use crate::model::schema::DesignResult;
 use crate::model::schema::COLUMNS;
 use crate::model::status::{FAILED, FLAGS};
+use crate::reduce::{Reducer, Scope};
+use crate::sweep::Sweep;
 
 /// Designs per status and min/max of each output column over designs that did not fail.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -31,25 +34,11 @@ impl Default for Counts {
     }
 }
 
-impl Counts {
-    /// Folds in the counts of a disjoint set of designs.
-    pub fn merge(&mut self, other: &Counts) {
-        self.total += other.total;
-        self.ok += other.ok;
-        self.failed += other.failed;
-        for (a, b) in self.per_flag.iter_mut().zip(&other.per_flag) {
-            *a += b;
-        }
-        for (a, b) in self.ranges.iter_mut().zip(&other.ranges) {
-            *a = match (*a, *b) {
-                (None, x) | (x, None) => x,
-                (Some((l1, h1)), Some((l2, h2))) => Some((l1.min(l2), h1.max(h2))),
-            };
-        }
-    }
+impl Reducer for Counts {
+    type State = Counts;
 
-    /// Adds one design.
-    pub fn add(&mut self, r: &DesignResult) {
+    /// Counts one design.
+    fn add(&mut self, _: &Sweep, _: u64, r: &DesignResult) {
         self.total += 1;
         if r.status == 0 {
             self.ok += 1;
@@ -71,5 +60,44 @@ impl Counts {
                 });
             }
         }
+    }
+
+    /// Adds up the counts; ranges take the least minimum and the largest maximum.
+    fn merge(&mut self, other: &Counts) {
+        self.total += other.total;
+        self.ok += other.ok;
+        self.failed += other.failed;
+        for (a, b) in self.per_flag.iter_mut().zip(&other.per_flag) {
+            *a += b;
+        }
+        for (a, b) in self.ranges.iter_mut().zip(&other.ranges) {
+            *a = match (*a, *b) {
+                (None, x) | (x, None) => x,
+                (Some((l1, h1)), Some((l2, h2))) => Some((l1.min(l2), h1.max(h2))),
+            };
+        }
+    }
+
+    fn state(&self) -> Counts {
+        self.clone()
+    }
+
+    /// The counts of exactly `scope.designs` designs, with this rotorsweep's flags and
+    /// columns, and ordered ranges.
+    fn check(&self, _: &Sweep, c: &Counts, scope: &Scope) -> Result<(), String> {
+        let designs = scope.designs;
+        if c.total != designs {
+            return Err(format!("counts: {} designs, its ranges hold {designs}", c.total));
+        }
+        if c.ok > designs || c.failed > designs || c.per_flag.iter().any(|&n| n > designs) {
+            return Err(format!("counts: more designs per status than its {designs}"));
+        }
+        if c.per_flag.len() != FLAGS.len() || c.ranges.len() != COLUMNS.len() {
+            return Err("counts: not the flags and columns of this rotorsweep".into());
+        }
+        if c.ranges.iter().flatten().any(|&(lo, hi)| lo > hi) {
+            return Err("counts: a column range whose minimum exceeds its maximum".into());
+        }
+        Ok(())
     }
 }

@@ -7,6 +7,7 @@ use crate::reduce::value::ValueSource;
 use crate::sweep::{OutputSpec, Sweep};
 
 /// The constraints of a sweep's `[output]`, resolved.
+#[derive(Clone)]
 pub struct Constraints {
     /// Value, upper bound (`true`) or lower bound, bound.
     bounds: Vec<(ValueSource, bool, f64)>,

@@ -4,6 +4,7 @@
 use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
 use crate::reduce::value::ValueSource;
+use crate::reduce::{Reducer, Scope};
 use crate::sweep::{HeatmapSpec, Reduce, Sweep};
 
 /// Scale of the fixed-point sum behind `mean` cells: 2^56, resolution 1.4e-17, room for
@@ -14,8 +15,9 @@ pub const MEAN_SCALE: f64 = (1u64 << MEAN_SCALE_BITS) as f64;
 /// Binary digits of [`MEAN_SCALE`] (the WGSL twin is `MEAN_SCALE_BITS`).
 pub const MEAN_SCALE_BITS: u32 = 56;
 
-/// One cell of the envelope.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// One cell of the envelope; stored as `[value, sum, index, count]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(into = "(f64, i128, u64, u64)", from = "(f64, i128, u64, u64)")]
 pub struct Cell {
     /// Max or min so far (unused for `mean`).
     pub value: f64,
@@ -25,6 +27,18 @@ pub struct Cell {
     pub index: u64,
     /// Valid designs counted.
     pub count: u64,
+}
+
+impl From<Cell> for (f64, i128, u64, u64) {
+    fn from(c: Cell) -> Self {
+        (c.value, c.sum, c.index, c.count)
+    }
+}
+
+impl From<(f64, i128, u64, u64)> for Cell {
+    fn from((value, sum, index, count): (f64, i128, u64, u64)) -> Cell {
+        Cell { value, sum, index, count }
+    }
 }
 
 impl Cell {
@@ -54,6 +68,13 @@ impl Cell {
         }
         self.count += other.count;
     }
+}
+
+/// The state of one heatmap: the cells that hold a design, by position (`iy * nx + ix`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct HeatmapState {
+    /// (position, cell), by increasing position.
+    pub cells: Vec<(usize, Cell)>,
 }
 
 /// Accumulates one heatmap.
@@ -87,32 +108,6 @@ impl HeatmapAccumulator {
         }
     }
 
-    /// Offers one design (failed designs and empty values are skipped).
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
-        if r.status & FAILED != 0 {
-            return;
-        }
-        let Some(v) = self.source.value(sweep, index, r) else { return };
-        let ix = sweep.axis_digit(index, self.x_pos);
-        let iy = sweep.axis_digit(index, self.y_pos);
-        let cell = &mut self.cells[iy * self.nx + ix];
-        let better = match self.spec.reduce {
-            Reduce::Max => cell.count == 0 || v > cell.value,
-            Reduce::Min => cell.count == 0 || v < cell.value,
-            Reduce::Mean => false,
-        };
-        if self.spec.reduce == Reduce::Mean {
-            if cell.count == 0 {
-                cell.index = index;
-            }
-            cell.sum += (v * MEAN_SCALE).round() as i128;
-        } else if better {
-            cell.value = v;
-            cell.index = index;
-        }
-        cell.count += 1;
-    }
-
     /// The reduced value of cell (ix, iy), `None` where no valid design fell.
     pub fn value(&self, ix: usize, iy: usize) -> Option<f64> {
         let c = &self.cells[iy * self.nx + ix];
@@ -128,8 +123,73 @@ impl HeatmapAccumulator {
         &self.cells
     }
 
-    /// Every cell, row-major, to merge into.
-    pub fn cells_mut(&mut self) -> &mut [Cell] {
-        &mut self.cells
+    /// The position of design `index`'s cell.
+    fn position(&self, sweep: &Sweep, index: u64) -> usize {
+        sweep.axis_digit(index, self.y_pos) * self.nx + sweep.axis_digit(index, self.x_pos)
+    }
+}
+
+impl Reducer for HeatmapAccumulator {
+    type State = HeatmapState;
+
+    /// Offers one design (failed designs and empty values are skipped).
+    fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
+        if r.status & FAILED != 0 {
+            return;
+        }
+        let Some(v) = self.source.value(sweep, index, r) else { return };
+        let reduce = self.spec.reduce;
+        let at = self.position(sweep, index);
+        let cell = &mut self.cells[at];
+        let better = match reduce {
+            Reduce::Max => cell.count == 0 || v > cell.value,
+            Reduce::Min => cell.count == 0 || v < cell.value,
+            Reduce::Mean => false,
+        };
+        if reduce == Reduce::Mean {
+            if cell.count == 0 {
+                cell.index = index;
+            }
+            cell.sum += (v * MEAN_SCALE).round() as i128;
+        } else if better {
+            cell.value = v;
+            cell.index = index;
+        }
+        cell.count += 1;
+    }
+
+    /// Merges cell by cell ([`Cell::merge`]).
+    fn merge(&mut self, other: &HeatmapState) {
+        for (k, c) in &other.cells {
+            self.cells[*k].merge(c, self.spec.reduce);
+        }
+    }
+
+    fn state(&self) -> HeatmapState {
+        HeatmapState { cells: self.cells.iter().copied().enumerate().filter(|(_, c)| c.count > 0).collect() }
+    }
+
+    /// Cells of the map, each once, by position, each of at least one and at most
+    /// `scope.designs` designs, its design (the extremum's, or the first counted) one of
+    /// the scope's and in that cell.
+    fn check(&self, sweep: &Sweep, other: &HeatmapState, scope: &Scope) -> Result<(), String> {
+        let n = self.cells.len();
+        for (at, (k, c)) in other.cells.iter().enumerate() {
+            let (ix, iy) = (k % self.nx.max(1), k / self.nx.max(1));
+            if *k >= n || (at > 0 && *k <= other.cells[at - 1].0) {
+                return Err(format!(
+                    "cell {k} ({ix}, {iy}): outside the {} x {} map, or out of order",
+                    self.nx, self.ny
+                ));
+            }
+            if c.count == 0 || c.count > scope.designs {
+                return Err(format!("cell ({ix}, {iy}): {} designs, value {}", c.count, c.value));
+            }
+            scope.design(c.index)?;
+            if self.position(sweep, c.index) != *k {
+                return Err(format!("cell ({ix}, {iy}): design {} lies in another cell", c.index));
+            }
+        }
+        Ok(())
     }
 }

@@ -11,10 +11,11 @@
 
 use crate::model::schema::DesignResult;
 use crate::reduce::feasible::Constraints;
+use crate::reduce::{Reducer, Scope};
 use crate::sweep::Sweep;
 
-/// One design on the front, with what it carries (its result, or its formatted row).
-#[derive(Clone, Debug, PartialEq)]
+/// One design on the front, with what it carries (its result).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrontPoint<T> {
     /// Hover figure of merit.
     pub figure_of_merit: f64,
@@ -42,7 +43,7 @@ impl<T> FrontPoint<T> {
 
 /// The non-dominated points offered so far, by increasing cruise power (and so by
 /// increasing figure of merit).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ParetoFront<T> {
     points: Vec<FrontPoint<T>>,
 }
@@ -72,21 +73,6 @@ impl<T> ParetoFront<T> {
     pub fn points(&self) -> &[FrontPoint<T>] {
         &self.points
     }
-
-    /// The same front carrying `f` of each point.
-    pub fn map<U>(&self, mut f: impl FnMut(&FrontPoint<T>) -> U) -> ParetoFront<U> {
-        let points = self
-            .points
-            .iter()
-            .map(|p| FrontPoint {
-                figure_of_merit: p.figure_of_merit,
-                cruise_power_kw: p.cruise_power_kw,
-                index: p.index,
-                item: f(p),
-            })
-            .collect();
-        ParetoFront { points }
-    }
 }
 
 /// The streaming reducer of a mission sweep: designs in, the front of their results out.
@@ -102,9 +88,18 @@ impl ParetoReducer {
         Some(ParetoReducer { constraints: Constraints::new(&sweep.output), front: ParetoFront::default() })
     }
 
+    /// The front so far.
+    pub fn front(&self) -> &ParetoFront<DesignResult> {
+        &self.front
+    }
+}
+
+impl Reducer for ParetoReducer {
+    type State = ParetoFront<DesignResult>;
+
     /// Offers design `index` (result `r`); infeasible designs and designs without a
     /// figure of merit are left out.
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
+    fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if !self.constraints.admit(sweep, index, r) {
             return;
         }
@@ -119,9 +114,39 @@ impl ParetoReducer {
         }
     }
 
-    /// The front so far.
-    pub fn front(&self) -> &ParetoFront<DesignResult> {
-        &self.front
+    /// Offers every point of the other front (the front of the union: the minimal set
+    /// does not depend on the order).
+    fn merge(&mut self, other: &ParetoFront<DesignResult>) {
+        for p in other.points() {
+            self.front.insert(p.clone());
+        }
+    }
+
+    fn state(&self) -> ParetoFront<DesignResult> {
+        self.front.clone()
+    }
+
+    /// Feasible designs of the scope, at the point their results give, by strictly
+    /// increasing cruise power and figure of merit (none dominating another).
+    fn check(&self, sweep: &Sweep, other: &ParetoFront<DesignResult>, scope: &Scope) -> Result<(), String> {
+        let points = other.points();
+        for (n, p) in points.iter().enumerate() {
+            scope.design(p.index)?;
+            let r = &p.item;
+            let at = (r.figure_of_merit, r.mission.map(|m| m.cruise_power_kw));
+            if !self.constraints.admit(sweep, p.index, r)
+                || at != (Some(p.figure_of_merit), Some(p.cruise_power_kw))
+            {
+                return Err(format!("front point {}: not feasible, or not at its result's point", p.index));
+            }
+            let prev = n.checked_sub(1).map(|k| &points[k]);
+            if prev.is_some_and(|q| {
+                !(q.cruise_power_kw < p.cruise_power_kw && q.figure_of_merit < p.figure_of_merit)
+            }) {
+                return Err(format!("front point {}: out of order, or dominated", p.index));
+            }
+        }
+        Ok(())
     }
 }
 

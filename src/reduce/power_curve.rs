@@ -5,15 +5,25 @@
 use crate::model::params::Param;
 use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
+use crate::reduce::{Reducer, Scope};
 use crate::sweep::Sweep;
 
 /// The best design of one curve under one criterion.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Best {
     /// Criterion value (`power_kw`, or `cp / mu`).
     pub value: f64,
     /// Design index.
     pub index: u64,
+}
+
+/// The state of the power curves: the best designs of every curve.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct CurvesState {
+    /// Per curve: the design of least `power_kw`.
+    pub endurance: Vec<Option<Best>>,
+    /// Per curve: the design of least `cp / mu` (mu > 0).
+    pub range: Vec<Option<Best>>,
 }
 
 /// Best endurance and best range of every curve of a forward sweep.
@@ -76,8 +86,17 @@ impl PowerCurves {
         (c / self.stride) * self.stride * n + k as u64 * self.stride + c % self.stride
     }
 
+    /// The advance ratio of design `index`.
+    pub fn mu_of(&self, sweep: &Sweep, index: u64) -> f64 {
+        self.mu[sweep.axis_digit(index, self.axis)]
+    }
+}
+
+impl Reducer for PowerCurves {
+    type State = CurvesState;
+
     /// Adds one design (designs with a failure flag are left out).
-    pub fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
+    fn add(&mut self, sweep: &Sweep, index: u64, r: &DesignResult) {
         if r.status & FAILED != 0 || !r.power_kw.is_finite() {
             return;
         }
@@ -89,9 +108,41 @@ impl PowerCurves {
         }
     }
 
-    /// The advance ratio of design `index`.
-    pub fn mu_of(&self, sweep: &Sweep, index: u64) -> f64 {
-        self.mu[sweep.axis_digit(index, self.axis)]
+    /// Curve by curve, the better of both (ties to the lower index).
+    fn merge(&mut self, other: &CurvesState) {
+        let pairs = self.endurance.iter_mut().zip(&other.endurance);
+        for (slot, b) in pairs.chain(self.range.iter_mut().zip(&other.range)) {
+            if let Some(b) = b {
+                keep_best(slot, *b);
+            }
+        }
+    }
+
+    fn state(&self) -> CurvesState {
+        CurvesState { endurance: self.endurance.clone(), range: self.range.clone() }
+    }
+
+    /// One entry per curve, each best design one of the scope's and on its curve, a best
+    /// range at mu > 0.
+    fn check(&self, sweep: &Sweep, other: &CurvesState, scope: &Scope) -> Result<(), String> {
+        let n = self.endurance.len();
+        if other.endurance.len() != n || other.range.len() != n {
+            return Err(format!(
+                "power curves: {} and {} entries, for {n} curves",
+                other.endurance.len(),
+                other.range.len()
+            ));
+        }
+        for (bests, range) in [(&other.endurance, false), (&other.range, true)] {
+            for (c, b) in bests.iter().enumerate() {
+                let Some(b) = b else { continue };
+                scope.design(b.index)?;
+                if self.curve(b.index) != c || (range && self.mu_of(sweep, b.index) <= 0.0) {
+                    return Err(format!("power curve {c}: design {} is not one of its designs", b.index));
+                }
+            }
+        }
+        Ok(())
     }
 }
 

@@ -4,50 +4,17 @@
 
 use crate::eval::BackendInfo;
 use crate::output::folder::StagedFolder;
-use crate::output::rows::header;
-use crate::reduce::heatmap::HeatmapAccumulator;
-use crate::run::Reduced;
+use crate::reduce::ReducersState;
 use crate::shard::manifest::{file_sum, marker_text, FileSum, Manifest, Ranges, TableCopy, FORMAT};
+use crate::shard::state::{write_state, STATE};
 use crate::shard::{ShardSpec, MANIFEST, MARKER, SWEEP_COPY};
 use crate::sweep::files::sha256_hex;
 use crate::sweep::Sweep;
 use anyhow::{bail, Context};
-use serde_json::json;
 use std::collections::BTreeMap;
 
-/// The shard's Pareto front (mission sweeps): its rows, as `pareto.csv` has them.
-pub const FRONT_ROWS: &str = "pareto.csv";
-/// The shard's Pareto front: each point's figure of merit, cruise power, index and design.
-pub const FRONT_POINTS: &str = "pareto.json";
 /// The folder of the copies of the sweep's tables.
 pub const TABLES: &str = "tables";
-
-/// File name of heatmap `k`'s envelope cells in a shard folder.
-pub fn cells_file(k: usize) -> String {
-    format!("cells_{k}.csv")
-}
-
-/// Writes the cells of one envelope: `ix,iy,value,sum,index,count` for every cell that
-/// holds a design (numbers round-trip exactly). Returns the rows written.
-fn write_cells(path: &std::path::Path, m: &HeatmapAccumulator) -> anyhow::Result<u64> {
-    let mut w = csv::Writer::from_path(path)?;
-    w.write_record(["ix", "iy", "value", "sum", "index", "count"])?;
-    let mut rows = 0;
-    for (k, c) in m.cells().iter().enumerate().filter(|(_, c)| c.count > 0) {
-        let (ix, iy) = (k % m.nx, k / m.nx);
-        w.write_record([
-            ix.to_string(),
-            iy.to_string(),
-            format!("{}", c.value),
-            c.sum.to_string(),
-            c.index.to_string(),
-            c.count.to_string(),
-        ])?;
-        rows += 1;
-    }
-    w.flush()?;
-    Ok(rows)
-}
 
 /// The shard folder's files as they are written, each with its checksum.
 struct Files<'a> {
@@ -86,13 +53,13 @@ fn reread(path: &std::path::Path, sha256: &str, what: &str) -> anyhow::Result<Ve
     Ok(bytes)
 }
 
-/// Writes shard `spec`'s folder from its reduced results (`points.csv`, when written,
+/// Writes shard `spec`'s folder with its reducers' `state` (`points.csv`, when written,
 /// is there already, with `points` rows).
 pub fn write_shard(
     folder: &StagedFolder,
     sweep: &Sweep,
     info: &BackendInfo,
-    reduced: &Reduced,
+    state: &ReducersState,
     spec: ShardSpec,
     (points, wall_time_s): (Option<u64>, f64),
 ) -> anyhow::Result<()> {
@@ -111,49 +78,7 @@ pub fn write_shard(
         files.write(&copy, |p| Ok(std::fs::write(p, &bytes).map(|_| None)?))?;
         tables.push(TableCopy { key: input.key.clone(), given: input.given.clone(), copy });
     }
-    files.write("candidates.csv", |p| {
-        let mut w = csv::Writer::from_path(p)?;
-        w.write_record(header(sweep))?;
-        for c in &reduced.candidates {
-            w.write_record(&c.fields)?;
-        }
-        w.flush()?;
-        Ok(Some(reduced.candidates.len() as u64))
-    })?;
-    let candidates: Vec<_> = reduced
-        .candidates
-        .iter()
-        .map(|c| json!({ "objective": c.objective, "index": c.index, "design": c.design }))
-        .collect();
-    files.write("candidates.json", |p| {
-        std::fs::write(p, serde_json::to_string_pretty(&candidates)? + "\n")?;
-        Ok(Some(candidates.len() as u64))
-    })?;
-    if let Some(front) = &reduced.pareto {
-        let mut points = Vec::new();
-        files.write(FRONT_ROWS, |p| {
-            let mut w = csv::Writer::from_path(p)?;
-            w.write_record(header(sweep))?;
-            for p in front.points() {
-                w.write_record(&p.item.fields)?;
-                points.push(json!({
-                    "figure_of_merit": p.figure_of_merit,
-                    "cruise_power_kw": p.cruise_power_kw,
-                    "index": p.index,
-                    "design": p.item.design,
-                }));
-            }
-            w.flush()?;
-            Ok(Some(front.points().len() as u64))
-        })?;
-        files.write(FRONT_POINTS, |p| {
-            std::fs::write(p, serde_json::to_string_pretty(&points)? + "\n")?;
-            Ok(Some(points.len() as u64))
-        })?;
-    }
-    for (k, m) in reduced.maps.iter().enumerate() {
-        files.write(&cells_file(k), |p| write_cells(p, m).map(Some))?;
-    }
+    files.write(STATE, |p| write_state(p, state).map(|_| None))?;
     if let Some(rows) = points {
         files.record("points.csv", Some(rows))?;
     }
@@ -173,7 +98,6 @@ pub fn write_shard(
         adapter: info.adapter.clone(),
         precision: format!("{:?}", info.precision).to_lowercase(),
         wall_time_s,
-        counts: reduced.counts.clone(),
         tables,
         files: files.sums,
     };

@@ -2,15 +2,23 @@
 //! together: the manifest lists every other file with its SHA-256, size and row count,
 //! and the completion marker `COMPLETE`, written last, holds the manifest's own SHA-256.
 
-use crate::reduce::counts::Counts;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::io::Read;
 use std::path::Path;
 
-/// Version of the shard-folder layout (1: no checksums, refused by `merge`).
-pub const FORMAT: u32 = 2;
+/// Version of the shard-folder layout (1: no checksums; 2: candidates, cells and front
+/// as CSV and JSON; both refused by `merge`).
+pub const FORMAT: u32 = 3;
+
+/// Just the layout version of a versioned file (`shard.json`, `state.json`), read before
+/// the rest so that another layout is refused as such.
+#[derive(Deserialize)]
+pub struct LayoutVersion {
+    /// Its layout version.
+    pub format: u32,
+}
 
 /// The design ranges of a shard: blocks `shard, shard + of, ...` of `block` designs.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -49,7 +57,7 @@ pub struct FileSum {
     pub sha256: String,
     /// Its size [bytes].
     pub bytes: u64,
-    /// Data rows (CSV, without the header) or entries (JSON lists); none for the others.
+    /// Data rows (`points.csv`, without the header); none for the others.
     pub rows: Option<u64>,
 }
 
@@ -97,8 +105,6 @@ pub struct Manifest {
     pub precision: String,
     /// Wall time [s].
     pub wall_time_s: f64,
-    /// Status counts and column ranges.
-    pub counts: Counts,
     /// Copies of the tables the sweep read.
     pub tables: Vec<TableCopy>,
     /// Every other file of the folder.

@@ -9,18 +9,20 @@
 //!
 //! **Shard folder.** `shard.json` (manifest, `manifest::Manifest`: layout version,
 //! rotorsweep version, the sweep file's SHA-256, I, N, B, the design ranges and their
-//! count, status counts and column ranges, backend, the copies of the tables, and every
-//! other file with its SHA-256, size and row count), `sweep.toml` (the sweep file
-//! itself), `tables/` (a copy of every table the sweep read), `candidates.csv` and
-//! `candidates.json` (the shard's top designs, as rows and as JSON), `cells_<k>.csv`
-//! (heatmap `k`'s envelope cells with the design achieving each), for mission sweeps
-//! `pareto.csv` and `pareto.json` (the shard's Pareto front, as rows and as points),
-//! `points.csv` (its rows, when enabled) and, written last, the completion marker
-//! `COMPLETE` holding the manifest's SHA-256. `merge` checks all of it (`verify`).
+//! count, backend, the copies of the tables, and every other file with its SHA-256, size
+//! and, for `points.csv`, row count), `sweep.toml` (the sweep file itself), `tables/` (a
+//! copy of every table the sweep read), `state.json` (the state of the shard's reducers,
+//! `state`: status counts and column ranges, its top designs with their results, every
+//! heatmap's cells, for mission sweeps its Pareto front), `points.csv` (its rows, when
+//! enabled) and, written last, the completion marker `COMPLETE` holding the manifest's
+//! SHA-256. `merge` checks all of it (`verify`, then `Reducer::check` on each state) and
+//! merges the states (`Reducer::merge`): nothing a shard wrote is parsed back from
+//! formatted output but `points.csv`, whose rows are copied.
 
 mod folder;
 mod manifest;
 mod merge;
+mod state;
 mod verify;
 
 pub use folder::write_shard;

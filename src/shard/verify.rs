@@ -1,17 +1,15 @@
 //! Reading and checking shard folders before anything is merged: the completion marker,
 //! the manifest against the marker's checksum, every file against the manifest's
-//! checksums, sizes and row counts, the set of shards (same sweep, tables and version,
-//! each of `0..N` once), and each shard's design ranges against the sweep's grid. Every
-//! error names the shard folder and the file.
+//! checksums and sizes, the set of shards (same sweep, tables and version, each of `0..N`
+//! once), and each shard's design ranges against the sweep's grid. Every error names the
+//! shard folder and the file. (The reducers' state is checked as it is merged,
+//! `Reducer::check`.)
 
-use crate::model::schema::COLUMNS;
-use crate::model::status::FLAGS;
-use crate::reduce::counts::Counts;
-use crate::shard::folder::{cells_file, FRONT_POINTS, FRONT_ROWS, TABLES};
-use crate::shard::manifest::{file_sum, marker_sha256, Manifest, Ranges, FORMAT};
+use crate::shard::folder::TABLES;
+use crate::shard::manifest::{file_sum, marker_sha256, LayoutVersion, Manifest, Ranges, FORMAT};
+use crate::shard::state::STATE;
 use crate::shard::{ShardSpec, MANIFEST, MARKER, MAX_SHARDS, SWEEP_COPY};
 use crate::sweep::files::{read_limited, sha256_hex};
-use crate::sweep::Sweep;
 use anyhow::{anyhow, bail};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -67,15 +65,19 @@ pub fn read_shard(dir: &Path) -> anyhow::Result<ShardIn> {
     if sha256_hex(&raw) != expected {
         bail!("{}: does not match its checksum in {MARKER}: damaged or edited", at(MANIFEST));
     }
-    let manifest: Manifest =
-        serde_json::from_slice(&raw).map_err(|e| anyhow!("{}: unreadable manifest: {e}", at(MANIFEST)))?;
-    let s = ShardIn { dir: dir.to_path_buf(), manifest };
-    let m = &s.manifest;
-    if m.format != FORMAT {
-        return Err(
-            s.fault(MANIFEST, format!("layout version {} (this rotorsweep reads {FORMAT})", m.format))
+    // The layout version first: another layout's fields would make it unreadable.
+    let unreadable = |e: serde_json::Error| anyhow!("{}: unreadable manifest: {e}", at(MANIFEST));
+    let layout: LayoutVersion = serde_json::from_slice(&raw).map_err(unreadable)?;
+    if layout.format != FORMAT {
+        bail!(
+            "{}: layout version {} (this rotorsweep reads {FORMAT}): run the shard again",
+            at(MANIFEST),
+            layout.format
         );
     }
+    let manifest: Manifest = serde_json::from_slice(&raw).map_err(unreadable)?;
+    let s = ShardIn { dir: dir.to_path_buf(), manifest };
+    let m = &s.manifest;
     if m.of == 0 || m.of > MAX_SHARDS || m.shard >= m.of {
         return Err(s.fault(
             MANIFEST,
@@ -172,14 +174,10 @@ pub fn check_sums(s: &ShardIn) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Checks that the manifest lists exactly the files a shard of `sweep` holds.
-pub fn check_listing(s: &ShardIn, sweep: &Sweep) -> anyhow::Result<()> {
+/// Checks that the manifest lists exactly the files a shard holds.
+pub fn check_listing(s: &ShardIn) -> anyhow::Result<()> {
     let m = &s.manifest;
-    let mut wanted = vec![SWEEP_COPY.to_string(), "candidates.csv".into(), "candidates.json".into()];
-    wanted.extend((0..sweep.output.heatmaps.len()).map(cells_file));
-    if sweep.mode.mission().is_some() {
-        wanted.extend([FRONT_ROWS.to_string(), FRONT_POINTS.to_string()]);
-    }
+    let mut wanted = vec![SWEEP_COPY.to_string(), STATE.to_string()];
     if m.points {
         wanted.push("points.csv".into());
     }
@@ -193,7 +191,7 @@ pub fn check_listing(s: &ShardIn, sweep: &Sweep) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Checks a shard's ranges, design count and status counts against the sweep's grid.
+/// Checks a shard's ranges and design count against the sweep's grid.
 pub fn check_ranges(s: &ShardIn, len: u64) -> anyhow::Result<()> {
     let m = &s.manifest;
     let (ranges, designs) = Ranges::of(&ShardSpec { index: m.shard, count: m.of }, len);
@@ -206,39 +204,12 @@ pub fn check_ranges(s: &ShardIn, len: u64) -> anyhow::Result<()> {
             ),
         ));
     }
-    check_counts(s, &m.counts, designs)
-}
-
-/// Status counts consistent with `designs` designs.
-fn check_counts(s: &ShardIn, c: &Counts, designs: u64) -> anyhow::Result<()> {
-    let bad = |what: String| Err(s.fault(MANIFEST, format!("counts: {what}")));
-    if c.total != designs {
-        return bad(format!("{} designs, its ranges hold {designs}", c.total));
-    }
-    if c.ok > designs || c.failed > designs || c.per_flag.iter().any(|&n| n > designs) {
-        return bad(format!("more designs per status than its {designs}"));
-    }
-    if c.per_flag.len() != FLAGS.len() || c.ranges.len() != COLUMNS.len() {
-        return bad("not the flags and columns of this rotorsweep".into());
-    }
-    if c.ranges.iter().flatten().any(|&(lo, hi)| !(lo.is_finite() && hi.is_finite() && lo <= hi)) {
-        return bad("a column range is not finite".into());
-    }
     Ok(())
 }
 
 /// Whether design `index` of a `len`-design grid belongs to shard `m`.
 pub fn holds(m: &Manifest, index: u64, len: u64) -> bool {
     index < len && (index / m.block.max(1)) % m.of == m.shard
-}
-
-/// The row count the manifest records for `name`.
-pub fn listed_rows(s: &ShardIn, name: &str) -> anyhow::Result<u64> {
-    s.manifest
-        .files
-        .get(name)
-        .and_then(|f| f.rows)
-        .ok_or_else(|| s.fault(MANIFEST, format!("no row count of {name}")))
 }
 
 #[cfg(test)]
@@ -265,7 +236,6 @@ mod tests {
             adapter: String::new(),
             precision: String::new(),
             wall_time_s: 0.0,
-            counts: Counts::default(),
             tables: Vec::new(),
             files: BTreeMap::new(),
         };

@@ -12,7 +12,7 @@ use crate::gpu::reduce::{
     PASS_SELECT_HISTOGRAM, SELECT_ROUNDS,
 };
 use crate::gpu::shader::Kernel;
-use crate::reduce::Reducers;
+use crate::reduce::{Reducer, Reducers};
 use crate::sweep::Sweep;
 
 /// The plan, the reducers it merges into, and the buffers (header, totals, candidates,
@@ -174,7 +174,8 @@ impl<'a> DeviceSide<'a> {
         if totals.loops_cut != 0 {
             return Err(cut(first + u64::from(!totals.loops_cut)));
         }
-        self.plan.merge(sweep, first, count, &view, self.reducers);
+        let state = self.plan.chunk_state(sweep, (first, count), &view, self.reducers);
+        self.reducers.merge(&state);
         Ok(())
     }
 
