@@ -10,7 +10,7 @@ use rotorsweep::cpu::hover::{evaluate_hover, Scratch};
 use rotorsweep::cpu::rotor::{rotor_loads, stations, WarmStart, MAX_STATIONS};
 use rotorsweep::cpu::trim::trim;
 use rotorsweep::model::schema::DesignResult;
-use rotorsweep::reduce::Reducers;
+use rotorsweep::reduce::{Reducer, Reducers};
 use rotorsweep::sweep::{parse::parse_str, Sweep};
 use std::hint::black_box;
 use std::path::Path;
