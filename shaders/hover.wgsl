@@ -21,9 +21,6 @@ struct RotorLoads {
     dct_dtheta: f32,
 }
 
-// Roots the trail extrapolates from (twin of `TRAIL`).
-const TRAIL: u32 = 5u;
-
 // The trim's memory of each annulus between its rotor passes (twin of `WarmStart`): the
 // root and its slope along the local pitch at the previous pass, whose collective the
 // trim keeps; |phi| > 10 marks none (phi is within +-pi/2). One invocation's own.
@@ -97,38 +94,9 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> Roto
 
 // ---- cpu/trim.rs ----
 
-// Highest and lowest collective the trim searches [rad] (60 deg, -30 deg).
-const THETA_MAX: f32 = 1.04719755;
-const THETA_MIN: f32 = -0.523598776;
-// Collective tolerance of the bracketed refinement [rad]; the CPU's 1e-12 is below f32
-// resolution of theta.
-const THETA_TOL: f32 = 1e-6;
-// Relative tolerance on CT at the trimmed collective: the CPU's 1e-10 is below the f32
-// noise of the rotor integral (~1e-6 relative); 1e-4 is well inside the 1e-3 the
-// GPU path is held to.
-const CT_REL_TOL: f32 = 1e-4;
-// Largest Newton step on the collective at the trimmed collective [rad]: the CPU's 1e-9
-// is below f32 resolution; 1e-5 rad (6e-4 deg) holds the collective well inside the
-// 0.01 deg the GPU path is held to where CT(theta) is flat.
-const THETA_STEP_TOL: f32 = 1e-5;
-// Largest collective step while searching upward [rad] (3 deg).
-const MAX_UP_STEP: f32 = 0.0523598776;
-// Step down from a point above the target where CT does not rise [rad] (1 deg).
-const DOWN_STEP: f32 = 0.0174532925;
-// Bound on the search steps before the target is bracketed (the CPU's
-// `trim::MAX_BRACKET_STEPS`; renamed, WGSL has one namespace and annulus.wgsl has its own
-// `MAX_BRACKET_STEPS`).
-const TRIM_MAX_BRACKET_STEPS: u32 = 40u;
-// Bound on the rotor passes of the bracketed refinement.
-const MAX_REFINE_PASSES: u32 = 100u;
-// Golden-section iterations of the maximum-thrust search: 40 instead of the CPU's 60,
-// 0.618^40 ~ 4e-9 of the interval is already below f32 resolution of theta.
-const GOLDEN_ITER: u32 = 40u;
-// How much steeper than the slopes at its ends a fall of CT must be to be a jump.
-const JUMP_RATIO: f32 = 10.0;
 // Most rotor passes of one trim: the search, the golden section with its extra points,
 // the refinement.
-const MAX_TRIM_PASSES: u32 = TRIM_MAX_BRACKET_STEPS + GOLDEN_ITER + MAX_REFINE_PASSES + 8u;
+const MAX_TRIM_PASSES: u32 = TRIM_MAX_BRACKET_STEPS + F32_GOLDEN_ITER + MAX_REFINE_PASSES + 8u;
 
 // The trimmed state.
 struct TrimOutcome {
@@ -200,7 +168,7 @@ fn refine_next(rf: ptr<function, Refine>, p: TrimPoint, ct_target: f32) -> f32 {
         (*rf).hi = p;
     }
     (*rf).passes += 1u;
-    if abs((*rf).hi.theta - (*rf).lo.theta) <= THETA_TOL || (*rf).passes > MAX_REFINE_PASSES {
+    if abs((*rf).hi.theta - (*rf).lo.theta) <= F32_THETA_TOL || (*rf).passes > MAX_REFINE_PASSES {
         return -1.0e30;
     }
     var step = 3.0e38;
@@ -218,11 +186,11 @@ fn refine_next(rf: ptr<function, Refine>, p: TrimPoint, ct_target: f32) -> f32 {
     return theta;
 }
 
-// Every annulus converged, CT meets the target to CT_REL_TOL, and the Newton step is
-// within THETA_STEP_TOL.
+// Every annulus converged, CT meets the target to F32_CT_REL_TOL, and the Newton step is
+// within F32_THETA_STEP_TOL.
 fn met(p: TrimPoint, ct_target: f32) -> bool {
-    return p.loads.converged && abs(p.f) <= CT_REL_TOL * ct_target
-        && abs(p.f) <= THETA_STEP_TOL * abs(p.loads.dct_dtheta);
+    return p.loads.converged && abs(p.f) <= F32_CT_REL_TOL * ct_target
+        && abs(p.f) <= F32_THETA_STEP_TOL * abs(p.loads.dct_dtheta);
 }
 
 // The golden section's state (twin of `max_thrust`): the interval, its two points and
@@ -354,7 +322,7 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
                     gs.p1 = q;
                 }
                 phase = TR_GOLDEN;
-                if gs.it < GOLDEN_ITER {
+                if gs.it < F32_GOLDEN_ITER {
                     gs.it += 1u;
                     // Narrow toward the larger CT and evaluate the new inner point.
                     if gs.p1.f > gs.p2.f {

@@ -7,27 +7,9 @@
 // inline every function, and a dozen call sites of `element`, inlined at each of the
 // trim's evaluations, made the kernel's code, and its compile time, many times larger.
 
-// Absolute tolerance of the inflow angle [rad]: f32 resolves phi to ~1e-7, the CPU's
-// 1e-13 is out of reach.
-const PHI_TOL: f32 = 1e-6;
-// Iteration bound of the Brent solve.
-const MAX_BRENT_ITER: u32 = 100u;
-// Bound on the evaluations of one Newton solve.
-const MAX_NEWTON_EVALS: u32 = 100u;
-// Twin of GUESS_STEP: the first step from the closed-form estimate, as a fraction of its
-// induced angle.
-const GUESS_STEP: f32 = 0.05;
-// Iteration bound of the outward bracket search.
-const MAX_BRACKET_STEPS: u32 = 60u;
-// Twin of DX_LINEAR for f32: a correction taken unseen where K dx^2 < tol1 / 4 (the
-// CPU's 1e-7 scaled with sqrt(PHI_TOL)).
-const DX_LINEAR: f32 = 3e-4;
 // Most passes of the loop of one annulus solve: phi_c, the estimate, its step, phi_z, the
 // pass that reuses phi_z, the walk's steps, the Brent and Newton iterations (one spare).
 const MAX_ANNULUS_EVALS: u32 = 8u + MAX_BRACKET_STEPS + MAX_BRENT_ITER + MAX_NEWTON_EVALS;
-// Closest approach of phi to +-pi/2 in full-angle mode. The CPU's pi/2 - 1e-9 rounds to
-// f32(pi/2) > pi/2, where cos(phi) < 0; pi/2 - 1e-4 keeps cos(phi) >= ~1e-4 > 0.
-const PHI_EDGE: f32 = 1.5707;
 
 // A solved annulus (twin of `AnnulusSolution`).
 struct AnnulusSolution {
@@ -86,17 +68,17 @@ fn closed_form_phi(d: Design, st: Station, theta: f32) -> f32 {
     return atan2(lambda, r);
 }
 
-// `phi` clamped to +-PHI_EDGE in full-angle mode (the CPU's `limit`).
+// `phi` clamped to +-F32_PHI_EDGE in full-angle mode (the CPU's `limit`).
 fn limit(d: Design, phi: f32) -> f32 {
     if d.small_angle {
         return phi;
     }
-    return clamp(phi, -PHI_EDGE, PHI_EDGE);
+    return clamp(phi, -F32_PHI_EDGE, F32_PHI_EDGE);
 }
 
-// Brent's tolerance form 2 eps |x| + PHI_TOL / 2 (the CPU's `tol1`).
+// Brent's tolerance form 2 eps |x| + F32_PHI_TOL / 2 (the CPU's `tol1`).
 fn tol1(x: f32) -> f32 {
-    return 2.0 * F32_EPSILON * abs(x) + 0.5 * PHI_TOL;
+    return 2.0 * F32_EPSILON * abs(x) + 0.5 * F32_PHI_TOL;
 }
 
 // Whether `phi` lies strictly between `lo` and `hi` on side `s`.
@@ -125,7 +107,7 @@ const PH_NEWTON: u32 = 7u;
 const FROM_ATTACHED: u32 = 0u;
 const FROM_ESTIMATE: u32 = 1u;
 
-// The Brent solve of an annulus (`cpu::brent::brent` with tol = PHI_TOL, the shared
+// The Brent solve of an annulus (`cpu::brent::brent` with tol = F32_PHI_TOL, the shared
 // `common/brent.wgsl`) with the evaluations of its points: `ev_a`, `ev_b`, `ev_cc` belong
 // to a, b, c.
 struct BrentState {
@@ -150,7 +132,7 @@ fn brent_start(a: f32, ev_a: ElementEval, b: f32, ev_b: ElementEval) -> BrentSta
 fn brent_advance(st: ptr<function, BrentState>) -> bool {
     // Through a local: naga's SPIR-V writer cannot pass `&(*st).core` on.
     var core = (*st).core;
-    let moves = brent_step(&core, PHI_TOL, false);
+    let moves = brent_step(&core, F32_PHI_TOL, false);
     (*st).core = core;
     if (moves & BRENT_C_FROM_A) != 0u {
         (*st).ev_cc = (*st).ev_a;
@@ -238,7 +220,7 @@ fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32) 
         // Converged: the last correction applied to the element (to first order).
         return NewtonStep(true, true, ElementEval(f, advanced(ev.el, slopes.el, dx), slopes), false, x + dx);
     }
-    if (*nt).newton_point && abs(dx) <= DX_LINEAR && 2.0 * abs(dx) <= slopes.smooth_phi {
+    if (*nt).newton_point && abs(dx) <= F32_DX_LINEAR && 2.0 * abs(dx) <= slopes.smooth_phi {
         let h = (*nt).y - x;
         let curvature = 2.0 * ((*nt).f_y - f - slopes.residual_phi * h) / max(h * h, 1e-30);
         if abs(curvature / (2.0 * slopes.residual_phi)) * dx * dx <= 0.25 * tol1(x) {
@@ -573,7 +555,7 @@ fn walk_step(d: Design, s: f32, w: ptr<function, Walk>, b: f32, ev_b: ElementEva
     if !(sign(f_b) == s && f_b != 0.0) {
         return WalkStep(false, true, b);
     }
-    if (*w).steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= PHI_EDGE) {
+    if (*w).steps == MAX_BRACKET_STEPS || (!d.small_angle && abs(b) >= F32_PHI_EDGE) {
         return WalkStep(true, false, b);
     }
     var secant = 0.0;

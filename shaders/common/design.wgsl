@@ -1,13 +1,6 @@
 // One design, decoded from its parameter values. Twin of `Design::new` and its methods
 // in `src/model/design.rs`, with the ISA atmosphere of `src/model/atmosphere.rs`.
 
-// ISA troposphere constants (twins of `model::atmosphere`).
-const T0_K: f32 = 288.15;
-const P0_PA: f32 = 101325.0;
-const LAPSE_KPM: f32 = 0.0065;
-const R_AIR: f32 = 287.05287;
-const G0: f32 = 9.80665;
-const GAMMA_AIR: f32 = 1.4;
 const DEG_TO_RAD: f32 = 0.0174532925199;
 
 // The non-numeric settings of the sweep (the host's `Options`, from the chunk header).

@@ -4,11 +4,6 @@
 // angle of attack). The GPU computes sin and cos directly (they are cheap there: the
 // CPU's `Angle::step` is not needed) and always computes the slopes.
 
-// Lower bound of k' in the swirl relation a' = k'/(1 + k').
-const SWIRL_K_MIN: f32 = -0.5;
-// Prandtl exponent beyond which the loss factor is 1.0 in f32: (2/pi) e^-f < 2^-25 there.
-const PRANDTL_F_ONE: f32 = 17.0;
-
 // One radial station: the fixed geometry of its annulus.
 struct Station {
     r: f32,
@@ -89,7 +84,7 @@ fn prandtl_slope(k: f32, abs_sin_phi: f32, dabs_sin_phi: f32) -> vec2<f32> {
     }
     let inv_sin = 1.0 / abs_sin_phi;
     let f = k * inv_sin;
-    if f > PRANDTL_F_ONE {
+    if f > F32_PRANDTL_F_ONE {
         return vec2<f32>(1.0, 0.0);
     }
     // exp(-f) is in (0, 1) here; the clamps keep acos and sqrt in their domains.
@@ -114,7 +109,7 @@ fn over(x: f32, y: f32) -> f32 {
 // Blade element and momentum at inflow angle `phi`, with the residual's exact slopes.
 fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     let r = st.r;
-    // phi is within +-PHI_EDGE in full-angle mode: sin/cos need no further reduction.
+    // phi is within +-F32_PHI_EDGE in full-angle mode: sin/cos need no further reduction.
     var sin_phi = phi;
     var cos_phi = 1.0;
     var ds = 1.0;
@@ -195,7 +190,7 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     var u2_p = 0.0;
     var u2_a = 0.0;
     if !d.small_angle {
-        // cos(phi) >= cos(PHI_EDGE) > 0 here; the floor only documents it.
+        // cos(phi) >= cos(F32_PHI_EDGE) > 0 here; the floor only documents it.
         let c = max(cos_phi, 1e-6);
         let inv_cos = 1.0 / c;
         lambda = ut * sin_phi * inv_cos;

@@ -2,11 +2,6 @@
 // vortex ring / turbulent wake (empirical curve), windmill brake.
 // Twin of `src/cpu/inflow.rs`; see there for the formulas.
 
-// Coefficients k1..k4 of the empirical vortex-ring curve.
-const VRS_K = array<f32, 4>(-1.125, -1.372, -1.718, -0.655);
-// Start of the fade that joins the empirical curve to the windmill brake state.
-const VRS_FADE_START: f32 = -1.8;
-
 // M(x) and dM/dx (twin of the tuple returned by `vrs_curve`).
 struct VrsPoint {
     m: f32,

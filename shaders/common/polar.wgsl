@@ -1,10 +1,6 @@
 // The parametric section polar. Twin of `src/cpu/polar.rs` (same names, same branches).
 
 const PI: f32 = 3.14159265358979;
-// Width of the blend from attached flow to the flat plate past each stall angle [rad] (5 deg).
-const STALL_BLEND: f32 = 0.0872664626;
-// Mach number at which Prandtl-Glauert is capped.
-const PG_MACH_CAP: f32 = 0.95;
 // Machine epsilon of f32 (Brent's tolerance term).
 const F32_EPSILON: f32 = 1.1920929e-7;
 

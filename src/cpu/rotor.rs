@@ -103,7 +103,7 @@ pub fn rotor_loads_warm(
 }
 
 /// Roots the trail extrapolates from.
-const TRAIL: usize = 5;
+pub const TRAIL: usize = 5;
 
 /// The roots of the last stations solved, outboard in turn (taken as starts, like warm
 /// starts, only where the bracket holds one root). The radial distribution of

@@ -36,9 +36,9 @@ pub const MAX_BRACKET_STEPS: u32 = 40;
 pub const MAX_REFINE_PASSES: u32 = 100;
 /// How much steeper than the slopes at its ends a fall of CT between two iterates must
 /// be to count as a jump rather than as a maximum passed.
-const JUMP_RATIO: f64 = 10.0;
+pub const JUMP_RATIO: f64 = 10.0;
 /// Step down from a point above the target where CT does not rise [rad] (1 deg).
-const DOWN_STEP: f64 = std::f64::consts::PI / 180.0;
+pub const DOWN_STEP: f64 = std::f64::consts::PI / 180.0;
 /// Golden-section iterations of the maximum-thrust search.
 pub const GOLDEN_ITER: u32 = 60;
 

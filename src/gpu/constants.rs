@@ -1,7 +1,10 @@
 //! Model constants of the CPU path that the WGSL kernels share, emitted into the generated
 //! prelude (one source of truth), with the f32 tolerances where the GPU path's differ from
-//! the f64 ones (`F32_*`). The forward-flight kernel's layout constants (`KIND_*`, `SUM_*`,
-//! `MAX_DENSE`, `N_SUMS`, its workgroup size) come from the same place.
+//! the f64 ones (`F32_*`, each with its reason). The atmosphere, the polar's blend, the
+//! loss and swirl bounds, the vortex-ring curve, the annulus solve's and the hover trim's
+//! bounds and steps, and the forward-flight kernel's layout constants (`KIND_*`, `SUM_*`,
+//! `MAX_DENSE`, `N_SUMS`, its workgroup size) all come from here; the kernels declare none
+//! of them.
 
 use crate::cpu::forward::disk::MIN_BALANCE_SLOPE;
 use crate::cpu::forward::inflow::{KAPPA_F, MAX_GLAUERT_ITER};
@@ -11,6 +14,8 @@ use crate::cpu::forward::trim::{
 };
 use crate::cpu::forward::unknowns::{Sum, Unknown, KIND_ANNULUS_INFLOW, MAX_DENSE, N_SUMS};
 use crate::cpu::forward::STALL_FLAG_FRACTION;
+use crate::cpu::{annulus, brackets, element, inflow, polar, rotor, trim};
+use crate::model::atmosphere::{G0, GAMMA_AIR, LAPSE_KPM, P0_PA, R_AIR, T0_K};
 
 /// Invocations of the forward-flight kernel's workgroup: one workgroup per design.
 pub const FORWARD_WORKGROUP_SIZE: u32 = 64;
@@ -44,7 +49,79 @@ pub const F32_DREES_TOL: f64 = 2e-5;
 /// f32 merit below which a step is accepted without decrease (CPU 1e-28).
 pub const F32_MERIT_FLOOR: f64 = 1e-12;
 
-/// Every generated `f32` constant with its WGSL name.
+/// f32 Prandtl exponent beyond which the loss factor is 1.0 (CPU `PRANDTL_F_ONE` 37):
+/// (2/pi) e^-f < 2^-25 there.
+pub const F32_PRANDTL_F_ONE: f64 = 17.0;
+/// f32 closest approach of phi to +-pi/2 in full-angle mode [rad] (pi/2 - 1e-4): the CPU's
+/// pi/2 - 1e-9 rounds to f32(pi/2) > pi/2, where cos(phi) < 0; this keeps cos(phi) >= ~1e-4.
+pub const F32_PHI_EDGE: f64 = std::f64::consts::FRAC_PI_2 - 1e-4;
+/// f32 size below which a Newton correction of the annulus solve is taken unseen, where
+/// K dx^2 < tol1 / 4 (the CPU's `DX_LINEAR` 1e-7 scaled with sqrt(`F32_PHI_TOL`)).
+pub const F32_DX_LINEAR: f64 = 3e-4;
+/// f32 absolute tolerance of the inflow angle [rad]: f32 resolves phi to ~1e-7, the CPU's
+/// `PHI_TOL` 1e-13 is out of reach.
+pub const F32_PHI_TOL: f64 = 1e-6;
+/// f32 collective tolerance of the trim's bracketed refinement [rad]; the CPU's 1e-12 is
+/// below f32 resolution of theta.
+pub const F32_THETA_TOL: f64 = 1e-6;
+/// f32 relative tolerance on CT at the trimmed collective: the CPU's 1e-10 is below the
+/// f32 noise of the rotor integral (~1e-6 relative); 1e-4 is well inside the 1e-3 the GPU
+/// path is held to.
+pub const F32_CT_REL_TOL: f64 = 1e-4;
+/// f32 largest Newton step on the collective at the trimmed collective [rad]: the CPU's
+/// 1e-9 is below f32 resolution; 1e-5 rad (6e-4 deg) holds the collective well inside the
+/// 0.01 deg the GPU path is held to where CT(theta) is flat.
+pub const F32_THETA_STEP_TOL: f64 = 1e-5;
+/// Golden-section iterations of the GPU's maximum-thrust search (CPU `GOLDEN_ITER` 60):
+/// 0.618^40 ~ 4e-9 of the interval is already below f32 resolution of theta.
+pub const F32_GOLDEN_ITER: u32 = 40;
+
+/// Every generated `f32` constant of the hover model with its WGSL name: the CPU's value
+/// under the CPU's name, or an `F32_*` value above where f32 needs another.
+fn hover_f32_constants() -> Vec<(&'static str, f64)> {
+    vec![
+        ("T0_K", T0_K),
+        ("P0_PA", P0_PA),
+        ("LAPSE_KPM", LAPSE_KPM),
+        ("R_AIR", R_AIR),
+        ("G0", G0),
+        ("GAMMA_AIR", GAMMA_AIR),
+        ("STALL_BLEND", polar::STALL_BLEND),
+        ("PG_MACH_CAP", polar::PG_MACH_CAP),
+        ("SWIRL_K_MIN", element::SWIRL_K_MIN),
+        ("VRS_FADE_START", inflow::VRS_FADE_START),
+        ("GUESS_STEP", brackets::GUESS_STEP),
+        ("THETA_MAX", trim::THETA_MAX),
+        ("THETA_MIN", trim::THETA_MIN),
+        ("MAX_UP_STEP", trim::MAX_UP_STEP),
+        ("DOWN_STEP", trim::DOWN_STEP),
+        ("JUMP_RATIO", trim::JUMP_RATIO),
+        ("F32_PRANDTL_F_ONE", F32_PRANDTL_F_ONE),
+        ("F32_PHI_EDGE", F32_PHI_EDGE),
+        ("F32_DX_LINEAR", F32_DX_LINEAR),
+        ("F32_PHI_TOL", F32_PHI_TOL),
+        ("F32_THETA_TOL", F32_THETA_TOL),
+        ("F32_CT_REL_TOL", F32_CT_REL_TOL),
+        ("F32_THETA_STEP_TOL", F32_THETA_STEP_TOL),
+    ]
+}
+
+/// Every generated `u32` constant of the hover model with its WGSL name (the trim's
+/// `MAX_BRACKET_STEPS` is `TRIM_MAX_BRACKET_STEPS`: WGSL has one namespace and the annulus
+/// solve has its own).
+fn hover_u32_constants() -> Vec<(&'static str, u32)> {
+    vec![
+        ("MAX_BRENT_ITER", brackets::MAX_BRENT_ITER),
+        ("MAX_NEWTON_EVALS", annulus::MAX_NEWTON_EVALS),
+        ("MAX_BRACKET_STEPS", annulus::MAX_BRACKET_STEPS),
+        ("TRIM_MAX_BRACKET_STEPS", trim::MAX_BRACKET_STEPS),
+        ("MAX_REFINE_PASSES", trim::MAX_REFINE_PASSES),
+        ("TRAIL", rotor::TRAIL as u32),
+        ("F32_GOLDEN_ITER", F32_GOLDEN_ITER),
+    ]
+}
+
+/// Every generated `f32` constant of the forward-flight kernel with its WGSL name.
 fn f32_constants() -> Vec<(&'static str, f64)> {
     vec![
         ("KAPPA_F", KAPPA_F),
@@ -93,12 +170,14 @@ fn u32_constants() -> Vec<(String, u32)> {
 
 /// WGSL declarations of every constant above (part of the generated prelude).
 pub fn wgsl_constants() -> String {
-    let mut s = String::new();
-    for (name, v) in f32_constants() {
+    let vrs_k = inflow::VRS_K.map(|k| format!("{k:e}")).join(", ");
+    let mut s = format!("const VRS_K = array<f32, {}>({vrs_k});\n", inflow::VRS_K.len());
+    for (name, v) in hover_f32_constants().into_iter().chain(f32_constants()) {
         // `{:e}` prints the shortest text that reads back to the f64; WGSL rounds it to f32.
         s.push_str(&format!("const {name}: f32 = {v:e};\n"));
     }
-    for (name, v) in u32_constants() {
+    for (name, v) in hover_u32_constants().into_iter().map(|(n, v)| (n.to_string(), v)).chain(u32_constants())
+    {
         s.push_str(&format!("const {name}: u32 = {v}u;\n"));
     }
     s
