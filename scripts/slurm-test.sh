@@ -152,8 +152,8 @@ for i in 0 1 2; do [ -f "$work/shard-$i/COMPLETE" ] || { echo "slurm-test: shard
 "$bin" run "$sweep" --backend cpu --quiet --out "$scratch/single"
 fail=0
 for f in optimum.csv points.csv \
-  heatmap_figure_of_merit_twist_deg_solidity.csv heatmap_figure_of_merit_twist_deg_solidity_cells.csv \
-  heatmap_power_kw_solidity_taper.csv heatmap_power_kw_solidity_taper_cells.csv; do
+  heatmap_figure_of_merit_max_twist_deg_solidity.csv heatmap_figure_of_merit_max_twist_deg_solidity_cells.csv \
+  heatmap_power_kw_mean_solidity_taper.csv heatmap_power_kw_mean_solidity_taper_cells.csv; do
   if cmp -s "$scratch/single/$f" "$work/merged/$f"; then
     echo "identical: $f"
   else

@@ -1,6 +1,5 @@
 //! `rotorsweep check`: what a sweep file asks for, without running it.
 
-use crate::cpu::evaluator::{evaluate_index, DesignScratch};
 use crate::gpu::reduce::DeviceReduction;
 use crate::gpu::shader::Kernel;
 use crate::model::mode::Mode;
@@ -10,10 +9,8 @@ use crate::reduce::power_curve::PowerCurves;
 use crate::run::MAX_CURVES;
 use crate::sweep::Sweep;
 use std::fmt::Write;
-use std::time::Instant;
 
-/// Designs timed to estimate the CPU path's cost.
-const SAMPLE: u64 = 64;
+pub mod estimate;
 
 /// The note that a forward-flight (or mission) sweep has more radial stations than the GPU
 /// path's forward kernel takes; empty otherwise.
@@ -75,7 +72,7 @@ pub fn report(s: &Sweep) -> String {
     let _ = writeln!(t, "control: {control}; {} radial stations", s.options.radial_stations);
     let _ = writeln!(
         t,
-        "outputs: points.csv {}, top {} by {}:{}, {} heatmap(s)",
+        "outputs: points.csv {}, top {} by {}:{}, {} heatmap(s) and line chart(s)",
         if s.output.points { "on" } else { "off" },
         s.output.top,
         if s.output.maximize { "max" } else { "min" },
@@ -86,7 +83,7 @@ pub fn report(s: &Sweep) -> String {
         let on_host = if PowerCurves::new(s, MAX_CURVES).is_some() {
             Some("the power curves along advance_ratio need every record")
         } else if DeviceReduction::plan(s, kernel, u64::MAX).is_none() {
-            Some("more constraints or heatmaps than the device takes")
+            Some("more constraints or maps than the device takes")
         } else {
             None
         };
@@ -106,19 +103,10 @@ pub fn report(s: &Sweep) -> String {
             s.output.max_points
         );
     }
-    // Time a strided sample on this machine's CPU path, one thread.
-    let sample = SAMPLE.min(n);
-    let stride = (n / sample.max(1)).max(1);
-    let mut scratch = DesignScratch::default();
-    let started = Instant::now();
-    for k in 0..sample {
-        evaluate_index(s, k * stride, &mut scratch);
-    }
-    let per_design = started.elapsed().as_secs_f64() / sample.max(1) as f64;
-    let threads = rayon::current_num_threads();
+    let e = estimate::estimate(s);
     let _ = writeln!(
         t,
-        "estimated work: {} per rotor evaluation; CPU path about {:.1} us per design, {:.1} s on {threads} threads",
+        "work per design: {}",
         match &s.mode {
             Mode::Mission(m) => format!(
                 "{} annulus solves (hover) and {} x {} x {} blade elements (cruise)",
@@ -128,10 +116,18 @@ pub fn report(s: &Sweep) -> String {
                 m.forward.azimuth_stations
             ),
             Mode::Hover => format!("{} annulus solves", s.options.radial_stations),
-            Mode::Forward(f) => format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
-        },
-        per_design * 1e6,
-        per_design * n as f64 / threads as f64
+            Mode::Forward(f) =>
+                format!("{} x {} blade elements", s.options.radial_stations, f.azimuth_stations),
+        }
+    );
+    let _ = writeln!(
+        t,
+        "estimated time on the CPU path: {} ({:.0} designs/s on {} threads, from {} of its designs timed in {}; a hardware GPU, which `run` uses where there is one, is faster: `rotorsweep bench` compares)",
+        estimate::duration(e.run_s),
+        e.designs_per_s,
+        rayon::current_num_threads(),
+        e.designs,
+        estimate::duration(e.calibration_s),
     );
     t
 }

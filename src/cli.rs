@@ -24,13 +24,13 @@ enum Command {
         /// The sweep file (TOML).
         sweep: PathBuf,
         /// Output folder [default: out/<sweep file stem>/].
-        #[arg(long)]
+        #[arg(short, long)]
         out: Option<PathBuf>,
         /// Evaluation path.
         #[arg(long, value_enum, default_value_t = BackendKind::Auto)]
         backend: BackendKind,
-        /// No progress bar.
-        #[arg(long)]
+        /// Print nothing but errors: no progress bar, no notices, no closing line.
+        #[arg(short, long)]
         quiet: bool,
         /// CPU threads [default, or 0: all cores].
         #[arg(long)]
@@ -47,8 +47,11 @@ enum Command {
     /// Merge the shard folders of one sweep into the outputs of a single run.
     Merge {
         /// Output folder.
-        #[arg(long)]
+        #[arg(short, long)]
         out: PathBuf,
+        /// Print nothing but errors.
+        #[arg(short, long)]
+        quiet: bool,
         /// Replace whatever `--out` names, even a file or a folder that is not a
         /// rotorsweep output folder.
         #[arg(long)]
@@ -91,6 +94,16 @@ fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Reads the sweep file at `path`, printing the notices about its tables (a polar
+/// table extended to the full circle) on stderr unless `quiet`.
+fn load(path: &Path, quiet: bool) -> anyhow::Result<crate::sweep::Sweep> {
+    let s = parse::load(path)?;
+    if let (false, Some(notice)) = (quiet, parse::notice(&s)) {
+        eprintln!("{notice}");
+    }
+    Ok(s)
+}
+
 /// Runs the command line; errors are reported by `main` on one line. SIGINT, SIGTERM
 /// and SIGHUP stop it cleanly (`crate::signals`).
 pub fn main_with(cli: Cli) -> anyhow::Result<()> {
@@ -98,7 +111,7 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Run { sweep, out, backend, quiet, threads, force, shard } => {
             set_threads(threads)?;
-            let s = parse::load(&sweep)?;
+            let s = load(&sweep, quiet)?;
             crate::run::check_points_limit(&s)?;
             let out = out.unwrap_or_else(|| {
                 PathBuf::from("out")
@@ -132,19 +145,21 @@ pub fn main_with(cli: Cli) -> anyhow::Result<()> {
             }
             Ok(())
         }
-        Command::Merge { out, force, shards } => {
+        Command::Merge { out, quiet, force, shards } => {
             let reads: Vec<&Path> = shards.iter().map(PathBuf::as_path).collect();
             let folder = StagedFolder::create(&out, force, &reads)?;
             let designs = crate::shard::merge(folder, &shards)?;
-            eprintln!(
-                "rotorsweep: merged {} shards ({designs} designs) into {}",
-                shards.len(),
-                out.display()
-            );
+            if !quiet {
+                eprintln!(
+                    "rotorsweep: merged {} shards ({designs} designs) into {}",
+                    shards.len(),
+                    out.display()
+                );
+            }
             Ok(())
         }
         Command::Check { sweep } => {
-            let s = parse::load(&sweep)?;
+            let s = load(&sweep, false)?;
             print!("{}", crate::check::report(&s));
             Ok(())
         }

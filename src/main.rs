@@ -6,6 +6,7 @@
 use clap::Parser;
 
 fn main() {
+    rotorsweep::gpu::context::quiet_vulkan_layers();
     let cli = rotorsweep::cli::Cli::parse();
     let result = rotorsweep::cli::main_with(cli);
     if let Err(e) = result {

@@ -5,9 +5,12 @@
 
 use crate::eval::{BackendInfo, Evaluator, Sink};
 use crate::model::schema::DesignResult;
+use crate::output::columns::{write_columns, COLUMNS_FILE};
 use crate::output::folder::StagedFolder;
-use crate::output::heatmap::{cells_file, stem, write_heatmap};
+use crate::output::heatmap::write_heatmap;
+use crate::output::inputs::write_inputs;
 use crate::output::pareto::{format_front, write_pareto, FrontRow};
+use crate::output::plot::write_plot;
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::{fill_row, RowWriter};
 use crate::output::summary::{design_json, summary_json, RunReport};
@@ -17,7 +20,7 @@ use crate::reduce::pareto::ParetoFront;
 use crate::reduce::power_curve::PowerCurves;
 use crate::reduce::Reducers;
 use crate::shard::{self, ShardSpec};
-use crate::sweep::Sweep;
+use crate::sweep::{Chart, Sweep};
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
@@ -201,8 +204,9 @@ fn evaluate(
     Ok((Reduced { counts, candidates, maps, curves, pareto }, points_written))
 }
 
-/// Writes `optimum.csv`, the heatmaps and `summary.json` of reduced results into the
-/// staged folder (`points.csv`, when written, is already there).
+/// Writes `optimum.csv`, the heatmaps and line charts, `columns.csv`, the copies of the
+/// inputs and `summary.json` of reduced results into the staged folder (`points.csv`,
+/// when written, is already there).
 pub fn write_outputs(
     folder: &StagedFolder,
     sweep: &Sweep,
@@ -227,11 +231,11 @@ pub fn write_outputs(
     files.push("optimum.csv".into());
     let best = reduced.candidates.first();
     for m in &reduced.maps {
-        write_heatmap(&folder.file(""), sweep, m, best.map(|b| b.index), info.precision)?;
-        files.push(format!("{}.csv", stem(m)));
-        files.push(cells_file(m));
-        files.push(format!("{}.png", stem(m)));
-        files.push(format!("{}.svg", stem(m)));
+        let (dir, marker) = (&folder.file(""), best.map(|b| b.index));
+        files.extend(match m.spec.chart {
+            Chart::Heatmap => write_heatmap(dir, sweep, m, marker, info.precision)?,
+            Chart::Line => write_plot(dir, sweep, m, info.precision)?,
+        });
     }
     let power_curve = match &reduced.curves {
         Some(c) => {
@@ -251,6 +255,11 @@ pub fn write_outputs(
         }
         None => None,
     };
+    write_columns(&folder.file(""), sweep)?;
+    files.push(COLUMNS_FILE.into());
+    let taken: Vec<String> = files.iter().cloned().chain(["summary.json".to_string()]).collect();
+    let (copies, inputs) = write_inputs(folder, sweep, &taken)?;
+    files.extend(copies);
     files.push("summary.json".into());
     let json = summary_json(&RunReport {
         sweep,
@@ -261,6 +270,7 @@ pub fn write_outputs(
         files: &files,
         power_curve: power_curve.as_ref(),
         pareto: pareto.as_ref(),
+        inputs: &inputs,
     });
     let path = folder.file("summary.json");
     std::fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;

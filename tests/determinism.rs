@@ -43,9 +43,9 @@ fn points_csv_is_byte_identical_across_runs_and_thread_counts() {
     for f in [
         "optimum.csv",
         "summary.json",
-        "heatmap_figure_of_merit_twist_deg_solidity.csv",
-        "heatmap_figure_of_merit_twist_deg_solidity.png",
-        "heatmap_figure_of_merit_twist_deg_solidity.svg",
+        "heatmap_figure_of_merit_max_twist_deg_solidity.csv",
+        "heatmap_figure_of_merit_max_twist_deg_solidity.png",
+        "heatmap_figure_of_merit_max_twist_deg_solidity.svg",
     ] {
         assert!(dir.join("a").join(f).exists(), "{f}");
     }

@@ -131,6 +131,14 @@ x = "thrust_coefficient"
 y = "twist_deg"
 value = "collective_deg"
 reduce = "min"
+[[output.plot]]
+x = "thrust_coefficient"
+series = "solidity"
+value = "figure_of_merit"
+[[output.plot]]
+x = "twist_deg"
+value = "power_kw"
+reduce = "min"
 "#;
 
 #[test]

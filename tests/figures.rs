@@ -39,8 +39,9 @@ fn shipped_sweeps_write_every_figure_as_png_and_svg_the_same_twice() {
     let dir: PathBuf = std::env::temp_dir().join(format!("rotorsweep-figures-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     for (sweep, figures) in [
-        ("hover_fm_map.toml", &["heatmap_figure_of_merit_twist_deg_solidity"][..]),
-        ("mission_pareto.toml", &["pareto", "heatmap_mission_power_kw_twist_deg_solidity"][..]),
+        ("hover_fm_map.toml", &["heatmap_figure_of_merit_max_twist_deg_solidity"][..]),
+        ("mission_pareto.toml", &["pareto", "heatmap_mission_power_kw_min_twist_deg_solidity"][..]),
+        ("hover_fm_ct.toml", &["plot_figure_of_merit_thrust_coefficient_by_solidity"][..]),
     ] {
         let (a, b) = (dir.join(format!("{sweep}-a")), dir.join(format!("{sweep}-b")));
         run(sweep, &a);

@@ -369,7 +369,7 @@ fn power_curve_outputs_report_both_optima_and_draw_the_curve() {
 
 #[test]
 fn design_map_writes_its_heatmap_and_the_gpu_backend_runs_it_or_refuses_it_clearly() {
-    let heatmap = "heatmap_power_kw_twist_deg_tip_speed_mps.png";
+    let heatmap = "heatmap_power_kw_min_twist_deg_tip_speed_mps.png";
     let (dir, o) = run_shipped("forward_design_map.toml", "cpu");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(dir.join(heatmap).is_file());

@@ -50,7 +50,7 @@ use rotorsweep::model::schema::DesignResult;
 use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
 use rotorsweep::reduce::Reducers;
 use rotorsweep::sweep::parse::parse_str;
-use rotorsweep::sweep::{Constraint, HeatmapSpec, Reduce, Sweep};
+use rotorsweep::sweep::{Chart, Constraint, HeatmapSpec, Reduce, Sweep};
 use std::ops::Range;
 use std::path::Path;
 
@@ -461,7 +461,13 @@ fn device_reductions_equal_host(ev: &mut GpuEvaluator, sweep: &Sweep, gpu: &[Des
     let (x, y) = (s.axes[0].param, s.axes[1].param);
     for (value, reduce) in [("figure_of_merit", Reduce::Max), ("cp", Reduce::Min), ("power_kw", Reduce::Mean)]
     {
-        s.output.heatmaps.push(HeatmapSpec { x, y, value: value.into(), reduce });
+        s.output.heatmaps.push(HeatmapSpec {
+            x,
+            y: Some(y),
+            value: value.into(),
+            reduce,
+            chart: Chart::Heatmap,
+        });
     }
     s.output.constraints.push(Constraint { column: "ct_over_sigma".into(), is_max: true, bound: 0.14 });
     let mut device = Reducers::new(&s, false, 0);

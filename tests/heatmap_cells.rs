@@ -1,4 +1,4 @@
-//! `heatmap_<value>_<x>_<y>_cells.csv` names, for every cell, the value, the number of
+//! `heatmap_<value>_<reduce>_<x>_<y>_cells.csv` names, for every cell, the value, the number of
 //! valid designs and (max, min) the design achieving it: checked against a brute-force
 //! pass over `points.csv` of the same run.
 
@@ -71,7 +71,7 @@ fn every_cell_names_the_design_that_achieves_it() {
         ("power_kw", "solidity", "taper", "min", 4 * 2),
         ("collective_deg", "twist_deg", "taper", "mean", 6 * 2),
     ] {
-        let cells = read(&out.join(format!("heatmap_{value}_{x}_{y}_cells.csv")));
+        let cells = read(&out.join(format!("heatmap_{value}_{reduce}_{x}_{y}_cells.csv")));
         // Brute force: the valid designs of each (x, y) cell, in index order.
         let mut by_cell: HashMap<(String, String), Vec<(u64, f64)>> = HashMap::new();
         for row in points.1.iter().filter(|r| !failed(r)) {

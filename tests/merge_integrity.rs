@@ -234,7 +234,7 @@ fn tables_travel_with_the_shards() {
         .output()
         .unwrap();
     ok(o);
-    for f in ["points.csv", "optimum.csv", "heatmap_figure_of_merit_twist_deg_solidity.csv"] {
+    for f in ["points.csv", "optimum.csv", "heatmap_figure_of_merit_max_twist_deg_solidity.csv"] {
         assert!(
             std::fs::read(dir.join("whole").join(f)).unwrap()
                 == std::fs::read(dir.join("merged").join(f)).unwrap(),

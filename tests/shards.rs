@@ -98,10 +98,10 @@ fn shards_equal_whole(name: &str, backend: &str, shard_counts: &[usize]) {
         for f in [
             "points.csv",
             "optimum.csv",
-            "heatmap_figure_of_merit_twist_deg_solidity.csv",
-            "heatmap_figure_of_merit_twist_deg_solidity_cells.csv",
-            "heatmap_power_kw_solidity_taper.csv",
-            "heatmap_power_kw_solidity_taper_cells.csv",
+            "heatmap_figure_of_merit_max_twist_deg_solidity.csv",
+            "heatmap_figure_of_merit_max_twist_deg_solidity_cells.csv",
+            "heatmap_power_kw_mean_solidity_taper.csv",
+            "heatmap_power_kw_mean_solidity_taper_cells.csv",
         ] {
             let a = std::fs::read(whole.join(f)).unwrap();
             let b = std::fs::read(merged.join(f)).unwrap();

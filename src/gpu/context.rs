@@ -61,14 +61,36 @@ pub fn workgroup_size(info: &wgpu::AdapterInfo) -> u32 {
     }
 }
 
-/// A new instance, with backends and flags from the environment (`WGPU_BACKEND`, ...).
-fn instance() -> wgpu::Instance {
-    wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env())
+/// The backends probed: Vulkan, Metal and DX12 (`wgpu::Backends::PRIMARY`), or those
+/// `WGPU_BACKEND` names. OpenGL is left out unless named: compute runs on the primary
+/// backends, and probing GL without a display prints errors from the system's EGL.
+fn backends() -> wgpu::Backends {
+    wgpu::Backends::PRIMARY.with_env()
 }
 
-/// Every adapter wgpu finds, in enumeration order.
+/// Keeps the system's Vulkan layers quiet without a display: Mesa's device-select layer
+/// (an implicit layer that reorders adapters to put the display's GPU first) connects to
+/// the Wayland compositor and prints `error: XDG_RUNTIME_DIR is invalid` where there is
+/// none. rotorsweep chooses its adapter itself ([`pick`]), so the layer is switched off
+/// (`NODEVICE_SELECT=1`, its manifest's own switch) unless the user set
+/// `NODEVICE_SELECT` or `MESA_VK_DEVICE_SELECT`. Call it first in `main`, before any
+/// thread starts (it sets an environment variable).
+pub fn quiet_vulkan_layers() {
+    if std::env::var_os("NODEVICE_SELECT").is_none() && std::env::var_os("MESA_VK_DEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
+}
+
+/// A new instance on [`backends`], with flags from the environment.
+fn instance() -> wgpu::Instance {
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    desc.backends = backends();
+    wgpu::Instance::new(desc)
+}
+
+/// Every adapter wgpu finds on [`backends`], in enumeration order.
 pub fn enumerate_adapters() -> Vec<wgpu::Adapter> {
-    pollster::block_on(instance().enumerate_adapters(wgpu::Backends::all()))
+    pollster::block_on(instance().enumerate_adapters(backends()))
 }
 
 /// Index of the adapter `policy` chooses among `adapters`. `WGPU_ADAPTER_NAME`, when set,

@@ -228,7 +228,8 @@ pub struct MapDesc {
     pub x_axis: u32,
     /// Position of the y axis.
     pub y_axis: u32,
-    /// Number of x values.
+    /// Cells per y value: the number of x values (0 for a map of x alone, whose
+    /// `y_axis` is its x axis).
     pub nx: u32,
     /// Word offset of the map's first cell in `ReduceTotals::cells`.
     pub cells: u32,

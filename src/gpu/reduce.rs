@@ -231,7 +231,15 @@ impl DeviceReduction {
         let mut cells = 0u64;
         for (slot, h) in header.maps.iter_mut().zip(&out.heatmaps) {
             let (x_axis, x) = sweep.axis(h.x)?;
-            let (y_axis, y) = sweep.axis(h.y)?;
+            // A map of x alone (a line chart of one curve): its y is the x axis with a
+            // stride of 0, so that a design's cell is its x digit.
+            let (y_axis, ny, stride) = match h.y {
+                Some(y) => {
+                    let (y_axis, y) = sweep.axis(y)?;
+                    (y_axis, y.values.len(), x.values.len() as u32)
+                }
+                None => (x_axis, 1, 0),
+            };
             *slot = MapDesc {
                 value: value_code(&h.value),
                 reduce: match h.reduce {
@@ -241,12 +249,12 @@ impl DeviceReduction {
                 },
                 x_axis: x_axis as u32,
                 y_axis: y_axis as u32,
-                nx: x.values.len() as u32,
+                nx: stride,
                 cells: u32::try_from(cells * u64::from(CELL_WORDS)).ok()?,
                 pad0: 0,
                 pad1: 0,
             };
-            cells += (x.values.len() * y.values.len()) as u64;
+            cells += (x.values.len() * ny) as u64;
         }
         if cells > max_cells {
             return None;

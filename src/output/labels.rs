@@ -93,7 +93,8 @@ fn typeset_unit(unit: &str) -> String {
 /// `key` without the unit suffix the sweep file's keys and columns end in (`_deg`,
 /// `_mps`, `_kw`, ...): the words of its name.
 fn without_unit_suffix(key: &str) -> &str {
-    const SUFFIXES: &[&str] = &["_deg", "_mps", "_kw", "_m2", "_nm2", "_kgm3", "_nm", "_m", "_n", "_pa_s", "_kt"];
+    const SUFFIXES: &[&str] =
+        &["_deg", "_mps", "_kw", "_m2", "_nm2", "_kgm3", "_nm", "_m", "_n", "_pa_s", "_kt"];
     SUFFIXES.iter().find_map(|s| key.strip_suffix(s)).unwrap_or(key)
 }
 

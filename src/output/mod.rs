@@ -1,11 +1,14 @@
 //! Writers of the output folder: CSV, PNG, JSON, and the staged folder they go into (with
 //! its lock).
 
+pub mod columns;
 pub mod folder;
 pub mod heatmap;
+pub mod inputs;
 pub mod labels;
 pub mod lock;
 pub mod pareto;
+pub mod plot;
 pub mod png;
 pub mod power_curve;
 pub mod rows;

@@ -27,6 +27,25 @@ pub struct RunReport<'a> {
     pub power_curve: Option<&'a Value>,
     /// Mission sweeps: the Pareto front (`output::pareto`).
     pub pareto: Option<&'a Value>,
+    /// The copies of the sweep file and its tables (`output::inputs`).
+    pub inputs: &'a Value,
+}
+
+/// The fixed inputs (`Sweep::fixed`) by key, and the settings every design shares.
+fn fixed_inputs(s: &Sweep) -> (Value, Value) {
+    let fixed: Map<String, Value> =
+        s.fixed.iter().map(|p| (p.key().into(), json!(s.base[p.index()]))).collect();
+    let o = &s.options;
+    let settings = json!({
+        "twist_kind": o.twist_kind.key(),
+        "tip_loss": if o.tip_loss { "prandtl" } else { "none" },
+        "hub_loss": o.hub_loss,
+        "swirl": o.swirl,
+        "compressibility": o.compressibility,
+        "small_angle": o.small_angle,
+        "radial_stations": o.radial_stations,
+    });
+    (Value::Object(fixed), settings)
 }
 
 /// A design as a JSON object: inputs (every axis), outputs, status.
@@ -71,6 +90,7 @@ pub fn summary_json(rep: &RunReport) -> String {
         .iter()
         .map(|a| json!({ "key": a.param.key(), "values": a.values.len(), "from": a.values[0], "to": a.values[a.values.len() - 1] }))
         .collect();
+    let (fixed, settings) = fixed_inputs(s);
     let rate = if rep.wall_time_s > 0.0 { rep.counts.total as f64 / rep.wall_time_s } else { 0.0 };
     let v = json!({
         "rotorsweep_version": env!("CARGO_PKG_VERSION"),
@@ -80,6 +100,9 @@ pub fn summary_json(rep: &RunReport) -> String {
         "adapter": rep.backend.adapter,
         "precision": format!("{:?}", rep.backend.precision).to_lowercase(),
         "designs": rep.counts.total,
+        "inputs": rep.inputs,
+        "fixed_inputs": fixed,
+        "settings": settings,
         "axes": axes,
         "status_counts": counts,
         "wall_time_s": rep.wall_time_s,

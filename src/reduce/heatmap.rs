@@ -1,5 +1,5 @@
-//! Heatmap envelopes: a value reduced (max, min or mean) over every axis but two, with
-//! the design that achieves each max/min cell.
+//! Heatmap envelopes: a value reduced (max, min or mean) over every axis but two (or but
+//! one, for a line chart of one curve), with the design that achieves each max/min cell.
 
 use crate::model::schema::DesignResult;
 use crate::model::status::FAILED;
@@ -61,7 +61,8 @@ pub struct HeatmapAccumulator {
     /// What is mapped.
     pub spec: HeatmapSpec,
     x_pos: usize,
-    y_pos: usize,
+    /// The y axis' position; `None` for a map of x alone (one row).
+    y_pos: Option<usize>,
     /// Number of x values.
     pub nx: usize,
     /// Number of y values.
@@ -71,11 +72,17 @@ pub struct HeatmapAccumulator {
 }
 
 impl HeatmapAccumulator {
-    /// An empty envelope over the sweep's x and y axes.
+    /// An empty envelope over the sweep's x and y axes (one row without y).
     pub fn new(sweep: &Sweep, spec: &HeatmapSpec) -> HeatmapAccumulator {
         let (x_pos, x) = sweep.axis(spec.x).expect("heatmap x validated as an axis");
-        let (y_pos, y) = sweep.axis(spec.y).expect("heatmap y validated as an axis");
-        let (nx, ny) = (x.values.len(), y.values.len());
+        let (y_pos, ny) = match spec.y {
+            Some(y) => {
+                let (pos, y) = sweep.axis(y).expect("heatmap y validated as an axis");
+                (Some(pos), y.values.len())
+            }
+            None => (None, 1),
+        };
+        let nx = x.values.len();
         HeatmapAccumulator {
             spec: spec.clone(),
             x_pos,
@@ -94,7 +101,7 @@ impl HeatmapAccumulator {
         }
         let Some(v) = self.source.value(sweep, index, r) else { return };
         let ix = sweep.axis_digit(index, self.x_pos);
-        let iy = sweep.axis_digit(index, self.y_pos);
+        let iy = self.y_pos.map_or(0, |pos| sweep.axis_digit(index, pos));
         let cell = &mut self.cells[iy * self.nx + ix];
         let better = match self.spec.reduce {
             Reduce::Max => cell.count == 0 || v > cell.value,

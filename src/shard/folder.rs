@@ -9,9 +9,9 @@ use crate::reduce::heatmap::HeatmapAccumulator;
 use crate::run::Reduced;
 use crate::shard::manifest::{file_sum, marker_text, FileSum, Manifest, Ranges, TableCopy, FORMAT};
 use crate::shard::{ShardSpec, MANIFEST, MARKER, SWEEP_COPY};
-use crate::sweep::files::sha256_hex;
+use crate::sweep::files::{reread, sha256_hex};
 use crate::sweep::Sweep;
-use anyhow::{bail, Context};
+use anyhow::Context;
 use serde_json::json;
 use std::collections::BTreeMap;
 
@@ -74,16 +74,6 @@ impl Files<'_> {
         self.sums.insert(name.to_string(), FileSum { sha256, bytes, rows });
         Ok(())
     }
-}
-
-/// Re-reads a file the sweep read (`what`: "sweep file", "polar table") and checks that
-/// it is unchanged since (SHA-256 `sha256`).
-fn reread(path: &std::path::Path, sha256: &str, what: &str) -> anyhow::Result<Vec<u8>> {
-    let bytes = std::fs::read(path).with_context(|| format!("re-reading the {what} {}", path.display()))?;
-    if sha256_hex(&bytes) != sha256 {
-        bail!("{}: the {what} changed during the run", path.display());
-    }
-    Ok(bytes)
 }
 
 /// Writes shard `spec`'s folder from its reduced results (`points.csv`, when written,

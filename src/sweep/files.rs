@@ -61,6 +61,17 @@ pub fn text(bytes: Vec<u8>) -> Option<String> {
     Some(t)
 }
 
+/// Re-reads a file the sweep read (`what`: "sweep file", "polar table") and checks that
+/// it is unchanged since (SHA-256 `sha256`): what an output folder copies.
+pub fn reread(path: &Path, sha256: &str, what: &str) -> anyhow::Result<Vec<u8>> {
+    let bytes =
+        std::fs::read(path).map_err(|e| anyhow::anyhow!("re-reading the {what} {}: {e}", path.display()))?;
+    if sha256_hex(&bytes) != sha256 {
+        anyhow::bail!("{}: the {what} changed during the run", path.display());
+    }
+    Ok(bytes)
+}
+
 /// SHA-256 of `bytes`, hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()

@@ -37,17 +37,46 @@ impl Spelled for Reduce {
         &[("max", Reduce::Max), ("min", Reduce::Min), ("mean", Reduce::Mean)];
 }
 
-/// One `[[output.heatmap]]`.
+/// What a map is drawn as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Chart {
+    /// `[[output.heatmap]]`: x by y, a colour per cell.
+    Heatmap,
+    /// `[[output.plot]]`: a line chart of the value against x, one curve per value of
+    /// `series` (the map's y), or one curve without it.
+    Line,
+}
+
+/// One map: a value reduced over every axis but `x` and `y`. A `[[output.heatmap]]`
+/// (`y` its vertical axis) or an `[[output.plot]]` (`y` its `series`): a line chart of x
+/// by series is the same reduction as a heatmap of x by series.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HeatmapSpec {
     /// Horizontal axis.
     pub x: Param,
-    /// Vertical axis.
-    pub y: Param,
+    /// Vertical axis (a heatmap), or the series of a line chart (`None`: one curve).
+    pub y: Option<Param>,
     /// Output column shown.
     pub value: String,
     /// Reduction over every other axis.
     pub reduce: Reduce,
+    /// How it is drawn.
+    pub chart: Chart,
+}
+
+impl HeatmapSpec {
+    /// The stem of its files: `heatmap_<value>_<reduce>_<x>_<y>` for a heatmap,
+    /// `plot_<value>_<x>_by_<series>` (`plot_<value>_<x>` for one curve) for a line chart.
+    pub fn file_stem(&self) -> String {
+        let y = self.y.map_or("", |y| y.key());
+        match (self.chart, self.y) {
+            (Chart::Heatmap, _) => {
+                format!("heatmap_{}_{}_{}_{y}", self.value, self.reduce.key(), self.x.key())
+            }
+            (Chart::Line, Some(_)) => format!("plot_{}_{}_by_{y}", self.value, self.x.key()),
+            (Chart::Line, None) => format!("plot_{}_{}", self.value, self.x.key()),
+        }
+    }
 }
 
 /// A bound on a column: `<column>_max` or `<column>_min` in `constraints`.
@@ -76,7 +105,9 @@ pub struct OutputSpec {
     pub maximize: bool,
     /// Bounds a design must meet to be ranked.
     pub constraints: Vec<Constraint>,
-    /// Heatmaps to write.
+    /// The maps to reduce and write: every `[[output.heatmap]]` and `[[output.plot]]`, each
+    /// array in its order, the arrays in the order the sweep file gives them (the chart of
+    /// each tells them apart).
     pub heatmaps: Vec<HeatmapSpec>,
 }
 
@@ -91,6 +122,9 @@ pub struct InputFile {
     pub path: PathBuf,
     /// SHA-256 of its bytes, hex.
     pub sha256: String,
+    /// Where the sweep file's text names it: the byte range of the string, quotes
+    /// included, in [`Sweep::text`].
+    pub span: std::ops::Range<usize>,
 }
 
 /// A parsed, validated sweep file.
@@ -100,6 +134,8 @@ pub struct Sweep {
     pub path: PathBuf,
     /// SHA-256 of the file's bytes, hex.
     pub sha256: String,
+    /// The text of the sweep file, as parsed (the output folder's copy holds it).
+    pub text: Arc<str>,
     /// The `name` key (or the file stem).
     pub name: String,
     /// What each design is evaluated in, with the mode's settings.
@@ -108,6 +144,10 @@ pub struct Sweep {
     pub options: Options,
     /// Every parameter's value for scalars and defaults; axes overwrite their entry.
     pub base: ParamValues,
+    /// The fixed inputs: the parameters that are no axis and that every design uses at
+    /// their `base` value, given as one value or by default (not the defaults the mode or
+    /// a polar table leaves unused), in canonical order.
+    pub fixed: Vec<Param>,
     /// The axes, in canonical order.
     pub axes: Vec<Axis>,
     /// What to write.

@@ -4,8 +4,9 @@
 //! `limits`); the outputs (`output`); the table files, read last (`tables`).
 
 use crate::error::InputError;
+use crate::model::mode::{Mode, ModeKind};
 use crate::model::options::{Options, TwistKind};
-use crate::model::params::{Param, ParamValues, N_PARAMS};
+use crate::model::params::{Param, ParamValues, Section, N_PARAMS};
 use crate::sweep::axis::Axis;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_SWEEP_BYTES};
 use crate::sweep::Sweep;
@@ -14,6 +15,7 @@ use raw::RawSweep;
 use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
@@ -45,10 +47,13 @@ pub fn load(path: &Path) -> Result<Sweep, InputError> {
     let text = text(bytes).ok_or_else(|| InputError::file(path, "the sweep file is not UTF-8 text"))?;
     let mut sweep = parse_str(path, &text)?;
     sweep.sha256 = sha256;
-    if let Some(notice) = sweep.table.as_ref().and_then(|t| t.extension_notice()) {
-        eprintln!("{notice}");
-    }
     Ok(sweep)
+}
+
+/// What a user should know about how the sweep's tables were read (a polar table
+/// extended to the full circle), if anything: the command line prints it.
+pub fn notice(sweep: &Sweep) -> Option<String> {
+    sweep.table.as_ref().and_then(|t| t.extension_notice())
 }
 
 /// Parses sweep-file text (`path` names it in errors; tables are read beside it).
@@ -114,19 +119,42 @@ impl Parser<'_> {
         let name = raw.name.clone().unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
         });
+        let fixed = fixed_inputs(&raw, &mode);
         Ok(Sweep {
             path: self.path.to_path_buf(),
             sha256: String::new(),
+            text: Arc::from(self.text),
             name,
             mode,
             options,
             base,
+            fixed,
             axes,
             output,
             table,
             inputs,
         })
     }
+}
+
+/// The fixed inputs of a sweep (`Sweep::fixed`): the parameters given one value or left
+/// at a default, but for the defaults its polar table or its mode leaves unused (the
+/// parametric polar beside a table; forward flight's in hover, the advance ratio that
+/// the cruise points give in a mission).
+fn fixed_inputs(raw: &RawSweep, mode: &Mode) -> Vec<Param> {
+    let unused = |p: Param| {
+        (raw.table.is_some() && p.section() == Section::Airfoil)
+            || (mode.kind() == ModeKind::Mission && p == Param::AdvanceRatio)
+            || (mode.kind() == ModeKind::Hover && matches!(p, Param::AdvanceRatio | Param::LockNumber))
+    };
+    Param::ALL
+        .iter()
+        .copied()
+        .filter(|&p| match raw.values.get(&p) {
+            Some((values, _)) => values.len() == 1,
+            None => p.default_value().is_some() && !unused(p),
+        })
+        .collect()
 }
 
 /// The base values (defaults, then the first value of each parameter given) and the axes

@@ -103,18 +103,17 @@ fn occupancy(chart: &LineChart, axes: &Axes) -> Occupied {
     o
 }
 
-/// Renders `chart` onto a new canvas.
+/// The smallest and largest of `values`, `None` when there are none.
+fn extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values.fold(None, |r, v| Some(r.map_or((v, v), |(lo, hi): (f64, f64)| (lo.min(v), hi.max(v)))))
+}
+
+/// Renders `chart` onto a new canvas. The x axis spans every point given; where no value
+/// is finite (every design of the chart failed) the axes are drawn empty.
 pub fn render_line_chart(chart: &LineChart) -> Result<Canvas> {
-    let all: Vec<(f64, f64)> = chart.series.iter().flat_map(finite).collect();
-    if all.is_empty() {
-        bail!("a line chart needs at least one finite point");
-    }
-    let bounds = |f: fn(&(f64, f64)) -> f64| {
-        let lo = all.iter().map(f).fold(f64::INFINITY, f64::min);
-        let hi = all.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
-        (lo, hi)
-    };
-    let ((x0, x1), (y0, y1)) = (bounds(|p| p.0), bounds(|p| p.1));
+    let xs = chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).filter(|x| x.is_finite());
+    let Some((x0, x1)) = extent(xs) else { bail!("a line chart needs at least one point") };
+    let (y0, y1) = extent(chart.series.iter().flat_map(finite).map(|p| p.1)).unwrap_or((0.0, 1.0));
     let ((x0, x1), (y0, y1)) = (padded(x0, x1, 0.04), padded(y0, y1, 0.06));
     let mut canvas = blank();
     let top = titles(&mut canvas, chart.title, chart.subtitle);

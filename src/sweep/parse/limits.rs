@@ -8,7 +8,8 @@
 //! - a trim target given as `weight_n` or `disk_loading_nm2` is, as a thrust
 //!   coefficient `T / (rho pi R^2 (Omega R)^2)`, within the bounds of
 //!   `thrust_coefficient` (1e-6 ..= 1) on every rotor and atmosphere of the grid;
-//! - at most [`MAX_HEATMAPS`] heatmaps of at most [`MAX_MAP_CELLS`] cells each;
+//! - at most [`MAX_HEATMAPS`] heatmaps and line charts of at most [`MAX_MAP_CELLS`]
+//!   cells each;
 //! - the parametric drag polar `cd0 + cd1 alpha + cd2 alpha^2` is >= 0 wherever it is
 //!   used: between the stall angles (at the nominal lift slope, where they are widest)
 //!   and over the stall blend beyond them.
@@ -28,7 +29,7 @@ pub const MAX_CLIMB_TIP_SPEEDS: f64 = 10.0;
 /// Largest airframe flat-plate area, in disk areas `pi R^2`.
 pub const MAX_FLAT_PLATE_OVER_DISK: f64 = 1.0;
 
-/// Most `[[output.heatmap]]` of a sweep.
+/// Most `[[output.heatmap]]` and `[[output.plot]]` of a sweep, together.
 pub const MAX_HEATMAPS: usize = 64;
 /// Most cells of one heatmap (x values times y values).
 pub const MAX_MAP_CELLS: usize = 1 << 22;
@@ -56,28 +57,31 @@ fn highest(v: &[f64]) -> f64 {
 }
 
 impl Parser<'_> {
-    /// Refuses the heatmap at `at` when `count` heatmaps are there already.
-    pub(super) fn check_map_count(&self, count: usize, at: usize) -> Result<(), InputError> {
+    /// Refuses the map (heatmap or line chart, key `key`) at `at` when `count` maps are
+    /// there already.
+    pub(super) fn check_map_count(&self, count: usize, at: usize, key: &str) -> Result<(), InputError> {
         if count >= MAX_HEATMAPS {
-            return Err(self.err(at, "output.heatmap", format!("more than {MAX_HEATMAPS} heatmaps")));
+            return Err(self.err(at, key, format!("more than {MAX_HEATMAPS} heatmaps and line charts")));
         }
         Ok(())
     }
 
-    /// Refuses a heatmap of axes `x` by `y` (`y` at `at`) of more than [`MAX_MAP_CELLS`] cells.
+    /// Refuses a map of axes `x` by `y` (`y` at `at`, key `key`) of more than
+    /// [`MAX_MAP_CELLS`] cells.
     pub(super) fn check_map_cells(
         &self,
         axes: &[Axis],
         x: Param,
         y: Param,
         at: usize,
+        key: &str,
     ) -> Result<(), InputError> {
         let len = |p: Param| axes.iter().find(|a| a.param == p).map_or(1, |a| a.values.len());
         let cells = len(x).saturating_mul(len(y));
         if cells > MAX_MAP_CELLS {
             return Err(self.err(
                 at,
-                "output.heatmap.y",
+                key,
                 format!("a {} x {} map holds {cells} cells, more than {MAX_MAP_CELLS}", len(x), len(y)),
             ));
         }

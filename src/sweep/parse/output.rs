@@ -8,7 +8,7 @@ use crate::model::params::Param;
 use crate::model::schema::{self, Group};
 use crate::model::spelling::Spelled;
 use crate::sweep::axis::Axis;
-use crate::sweep::{Constraint, HeatmapSpec, OutputSpec, Reduce};
+use crate::sweep::{Chart, Constraint, HeatmapSpec, OutputSpec, Reduce};
 use toml::de::DeValue;
 use toml::Spanned;
 
@@ -94,24 +94,27 @@ impl Parser<'_> {
                         spec.constraints.push(Constraint { column: column.into(), is_max, bound });
                     }
                 }
-                "heatmap" => {
+                "heatmap" | "plot" => {
+                    let chart = if k == "plot" { Chart::Line } else { Chart::Heatmap };
                     let DeValue::Array(list) = value.get_ref() else {
                         return Err(self.err(
                             value.span().start,
                             &full,
-                            "must be an array of tables ([[output.heatmap]])",
+                            format!("must be an array of tables ([[output.{k}]])"),
                         ));
                     };
                     for h in list.iter() {
-                        self.check_map_count(spec.heatmaps.len(), h.span().start)?;
-                        spec.heatmaps.push(self.heatmap(h, axes, scope)?);
+                        self.check_map_count(spec.heatmaps.len(), h.span().start, &full)?;
+                        let map = self.map(h, axes, scope, chart)?;
+                        self.check_duplicate(&spec.heatmaps, &map, h.span().start, &full)?;
+                        spec.heatmaps.push(map);
                     }
                 }
                 _ => {
                     return Err(self.unknown(
                         key,
                         &full,
-                        "points, max_points, top, objective, constraints, heatmap",
+                        "points, max_points, top, objective, constraints, heatmap, plot",
                     ))
                 }
             }
@@ -119,51 +122,98 @@ impl Parser<'_> {
         Ok(spec)
     }
 
-    /// One `[[output.heatmap]]`.
-    fn heatmap(&self, item: &Item, axes: &[Axis], scope: Scope) -> Result<HeatmapSpec, InputError> {
-        let t = self.table(item, "output.heatmap")?;
+    /// One `[[output.heatmap]]` (`chart` Heatmap: keys x, y, value, reduce) or
+    /// `[[output.plot]]` (Line: keys x, series, value, reduce; without series, one curve).
+    fn map(&self, item: &Item, axes: &[Axis], scope: Scope, chart: Chart) -> Result<HeatmapSpec, InputError> {
+        let (section, second, keys) = match chart {
+            Chart::Heatmap => ("output.heatmap", "y", "x, y, value, reduce"),
+            Chart::Line => ("output.plot", "series", "x, series, value, reduce"),
+        };
+        let t = self.table(item, section)?;
         let (mut x, mut y, mut value, mut reduce) = (None, None, None, Reduce::Max);
         for (key, v) in t.iter() {
             let k = key.get_ref().as_ref();
-            let full = format!("output.heatmap.{k}");
+            let full = format!("{section}.{k}");
             match k {
-                "x" | "y" => {
-                    let name = self.string(v, &full)?;
-                    let axis = axes.iter().find(|a| a.param.key() == name).ok_or_else(|| {
-                        let names: Vec<_> = axes.iter().map(|a| a.param.key()).collect();
-                        self.err(
-                            v.span().start,
-                            &full,
-                            format!(
-                                "\"{name}\" is not an axis of this sweep (axes: {})",
-                                if names.is_empty() { "none".to_string() } else { names.join(", ") }
-                            ),
-                        )
-                    })?;
-                    if k == "x" {
-                        x = Some((axis.param, v.span().start))
-                    } else {
-                        y = Some((axis.param, v.span().start))
-                    }
-                }
+                "x" => x = Some((self.map_axis(v, &full, axes, chart)?, v.span().start)),
+                _ if k == second => y = Some((self.map_axis(v, &full, axes, chart)?, v.span().start)),
                 "value" => {
                     let name = self.string(v, &full)?;
                     self.check_column(name, v, &full, scope)?;
                     value = Some(name.to_string());
                 }
                 "reduce" => reduce = self.spelled(v, &full, "reduce")?,
-                _ => return Err(self.unknown(key, &full, "x, y, value, reduce")),
+                _ => return Err(self.unknown(key, &full, keys)),
             }
         }
         let start = item.span().start;
-        let (x, _) = x.ok_or_else(|| self.err(start, "output.heatmap.x", "missing key `x`"))?;
-        let (y, y_at) = y.ok_or_else(|| self.err(start, "output.heatmap.y", "missing key `y`"))?;
-        if x == y {
-            return Err(self.err(y_at, "output.heatmap.y", "x and y must be different axes"));
+        let missing = |k: &str| self.err(start, &format!("{section}.{k}"), format!("missing key `{k}`"));
+        let (x, _) = x.ok_or_else(|| missing("x"))?;
+        let y = match (y, chart) {
+            (None, Chart::Heatmap) => return Err(missing("y")),
+            (None, Chart::Line) => None,
+            (Some((y, y_at)), _) if y == x => {
+                return Err(self.err(
+                    y_at,
+                    &format!("{section}.{second}"),
+                    format!("x and {second} must be different axes"),
+                ))
+            }
+            (Some((y, y_at)), _) => {
+                self.check_map_cells(axes, x, y, y_at, &format!("{section}.{second}"))?;
+                Some(y)
+            }
+        };
+        let value = value.ok_or_else(|| missing("value"))?;
+        Ok(HeatmapSpec { x, y, value, reduce, chart })
+    }
+
+    /// The axis a map's `x`, `y` or `series` (the string `v`, key `full`) names. A
+    /// heatmap in a sweep of one axis is refused with the line chart to draw instead.
+    fn map_axis(&self, v: &Item, full: &str, axes: &[Axis], chart: Chart) -> Result<Param, InputError> {
+        let name = self.string(v, full)?;
+        if let (Chart::Heatmap, [only]) = (chart, axes) {
+            return Err(self.err(
+                v.span().start,
+                full,
+                format!(
+                    "a heatmap needs two axes and this sweep has one ({0}): draw a line chart instead, [[output.plot]] x = \"{0}\"",
+                    only.param.key()
+                ),
+            ));
         }
-        self.check_map_cells(axes, x, y, y_at)?;
-        let value = value.ok_or_else(|| self.err(start, "output.heatmap.value", "missing key `value`"))?;
-        Ok(HeatmapSpec { x, y, value, reduce })
+        let axis = axes.iter().find(|a| a.param.key() == name).ok_or_else(|| {
+            let names: Vec<_> = axes.iter().map(|a| a.param.key()).collect();
+            self.err(
+                v.span().start,
+                full,
+                format!(
+                    "\"{name}\" is not an axis of this sweep (axes: {})",
+                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                ),
+            )
+        })?;
+        Ok(axis.param)
+    }
+
+    /// Refuses `map` (at `at`, key `full`) when an earlier map writes the same files: two
+    /// identical heatmaps, or two line charts of the same value, x and series.
+    fn check_duplicate(
+        &self,
+        earlier: &[HeatmapSpec],
+        map: &HeatmapSpec,
+        at: usize,
+        full: &str,
+    ) -> Result<(), InputError> {
+        let stem = map.file_stem();
+        if !earlier.iter().any(|m| m.file_stem() == stem) {
+            return Ok(());
+        }
+        let why = match map.chart {
+            Chart::Heatmap => "the same heatmap is given twice",
+            Chart::Line => "a line chart of the same value, x and series is given already (their files are named by value, x and series: one reduce per chart)",
+        };
+        Err(self.err(at, full, format!("{why}: both would write {stem}.*")))
     }
 
     /// Checks that `name` is an output column of the sweep's mode (or an input key). The

@@ -38,6 +38,8 @@ pub(super) struct RawSweep<'t, 'i> {
     pub(super) compressibility: Option<At<bool>>,
     /// `[airfoil] table`: the file as the sweep file names it.
     pub(super) table: Option<At<String>>,
+    /// The end of `table`'s string in the text (its span is `table.at .. table_end`).
+    pub(super) table_end: usize,
     pub(super) cd_offset: Option<At<f64>>,
     /// `[airfoil] format` and `angle_unit` (key, value): the table reader's keys.
     pub(super) table_keys: Vec<(&'t str, &'t Item<'i>)>,
@@ -136,6 +138,7 @@ impl Parser<'_> {
                         ));
                     }
                     raw.table = Some(At { value: t.to_string(), at });
+                    raw.table_end = value.span().end;
                 }
                 (Section::Airfoil, "format" | "angle_unit") => raw.table_keys.push((sk, value)),
                 (Section::Airfoil, "cd_offset") => {

@@ -55,7 +55,8 @@ impl Parser<'_> {
         base: &mut ParamValues,
     ) -> Result<(Option<Arc<PolarTable>>, Vec<InputFile>), InputError> {
         let Some(file) = &raw.table else { return Ok((None, Vec::new())) };
-        let (t, input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
+        let (t, mut input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
+        input.span = file.at..raw.table_end;
         base[Param::LiftSlope.index()] = t.nominal.lift_slope;
         base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
         base[Param::ClMax.index()] = t.nominal.cl_max;
@@ -100,6 +101,6 @@ impl Parser<'_> {
         let sha256 = sha256_hex(&bytes);
         let text = text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
         let table = crate::sweep::table::parse_table(&path, &text, &options)?;
-        Ok((table, InputFile { key: key.into(), given: file.into(), path, sha256 }))
+        Ok((table, InputFile { key: key.into(), given: file.into(), path, sha256, span: at..at }))
     }
 }
