@@ -255,7 +255,7 @@ pub fn write_outputs(
         }
         None => None,
     };
-    write_columns(&folder.file(""), sweep)?;
+    write_columns(&folder.file(""), sweep, &files)?;
     files.push(COLUMNS_FILE.into());
     let taken: Vec<String> = files.iter().cloned().chain(["summary.json".to_string()]).collect();
     let (copies, inputs) = write_inputs(folder, sweep, &taken)?;

@@ -1,7 +1,8 @@
 //! Output folders describe their own inputs: `sweep.toml` and a copy of every table with
 //! their SHA-256 in `summary.json`, the version, the fixed inputs, `columns.csv` covering
-//! every column written, and `rotorsweep run OUT/sweep.toml` reproducing the folder (every
-//! file byte for byte, `summary.json` but for its timings and the sweep file's path).
+//! every column of every CSV written, and `rotorsweep run OUT/sweep.toml` reproducing the
+//! folder (every file byte for byte, `summary.json` but for its timings and the sweep
+//! file's path).
 
 use rotorsweep::model::schema::COLUMNS;
 use serde_json::Value;
@@ -125,22 +126,48 @@ fn a_table_outside_the_sweeps_folder_is_copied_and_named_in_the_copy() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The header of the CSV file `path`.
+fn header(path: &Path) -> Vec<String> {
+    let mut r = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    r.headers().unwrap().iter().map(str::to_string).collect()
+}
+
 #[test]
 fn columns_csv_covers_every_column_written_and_summary_the_fixed_inputs() {
     let dir = scratch("columns");
     let sweeps = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
-    for name in ["hover_fm_map", "forward_power_curve", "mission_pareto"] {
+    for name in
+        ["hover_fm_map", "hover_fm_ct", "forward_power_curve", "forward_power_by_weight", "mission_pareto"]
+    {
         let out = dir.join(name);
         run(&dir, &sweeps.join(format!("{name}.toml")), &out);
-        let mut points = csv::Reader::from_path(out.join("points.csv")).unwrap();
-        let header: Vec<String> = points.headers().unwrap().iter().map(str::to_string).collect();
         let mut columns = csv::Reader::from_path(out.join("columns.csv")).unwrap();
-        assert_eq!(columns.headers().unwrap(), vec!["name", "unit", "description", "modes"]);
+        assert_eq!(columns.headers().unwrap(), vec!["name", "unit", "description", "modes", "files"]);
         let rows: Vec<csv::StringRecord> = columns.records().map(Result::unwrap).collect();
-        let names: Vec<&str> = rows.iter().map(|r| &r[0]).collect();
-        assert_eq!(names, header, "{name}: columns.csv names every column of points.csv, in order");
+        let holds = |r: &csv::StringRecord, file: &str| r[4].split(' ').any(|f| f == file);
+        let names: Vec<&str> = rows.iter().filter(|r| holds(r, "points.csv")).map(|r| &r[0]).collect();
+        assert_eq!(names, header(&out.join("points.csv")), "{name}: the columns of points.csv, in order");
+        // Every CSV written with a header row: each of its columns is a row naming it.
+        let written: Vec<String> = summary(&out)["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f.as_str().unwrap().to_string())
+            .filter(|f| f.ends_with(".csv") && f != "columns.csv")
+            .filter(|f| !f.starts_with("heatmap_") || f.ends_with("_cells.csv"))
+            .collect();
+        assert!(written.len() >= 3, "{name}: {written:?}");
+        for file in &written {
+            for column in header(&out.join(file)) {
+                assert!(
+                    rows.iter().any(|r| r[0] == *column && holds(r, file)),
+                    "{name}: columns.csv misses {column} of {file}"
+                );
+            }
+        }
         for r in &rows {
-            assert!(!r[1].is_empty() && !r[2].is_empty() && !r[3].is_empty(), "{name}: {r:?}");
+            assert!(r.iter().all(|field| !field.is_empty()), "{name}: {r:?}");
+            assert!(r[4].split(' ').all(|f| written.iter().any(|w| w == f)), "{name}: {r:?}");
             if let Some(c) = COLUMNS.iter().find(|c| c.name == &r[0]) {
                 assert_eq!((&r[1], &r[2], &r[3]), (c.unit, c.doc, c.modes.names().as_str()));
             }

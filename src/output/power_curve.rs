@@ -14,6 +14,21 @@ use anyhow::Context;
 use serde_json::{json, Value};
 use std::path::Path;
 
+/// The columns of `power_curves.csv` after the axes of a curve: name, unit, description
+/// (`columns.csv` lists them from here).
+pub const CURVE_COLUMNS: [[&str; 3]; 6] = [
+    ["best_endurance_mu", "-", "Advance ratio of least power along the curve (best endurance)"],
+    ["min_power_kw", "kW", "Least shaft power along the curve"],
+    ["best_endurance_design_index", "-", "The design of least power along the curve"],
+    [
+        "best_range_mu",
+        "-",
+        "Advance ratio of least CP/mu along the curve (best range: the tangent from the origin)",
+    ],
+    ["best_range_cp_over_mu", "-", "Least CP/mu along the curve"],
+    ["best_range_design_index", "-", "The design of least CP/mu along the curve"],
+];
+
 /// Writes `power_curves.csv` and, when there is a best design, `power_curve.png` and
 /// `.svg` (its curve, re-evaluated on the CPU path). Returns the files written and the
 /// `summary.json` object.
@@ -30,17 +45,7 @@ pub fn write_power_curves(
         let mut w = csv::Writer::from_path(&path)?;
         let others: Vec<usize> = (0..sweep.axes.len()).filter(|&p| p != curves.axis).collect();
         let mut header: Vec<String> = others.iter().map(|&p| sweep.axes[p].param.key().to_string()).collect();
-        header.extend(
-            [
-                "best_endurance_mu",
-                "min_power_kw",
-                "best_endurance_design_index",
-                "best_range_mu",
-                "best_range_cp_over_mu",
-                "best_range_design_index",
-            ]
-            .map(String::from),
-        );
+        header.extend(CURVE_COLUMNS.iter().map(|c| c[0].to_string()));
         w.write_record(&header)?;
         for c in 0..curves.endurance.len() {
             let first = curves.design(c, 0);
