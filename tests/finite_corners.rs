@@ -204,7 +204,7 @@ fn every_key_at_its_bounds_gives_finite_numbers_on_both_paths() {
             runs += 1;
             let Some(ev) = gpu.as_mut() else { continue };
             // llvmpipe ends long forward-flight loops early; the GPU path refuses those
-            // chunks (README, "Forward flight on the GPU path"): nothing to compare.
+            // chunks (docs/gpu.md, "Forward flight on the GPU path"): nothing to compare.
             let gpu_rows = match results(ev, &s) {
                 Ok(rows) => rows,
                 Err(e) if e.to_string().contains("loops early") => {

@@ -99,7 +99,7 @@ fn random_designs_give_finite_numbers_and_a_status() {
     }
     eprintln!("flag counts over {n} random designs (FLAGS order): {flagged:?}");
     // Flagged, never silent: the few unconverged designs are almost all swirl with deep
-    // descent or strong climb, where `a' = k'/(1+k')` has its pole (see README).
+    // descent or strong climb, where `a' = k'/(1+k')` has its pole (see docs/conventions.md, "Swirl").
     let not_converged = flagged[1];
     assert!(not_converged * 50 < n, "not_converged on {not_converged} of {n} designs");
 }
