@@ -6,16 +6,19 @@
 
 use crate::eval::{BackendInfo, Evaluator, Sink};
 use crate::model::schema::DesignResult;
+use crate::output::columns::{write_columns, COLUMNS_FILE};
 use crate::output::folder::StagedFolder;
-use crate::output::heatmap::{cell_designs_file, stem, write_heatmap};
+use crate::output::heatmap::write_heatmap;
+use crate::output::inputs::write_inputs;
 use crate::output::pareto::write_pareto;
+use crate::output::plot::write_plot;
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::RowWriter;
 use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::post::{reevaluate, Reevaluated};
 use crate::reduce::{Reducer, Reducers};
 use crate::shard::{self, ShardSpec};
-use crate::sweep::Sweep;
+use crate::sweep::{Chart, Sweep};
 use anyhow::{bail, Context};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fs::File;
@@ -157,9 +160,10 @@ fn evaluate(
     Ok((reducers, points_written))
 }
 
-/// Writes `optimum.csv`, the heatmaps, the power curves, the Pareto front and
-/// `summary.json` of `reducers` (and what the post-reduction stage re-evaluated for them,
-/// `post`) into the staged folder (`points.csv`, when written, is already there).
+/// Writes `optimum.csv`, the heatmaps and line charts, the power curves, the Pareto
+/// front, `columns.csv`, the copies of the inputs and `summary.json` of `reducers` (and
+/// what the post-reduction stage re-evaluated for them, `post`) into the staged folder
+/// (`points.csv`, when written, is already there).
 pub fn write_outputs(
     folder: &StagedFolder,
     sweep: &Sweep,
@@ -185,11 +189,11 @@ pub fn write_outputs(
     let best = reducers.topk.ranked().first();
     let best_index = best.map(|b| b.index);
     for m in &reducers.maps {
-        write_heatmap(&folder.file(""), sweep, m, best_index, info.precision)?;
-        files.push(format!("{}.csv", stem(m)));
-        files.push(cell_designs_file(m));
-        files.push(format!("{}.png", stem(m)));
-        files.push(format!("{}.svg", stem(m)));
+        let dir = &folder.file("");
+        files.extend(match m.spec.chart {
+            Chart::Heatmap => write_heatmap(dir, sweep, m, best_index, info.precision)?,
+            Chart::Line => write_plot(dir, sweep, m, info.precision)?,
+        });
     }
     let power_curve = match &reducers.curves {
         Some(c) => {
@@ -209,6 +213,11 @@ pub fn write_outputs(
         }
         None => None,
     };
+    write_columns(&folder.file(""), sweep, &files)?;
+    files.push(COLUMNS_FILE.into());
+    let taken: Vec<String> = files.iter().cloned().chain(["summary.json".to_string()]).collect();
+    let (copies, inputs) = write_inputs(folder, sweep, &taken)?;
+    files.extend(copies);
     files.push("summary.json".into());
     let best = best.map(|b| design_json(sweep, b.index, &b.result));
     let json = summary_json(&RunReport {
@@ -220,6 +229,7 @@ pub fn write_outputs(
         files: &files,
         power_curve: power_curve.as_ref(),
         pareto: pareto.as_ref(),
+        inputs: &inputs,
     });
     let path = folder.file("summary.json");
     std::fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;
