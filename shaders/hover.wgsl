@@ -449,6 +449,8 @@ fn evaluate_hover(d: Design) -> SharedRecord {
     set_shared(&rec, COL_TIP_MACH, tip_mach(d));
     set_shared(&rec, COL_MAX_ALPHA_DEG, loads.max_alpha / DEG_TO_RAD);
     set_shared(&rec, COL_STALL_FRACTION, loads.stall_fraction);
+    set_shared(&rec, COL_RPM, rpm(d));
+    set_shared(&rec, COL_CHORD_M, chord_75_m(d));
     return rec;
 }
 

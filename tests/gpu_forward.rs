@@ -16,7 +16,7 @@
 //! Value rule, on designs with identical status and no failure bit: CP within `CP_REL`
 //! relative (of max(|CPU|, `CP_FLOOR`)), CT within `CT_REL` (floor 1e-4), theta_75,
 //! theta_1c, theta_1s and the disk angle within `CONTROL_DEG`, the airspeed within
-//! `AIRSPEED_REL`.
+//! `AIRSPEED_REL`, `rpm` and `chord_m` within `GEOMETRY_REL`.
 
 mod common;
 use common::gpu_context;
@@ -37,6 +37,8 @@ const CONTROL_DEG: f64 = 0.01;
 /// Airspeed, relative (of max(|CPU|, 1 m/s)): mu Omega R / cos(alpha_tpp) moves by
 /// tan(alpha_tpp) times the disk angle's difference.
 const AIRSPEED_REL: f64 = 1e-5;
+/// `rpm` and `chord_m`, relative: the design's geometry, a few f32 roundings.
+const GEOMETRY_REL: f64 = 1e-6;
 const STALL_FLAG_EPS: f64 = 2e-3;
 const MAX_EXCEPTION_FRACTION: f64 = 0.05;
 
@@ -124,6 +126,8 @@ impl Report {
         let airspeed =
             rel(gf.airspeed_mps, cf.airspeed_mps, 1.0).max(rel(gf.airspeed_kt, cf.airspeed_kt, 2.0));
         self.note("airspeed rel", airspeed, &both);
+        let geometry = rel(g.rpm, c.rpm, 0.0).max(rel(g.chord_m, c.chord_m, 0.0));
+        self.note("rpm, chord rel", geometry, &both);
         self.note("CP rel", cp, &both);
         self.note("CT rel", ct, &both);
         self.note("controls deg", control, &both);
@@ -131,6 +135,7 @@ impl Report {
             || ct > CT_REL
             || control > CONTROL_DEG
             || airspeed > AIRSPEED_REL
+            || geometry > GEOMETRY_REL
             || !cp.is_finite()
             || !control.is_finite()
         {

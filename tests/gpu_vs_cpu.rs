@@ -27,7 +27,8 @@
 //! Value rule, on designs with identical status and no failure bit: CT, CP within
 //! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
 //! fixed-collective designs near zero thrust), FM within `REL_EPS` relative or absolute,
-//! collective within 0.01 deg. Where `|CT| < ZERO_THRUST_CT` (zero thrust: the sign of CT
+//! collective within 0.01 deg; `rpm` and `chord_m` (geometry) within 1e-6 relative on every
+//! design. Where `|CT| < ZERO_THRUST_CT` (zero thrust: the sign of CT
 //! is f32 noise) and only one side has an FM (defined for CT > 0), that FM is compared
 //! with 0.
 //!
@@ -60,6 +61,8 @@ const STALL_EPS: f64 = 1e-4;
 const REACH_EPS: f64 = 1e-3;
 const REL_EPS: f64 = 1e-3;
 const COLLECTIVE_EPS_DEG: f64 = 0.01;
+/// `rpm` and `chord_m`, relative: the design's geometry, a few f32 roundings.
+const GEOMETRY_EPS: f64 = 1e-6;
 const MAX_EXCEPTION_FRACTION: f64 = 0.01;
 const MAX_ROOT_EXCEPTION_FRACTION: f64 = 0.02;
 const ROOT_SAMPLES: usize = 512;
@@ -242,6 +245,11 @@ impl Report {
                     ));
                 }
                 continue;
+            }
+            let geometry = rel(g.rpm, c.rpm, 0.0).max(rel(g.chord_m, c.chord_m, 0.0));
+            if geometry > GEOMETRY_EPS {
+                self.mismatches
+                    .push(format!("{label} #{i}: rpm or chord_m {geometry:.1e} apart\n{}", show()));
             }
             if c.status & FAILED != 0 {
                 continue;

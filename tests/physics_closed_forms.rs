@@ -151,3 +151,29 @@ fn modified_momentum_theory_kappa_of_a_real_rotor() {
     let fm = r.figure_of_merit.unwrap();
     assert!((0.65..0.8).contains(&fm), "FM of a good rotor at design CT/sigma: {fm}");
 }
+
+#[test]
+fn rpm_and_chord_are_the_rotor_speed_and_the_chord_at_three_quarter_radius() {
+    // A UH-60-like rotor: R = 8.18 m, 4 blades, solidity 0.0826, 221 m/s tip speed, whose
+    // blade chord is 0.53 m and rotor speed 258 rpm. Tapered: the 0.75 R chord is the
+    // solidity's.
+    let s = sweep(
+        r#"
+[rotor]
+radius_m = 8.18
+blades = 4
+solidity = 0.0826
+taper = 0.6
+tip_speed_mps = 221.0
+[operating]
+collective_deg = 8.0
+"#,
+    );
+    let r = &evaluate(&s)[0];
+    let omega = 221.0 / 8.18;
+    assert!(rel(r.rpm, omega * 60.0 / (2.0 * std::f64::consts::PI)) < 1e-12, "{}", r.rpm);
+    assert!((r.rpm - 258.0).abs() < 0.1, "{}", r.rpm);
+    // sigma(0.75) = N c(0.75) / (pi R).
+    assert!(rel(4.0 * r.chord_m / (std::f64::consts::PI * 8.18), 0.0826) < 1e-12, "{}", r.chord_m);
+    assert!((r.chord_m - 0.5307).abs() < 1e-3, "{}", r.chord_m);
+}

@@ -125,6 +125,16 @@ fn tip_mach(d: Design) -> f32 {
     return d.tip_speed_mps / max(d.sound_speed_mps, 1e-30);
 }
 
+// Rotor speed [rpm] (twin of `Design::rpm`).
+fn rpm(d: Design) -> f32 {
+    return 60.0 * d.tip_speed_mps / (2.0 * PI * d.radius_m);
+}
+
+// Blade chord at 0.75 R [m] (twin of `Design::chord_75_m`).
+fn chord_75_m(d: Design) -> f32 {
+    return PI * d.radius_m * d.solidity / d.blades;
+}
+
 // Local solidity sigma(r) of the linearly tapered blade (taper > 0, so the
 // denominator 1 - 0.75 (1 - taper) > 0.25).
 fn sigma_at(d: Design, r: f32) -> f32 {

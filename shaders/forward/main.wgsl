@@ -204,6 +204,8 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     set_shared(&head, COL_TIP_MACH, tip_mach(d));
     set_shared(&head, COL_MAX_ALPHA_DEG, l.max_alpha / DEG_TO_RAD);
     set_shared(&head, COL_STALL_FRACTION, l.stall_fraction);
+    set_shared(&head, COL_RPM, rpm(d));
+    set_shared(&head, COL_CHORD_M, chord_75_m(d));
     rec.head = head;
     let airspeed = mu * d.tip_speed_mps / cos(s.alpha);
     set_forward(&rec, COL_AIRSPEED_MPS, airspeed);

@@ -149,6 +149,16 @@ impl Design<'_> {
         self.tip_speed_mps / self.sound_speed_mps
     }
 
+    /// Rotor speed [rpm]: 60 Omega / (2 pi), Omega = tip speed / R.
+    pub fn rpm(&self) -> f64 {
+        60.0 * self.tip_speed_mps / (2.0 * std::f64::consts::PI * self.radius_m)
+    }
+
+    /// Blade chord at 0.75 R [m]: pi R sigma / N (sigma(0.75) is the rotor's solidity).
+    pub fn chord_75_m(&self) -> f64 {
+        std::f64::consts::PI * self.radius_m * self.solidity / self.blades
+    }
+
     /// Local solidity sigma(r) = N c(r) / (pi R) of the linearly tapered blade.
     pub fn sigma_at(&self, r: f64) -> f64 {
         let k = 1.0 - self.taper;

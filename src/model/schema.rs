@@ -268,6 +268,8 @@ output_schema! {
         tip_mach: value, "-", Modes::ALL, "Tip Mach number Omega R / a";
         max_alpha_deg: value, "deg", Modes::ALL, "Largest section angle of attack (forward: where the flow is mostly chordwise, UT >= |UP|)";
         stall_fraction: value, "-", Modes::ALL, "Fraction of the blade span (r0..1) beyond a stall angle (forward: share of the disk dynamic pressure, area weighted by u^2, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)";
+        rpm: value, "rpm", Modes::ALL, "Rotor speed Omega in revolutions per minute: 60 tip_speed_mps / (2 pi radius_m)";
+        chord_m: value, "m", Modes::ALL, "Blade chord at 0.75 R: pi R solidity / blades (solidity is the thrust-weighted value, the chord's at 0.75 R)";
     }
     forward {
         airspeed_mps: value, "m/s", "Forward: flight speed mu Omega R / cos alpha_tpp (the free stream's component in the reference plane is mu Omega R; climb_speed_mps is apart)";

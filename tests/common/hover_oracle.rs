@@ -399,6 +399,8 @@ pub fn evaluate_hover(d: &Design) -> DesignResult {
         tip_mach: d.tip_mach(),
         max_alpha_deg: loads.max_alpha.to_degrees(),
         stall_fraction: loads.stall_fraction,
+        rpm: d.rpm(),
+        chord_m: d.chord_75_m(),
         status: bits,
         forward: None,
         mission: None,

@@ -114,6 +114,8 @@ pub fn evaluate_forward(
         tip_mach: d.tip_mach(),
         max_alpha_deg: l.max_alpha.to_degrees(),
         stall_fraction: l.stall_fraction,
+        rpm: d.rpm(),
+        chord_m: d.chord_75_m(),
         status: bits,
         forward: Some(ForwardOutputs {
             airspeed_mps: airspeed,
