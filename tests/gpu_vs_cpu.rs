@@ -21,8 +21,9 @@
 //!   separately (< 2 %): they are an ambiguity of the model, not of the GPU port. The
 //!   same count takes trimmed designs whose collectives differ while the GPU's collective
 //!   is also a trim solution of the CPU model (CT(theta) not monotonic), or whose CPU
-//!   CT(theta) is not monotonic around the two collectives (an annulus jumps between two
-//!   solution branches there, and f32 against f64 decides where).
+//!   CT(theta) is not monotonic, or jumps, around the two collectives (an annulus jumps
+//!   between two solution branches there, and f32 against f64 decides where), and
+//!   `not_converged` differs where the target lies inside such a jump on one path.
 //!
 //! Value rule, on designs with identical status and no failure bit: CT, CP within
 //! `REL_EPS` relative (of max(|CPU|, floor): CT floor 1e-4, CP floor 1e-5, for
@@ -50,7 +51,7 @@ use rotorsweep::cpu::rotor::{rotor_loads, stations, MAX_STATIONS};
 use rotorsweep::eval::Evaluator;
 use rotorsweep::gpu::GpuEvaluator;
 use rotorsweep::model::schema::DesignResult;
-use rotorsweep::model::status::{status_text, FAILED, STALLED, THRUST_UNREACHABLE};
+use rotorsweep::model::status::{status_text, FAILED, NOT_CONVERGED, STALLED, THRUST_UNREACHABLE};
 use rotorsweep::reduce::{Reducer, Reducers};
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::{Chart, Constraint, HeatmapSpec, Reduce, Sweep};
@@ -147,9 +148,10 @@ fn other_trim_root(sweep: &Sweep, index: u64, gpu: &DesignResult) -> bool {
     rel(ct, target, 0.0) <= REACH_EPS
 }
 
-/// Whether the CPU's CT(theta) of trimmed design `index` is not monotonic between the two
-/// paths' collectives, widened on each side by their difference: an annulus switches between two solution
-/// branches there, CT jumps, and the trim has more than one root in that range.
+/// Whether the CPU's CT(theta) of trimmed design `index` is not monotonic, or jumps,
+/// between the two paths' collectives widened on each side by their difference: an
+/// annulus switches between two solution branches there, and the trim has more than one
+/// root in that range, or none (a target inside the jump: `not_converged`).
 fn trim_branch_jump(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
     const SAMPLES: usize = 40;
     let d = sweep.design(index);
@@ -165,8 +167,12 @@ fn trim_branch_jump(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> boo
     let ct: Vec<f64> = (0..=SAMPLES)
         .map(|k| rotor_loads(&d, &st[..n], (lo + (hi - lo) * k as f64 / SAMPLES as f64).to_radians()).ct)
         .collect();
-    let rising = ct.windows(2).filter(|w| w[1] > w[0]).count();
-    rising != 0 && rising != SAMPLES
+    let steps: Vec<f64> = ct.windows(2).map(|w| w[1] - w[0]).collect();
+    let rising = steps.iter().filter(|&&s| s > 0.0).count();
+    let mut sizes: Vec<f64> = steps.iter().map(|s| s.abs()).collect();
+    sizes.sort_by(f64::total_cmp);
+    // A jump: one step ten times the typical one.
+    (rising != 0 && rising != SAMPLES) || sizes[SAMPLES - 1] > 10.0 * sizes[SAMPLES / 2]
 }
 
 /// The thrust target of design `index`, when trimmed.
@@ -235,7 +241,9 @@ impl Report {
                     })
                 {
                     self.reach_exceptions += 1;
-                } else if multi_root(sweep, i, collectives) {
+                } else if multi_root(sweep, i, collectives)
+                    || (diff & !STALLED == NOT_CONVERGED && trim_branch_jump(sweep, i, collectives))
+                {
                     self.root_exceptions += 1;
                 } else {
                     self.mismatches.push(format!(

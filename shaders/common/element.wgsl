@@ -155,29 +155,29 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
         cq_p = cl_p * sin_phi + cl * ds + cd_p * cos_phi + cd * dc;
         cq_a = cl_a * sin_phi + cd_a * cos_phi;
     }
-    // Swirl: a' = k/(1 + k), k = sigma cq / (8 r F |sin phi| cos phi).
+    // Swirl from the lift's circulation: a' = k/(1 + k), k = sigma cl / (8 r F cos phi).
     var a_prime = 0.0;
     var ap_p = 0.0;
     var ap_a = 0.0;
     var swirl_smooth = FAR;
     if d.swirl && !d.small_angle {
         swirl_smooth = 0.0;
-        let denom = 8.0 * r * loss * abs_sin * cos_phi;
+        let denom = 8.0 * r * loss * cos_phi;
         // f32 twin of the CPU's 1e-300.
         if denom > 1e-30 {
-            let k_raw = st.sigma * cq / denom;
+            let k_raw = st.sigma * cl / denom;
             // k >= -1/2, so 1 + k >= 1/2.
             let k = max(k_raw, SWIRL_K_MIN);
-            let denom_p = 8.0 * r * (loss_p * abs_sin * cos_phi + loss * (dabs_sin * cos_phi + abs_sin * dc));
-            let k_raw_p = (st.sigma * cq_p - k_raw * denom_p) / denom;
-            let k_raw_a = st.sigma * cq_a / denom;
+            let denom_p = 8.0 * r * (loss_p * cos_phi + loss * dc);
+            let k_raw_p = (st.sigma * cl_p - k_raw * denom_p) / denom;
+            let k_raw_a = st.sigma * cl_a / denom;
             let q = 1.0 / ((1.0 + k) * (1.0 + k));
             a_prime = k / (1.0 + k);
             if k_raw >= SWIRL_K_MIN {
                 ap_p = k_raw_p * q;
                 ap_a = k_raw_a * q;
             }
-            swirl_smooth = min(over(abs(k_raw - SWIRL_K_MIN), k_raw_p - k_raw_a), abs_sin);
+            swirl_smooth = over(abs(k_raw - SWIRL_K_MIN), k_raw_p - k_raw_a);
         }
     }
     let ut = r * (1.0 - a_prime);

@@ -194,8 +194,8 @@ pub struct Kinks {
     pub lambda: f64,
     /// `d lambda / d phi`.
     pub lambda_phi: f64,
-    /// Distance along `phi` to the swirl guard `k' >= SWIRL_K_MIN` (and to `phi = 0`,
-    /// where `a'` drops to 0); infinite without swirl.
+    /// Distance along `phi` to the swirl guard `k' >= SWIRL_K_MIN`; infinite without
+    /// swirl.
     pub swirl: f64,
 }
 
@@ -305,7 +305,7 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
 pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {
     let r = st.r;
     let (phi, sin_phi, cos_phi) = (at.phi, at.sin, at.cos);
-    if !SLOPES && phi == 0.0 && d.lambda_c == 0.0 {
+    if !SLOPES && phi == 0.0 && d.lambda_c == 0.0 && !d.swirl {
         return hover_zero_induction(d, st, theta, at, out);
     }
     // d sin / d phi and d cos / d phi (small-angle: sin phi = phi, cos phi = 1).
@@ -338,23 +338,23 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
             cl_a * sin_phi + cd_a * cos_phi,
         )
     };
-    // Swirl: a' = k/(1 + k), k = sigma cq / (8 r F |sin phi| cos phi), so
-    // da' = dk / (1 + k)^2 and dk = (sigma dcq - k ddenom) / denom.
-    // `swirl_smooth`: the distance to the guard `k >= SWIRL_K_MIN` (and to phi = 0, where
-    // a' drops to 0), along phi.
+    // Swirl from the lift's circulation (docs/physics.md, "Swirl"): a' = k/(1 + k),
+    // k = sigma cl / (8 r F cos phi), so da' = dk / (1 + k)^2 and
+    // dk = (sigma dcl - k ddenom) / denom. `swirl_smooth`: the distance to the guard
+    // `k >= SWIRL_K_MIN` along phi.
     let (a_prime, ap_p, ap_a, swirl_smooth) = if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * abs_sin * cos_phi;
+        let denom = 8.0 * r * loss * cos_phi;
         if denom > 1e-300 {
-            let k_raw = st.sigma * cq / denom;
+            let k_raw = st.sigma * cl / denom;
             let k = k_raw.max(SWIRL_K_MIN);
-            let denom_p = 8.0 * r * (loss_p * abs_sin * cos_phi + loss * (dabs_sin * cos_phi + abs_sin * dc));
-            let k_raw_p = (st.sigma * cq_p - k_raw * denom_p) / denom;
-            let k_raw_a = st.sigma * cq_a / denom;
+            let denom_p = 8.0 * r * (loss_p * cos_phi + loss * dc);
+            let k_raw_p = (st.sigma * cl_p - k_raw * denom_p) / denom;
+            let k_raw_a = st.sigma * cl_a / denom;
             let (k_p, k_a) = if k_raw < SWIRL_K_MIN { (0.0, 0.0) } else { (k_raw_p, k_raw_a) };
             let q = 1.0 / ((1.0 + k) * (1.0 + k));
             // Only read when a solve asks (`Kinks::smooth`): one division per point.
             let guard = (k_raw - SWIRL_K_MIN).abs() / (k_raw_p - k_raw_a).abs();
-            (k / (1.0 + k), k_p * q, k_a * q, guard.min(abs_sin))
+            (k / (1.0 + k), k_p * q, k_a * q, guard)
         } else {
             (0.0, 0.0, 0.0, 0.0)
         }
@@ -434,8 +434,9 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
     };
 }
 
-/// [`evaluate`] without slopes at `phi = 0` in hover: `sin phi = 0`, `cos phi = 1`,
-/// `F = 1`, `lambda = 0`, `u^2 = r^2`, no swirl and no momentum loading, so the residual
+/// [`evaluate`] without slopes at `phi = 0` in hover without swirl (with it, `a'` does
+/// not vanish there): `sin phi = 0`, `cos phi = 1`, `F = 1`, `lambda = 0`, `u^2 = r^2`
+/// and no momentum loading, so the residual
 /// is the blade-element loading `sigma r^2 cl / (8 r)` alone: the values of the general
 /// path, without its arithmetic (every annulus solve in hover starts here).
 fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {

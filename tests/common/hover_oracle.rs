@@ -51,9 +51,9 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
         (sec.cl * cos_phi - sec.cd * sin_phi, sec.cl * sin_phi + sec.cd * cos_phi)
     };
     let a_prime = if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * sin_phi.abs() * cos_phi;
+        let denom = 8.0 * r * loss * cos_phi;
         if denom > 1e-300 {
-            let k = (st.sigma * cq / denom).max(SWIRL_K_MIN);
+            let k = (st.sigma * sec.cl / denom).max(SWIRL_K_MIN);
             k / (1.0 + k)
         } else {
             0.0
