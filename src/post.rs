@@ -10,14 +10,27 @@
 //!   (forward sweeps with power curves): `power_curve.png` and `best_design_curve` in
 //!   `summary.json` ([`crate::output::power_curve`]).
 //!
-//! Other outputs of chosen designs that need more than their reduced state (such as the
-//! station loads of the optimum designs) belong here too, as fields of [`Reevaluated`].
+//! - `stations`: the spanwise loads of every design of `optimum.csv` and the disk of the
+//!   best forward design (`stations.csv`, `disk_<value>.png`; [`crate::output::stations`]).
+//!   These come from **the CPU reference twin** of the run's evaluator, whatever the
+//!   backend ([`spanwise`]): the GPU kernels reduce each design to its integrals and hold
+//!   no per-station output, so a GPU run's stations are the f64 reference's, which
+//!   integrate to the design's CT and CP within the f32 tolerance of the GPU's numbers.
 //!
-//! A shard merge has no evaluator, and nothing to re-evaluate: power curves are reduced in
-//! unsharded runs only, so its writers get [`Reevaluated::default`].
+//! Other outputs of chosen designs that need more than their reduced state belong here
+//! too, as fields of [`Reevaluated`].
+//!
+//! A shard merge has no evaluator: power curves are reduced in unsharded runs only, and
+//! it gets only the CPU twin's parts ([`reevaluate_merged`]), the same as an unsharded
+//! run's.
+
+mod spanwise;
+
+pub use spanwise::spanwise;
 
 use crate::eval::Evaluator;
 use crate::model::schema::DesignResult;
+use crate::model::stations::Spanwise;
 use crate::reduce::power_curve::PowerCurves;
 use crate::reduce::Reducers;
 use crate::sweep::Sweep;
@@ -28,6 +41,9 @@ pub struct Reevaluated {
     /// The power curve of the optimum design, when the run has power curves and an
     /// optimum.
     pub best_curve: Option<BestCurve>,
+    /// The spanwise loads of the designs of `optimum.csv` (CPU twin; `None` only in
+    /// [`Reevaluated::default`]).
+    pub stations: Option<Spanwise>,
 }
 
 /// The designs of the optimum's power curve, re-evaluated.
@@ -52,7 +68,12 @@ pub fn reevaluate(
         (Some(curves), Some(best)) => Some(best_curve(sweep, curves, best, evaluator)?),
         _ => None,
     };
-    Ok(Reevaluated { best_curve })
+    Ok(Reevaluated { best_curve, stations: Some(spanwise(sweep, reducers)) })
+}
+
+/// What a shard merge's writers get: the parts that need no evaluator (the stations).
+pub fn reevaluate_merged(sweep: &Sweep, reducers: &Reducers) -> Reevaluated {
+    Reevaluated { best_curve: None, stations: Some(spanwise(sweep, reducers)) }
 }
 
 /// The power curve of design `best`: the designs of its curve, re-evaluated.

@@ -14,6 +14,7 @@ use crate::output::pareto::write_pareto;
 use crate::output::plot::write_plot;
 use crate::output::power_curve::write_power_curves;
 use crate::output::rows::RowWriter;
+use crate::output::stations::write_stations;
 use crate::output::summary::{design_json, summary_json, RunReport};
 use crate::post::{reevaluate, Reevaluated};
 use crate::reduce::{Reducer, Reducers};
@@ -213,6 +214,9 @@ pub fn write_outputs(
         }
         None => None,
     };
+    if let Some(spanwise) = &post.stations {
+        files.extend(write_stations(&folder.file(""), sweep, spanwise)?);
+    }
     write_columns(&folder.file(""), sweep, &files)?;
     files.push(COLUMNS_FILE.into());
     let taken: Vec<String> = files.iter().cloned().chain(["summary.json".to_string()]).collect();

@@ -168,7 +168,9 @@ fn columns_csv_covers_every_column_written_and_summary_the_fixed_inputs() {
         for r in &rows {
             assert!(r.iter().all(|field| !field.is_empty()), "{name}: {r:?}");
             assert!(r[4].split(' ').all(|f| written.iter().any(|w| w == f)), "{name}: {r:?}");
-            if let Some(c) = COLUMNS.iter().find(|c| c.name == &r[0]) {
+            // `stations.csv`'s `inflow_ratio` is each station's lambda: a row of its own.
+            let stations_only = &r[4] == "stations.csv";
+            if let Some(c) = COLUMNS.iter().find(|c| c.name == &r[0]).filter(|_| !stations_only) {
                 assert_eq!((&r[1], &r[2], &r[3]), (c.unit, c.doc, c.modes.names().as_str()));
             }
         }

@@ -11,4 +11,5 @@ pub mod inflow;
 pub mod mission;
 pub mod polar;
 pub mod rotor;
+pub mod stations;
 pub mod trim;

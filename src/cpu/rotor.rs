@@ -83,6 +83,22 @@ pub fn rotor_loads(d: &Design, stations: &[Station], theta_75: f64) -> RotorLoad
     integrate(d, stations, theta_75, |_, st, theta| trail.solve(d, st, theta, None, true))
 }
 
+/// [`rotor_loads`], handing every annulus' station, local pitch and solution to `each`
+/// as it is integrated (the same solves: the same loads): the spanwise loads.
+pub fn rotor_loads_each(
+    d: &Design,
+    stations: &[Station],
+    theta_75: f64,
+    mut each: impl FnMut(&Station, f64, &AnnulusSolution),
+) -> RotorLoads {
+    let mut trail = Trail::default();
+    integrate(d, stations, theta_75, |_, st, theta| {
+        let sol = trail.solve(d, st, theta, None, true);
+        each(st, theta, &sol);
+        sol
+    })
+}
+
 /// [`rotor_loads`] with every annulus warm-started from `warm` (its root at the previous
 /// collective, extrapolated along `dphi/dtheta`), which it then updates. A start is
 /// only taken where its bracket holds one root (`cpu::annulus`), so the loads remain a

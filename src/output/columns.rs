@@ -4,7 +4,8 @@
 //! their order: the axes (from the parameters' docs), the outputs of the sweep's mode
 //! (from the schema, `model::schema`), `status` and `design_index`; then the columns of
 //! the maps' cells tables and line charts (`output::heatmap`, `output::plot`) and of
-//! `power_curves.csv` (`output::power_curve::CURVE_COLUMNS`) that those lack. A
+//! `power_curves.csv` (`output::power_curve::CURVE_COLUMNS`) and of `stations.csv`
+//! (`model::stations::STATION_COLUMNS`) that those lack. A
 //! heatmap's matrix (`heatmap_..._<y>.csv`, its header the x values) has no named
 //! columns and is not listed.
 
@@ -12,8 +13,10 @@ use crate::model::mode::Modes;
 use crate::model::params::Param;
 use crate::model::schema;
 use crate::model::spelling::Spelled;
+use crate::model::stations::STATION_COLUMNS;
 use crate::output::power_curve::CURVE_COLUMNS;
 use crate::output::rows::output_columns;
+use crate::output::stations::STATIONS_FILE;
 use crate::sweep::{Chart, HeatmapSpec, Reduce, Sweep};
 use anyhow::Context;
 use std::path::Path;
@@ -144,6 +147,12 @@ pub fn column_rows(sweep: &Sweep, files: &[String]) -> Vec<ColumnRow> {
         }
         for [name, unit, doc] in CURVE_COLUMNS {
             rows.add(name, file, [unit.into(), doc.into(), "forward".into()]);
+        }
+    }
+    if written(STATIONS_FILE) {
+        rows.add("design_index", STATIONS_FILE, design_index_meta());
+        for &[name, unit, doc] in STATION_COLUMNS {
+            rows.add(name, STATIONS_FILE, [unit.into(), doc.into(), Modes::ALL.names()]);
         }
     }
     rows.0

@@ -13,4 +13,5 @@ pub mod plot;
 pub mod png;
 pub mod power_curve;
 pub mod rows;
+pub mod stations;
 pub mod summary;

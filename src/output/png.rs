@@ -6,6 +6,7 @@
 pub mod canvas;
 pub mod colormap;
 pub mod contour;
+pub mod disk;
 pub mod figure;
 pub mod heatmap;
 pub mod legend;

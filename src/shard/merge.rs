@@ -13,7 +13,7 @@
 
 use crate::eval::{BackendInfo, Precision};
 use crate::output::folder::StagedFolder;
-use crate::post::Reevaluated;
+use crate::post::reevaluate_merged;
 use crate::reduce::{Reducer, Reducers, Scope};
 use crate::run::write_outputs;
 use crate::shard::state::{read_state, STATE};
@@ -180,8 +180,9 @@ pub fn merge(folder: StagedFolder, dirs: &[PathBuf]) -> anyhow::Result<u64> {
     }
     let designs = reducers.counts.total;
     let wall = wall.max(started.elapsed().as_secs_f64());
-    // Nothing for the post-reduction stage: no power curves (and no evaluator).
-    write_outputs(&folder, &sweep, &info, (&reducers, &Reevaluated::default()), points, wall)?;
+    // The post-reduction stage without an evaluator: no power curves, the CPU twin's stations.
+    let post = reevaluate_merged(&sweep, &reducers);
+    write_outputs(&folder, &sweep, &info, (&reducers, &post), points, wall)?;
     folder.commit()?;
     Ok(designs)
 }

@@ -230,17 +230,25 @@ impl Disk<'_> {
         self.case.mu * s.alpha.tan() + self.d.lambda_c
     }
 
-    /// The element of ring `ring` at azimuth `(sin, cos)`, state `s`, inflow ratio `lambda`.
-    pub fn element(&self, ring: &Ring, (sp, cp): (f64, f64), s: &State, lambda: f64) -> Element {
-        let d = self.d;
+    /// The pitch and the velocities `(theta, UT, UP)` of ring `ring` at azimuth
+    /// `(sin, cos)`, state `s`, inflow ratio `lambda`: what [`Disk::element`] starts from.
+    #[inline(always)]
+    pub fn kinematics(&self, ring: &Ring, (sp, cp): (f64, f64), s: &State, lambda: f64) -> (f64, f64, f64) {
         let mu = self.case.mu;
         let r = ring.st.r;
-        let sigma = ring.st.sigma;
         let theta = ring.theta_base + ring.theta_slope * s.theta_75 + s.theta_1c * cp + s.theta_1s * sp;
         let beta = s.beta0 + s.beta1c * cp + s.beta1s * sp;
         let dbeta = -s.beta1c * sp + s.beta1s * cp;
         let ut = r + mu * sp;
         let up = lambda + r * dbeta + mu * beta * cp;
+        (theta, ut, up)
+    }
+
+    /// The element of ring `ring` at azimuth `(sin, cos)`, state `s`, inflow ratio `lambda`.
+    pub fn element(&self, ring: &Ring, (sp, cp): (f64, f64), s: &State, lambda: f64) -> Element {
+        let d = self.d;
+        let sigma = ring.st.sigma;
+        let (theta, ut, up) = self.kinematics(ring, (sp, cp), s, lambda);
         if d.small_angle {
             // Textbook forms: u^2 = UT^2, cos phi = 1, sin phi = phi = UP/UT.
             let ut_safe = if ut.abs() < 1e-12 { 1e-12f64.copysign(ut) } else { ut };

@@ -128,6 +128,14 @@ pub fn annulus_momentum(
     AnnulusMomentum { value, d_li: 4.0 * r * loss * q + d_lambda_0, d_lambda_0 }
 }
 
+/// Prandtl's factor `F` that [`annulus_momentum`] applies to an annulus at radius `r` of
+/// mean inflow ratio `lambda` (its value alone).
+pub fn annulus_loss(r: f64, tip_k: f64, hub_k: f64, lambda: f64, small_angle: bool) -> f64 {
+    let abs_sin =
+        if small_angle { (lambda / r).abs() } else { lambda.abs() / (r * r + lambda * lambda).sqrt() };
+    prandtl_slope(tip_k, abs_sin, 0.0).0 * prandtl_slope(hub_k, abs_sin, 0.0).0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -17,6 +17,7 @@
 pub mod disk;
 pub mod inflow;
 mod moments;
+pub mod spanwise;
 pub mod trim;
 pub mod unknowns;
 

@@ -15,7 +15,7 @@ use super::ticks::Tick;
 use super::xy::{Axes, AxisSpec};
 use anyhow::{bail, Result};
 
-mod bar;
+pub(super) mod bar;
 mod cell_axis;
 
 use cell_axis::CellAxis;
