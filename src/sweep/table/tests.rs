@@ -42,8 +42,8 @@ fn csv_with_mach_interpolates_linearly_in_mach_and_clamps() {
 
 #[test]
 fn xfoil_csv_reads_as_published() {
-    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/airfoils/naca0015_xfoil_re200k_ncrit5.csv");
-    let Ok(text) = std::fs::read_to_string(p) else { return };
+    let p = concat!(env!("CARGO_MANIFEST_DIR"), "/sweeps/polars/naca0015_xfoil_re200k_ncrit5.csv");
+    let text = std::fs::read_to_string(p).unwrap();
     let t = parse(&text).unwrap();
     let s = table_polar(&t, 7f64.to_radians(), 0.1);
     assert!(s.cl > 0.6 && s.cl < 1.0 && !s.stalled, "{s:?}");
