@@ -87,7 +87,7 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> Roto
         out.dct_dtheta += 4.0 * st.r * st.dr * sol.dblade_dtheta * theta_slope(d, st.r);
     }
     // r0 < 1 (validated): both denominators are positive.
-    out.stall_fraction /= max(1.0 - r0, 1e-12);
+    out.stall_fraction = min(out.stall_fraction / max(1.0 - r0, 1e-12), 1.0);
     out.lambda_i_mean /= max(1.0 - r0 * r0, 1e-12);
     return out;
 }
@@ -189,7 +189,7 @@ fn refine_next(rf: ptr<function, Refine>, p: TrimPoint, ct_target: f32) -> f32 {
 // Every annulus converged, CT meets the target to F32_CT_REL_TOL, and the Newton step is
 // within F32_THETA_STEP_TOL.
 fn met(p: TrimPoint, ct_target: f32) -> bool {
-    return p.loads.converged && abs(p.f) <= F32_CT_REL_TOL * ct_target
+    return p.loads.converged && abs(p.f) <= F32_CT_REL_TOL * max(ct_target, CT_TOL_FLOOR)
         && abs(p.f) <= F32_THETA_STEP_TOL * abs(p.loads.dct_dtheta);
 }
 
@@ -285,6 +285,9 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
                     // The target lies between the last two iterates.
                     rf = refine_begin(prev, p);
                     theta = refine_next(&rf, p, ct_target);
+                    if theta < -1.0e29 {
+                        return TrimOutcome(p.theta, p.loads, met(p, ct_target), false);
+                    }
                     phase = TR_REFINE;
                 } else if steps > TRIM_MAX_BRACKET_STEPS {
                     return TrimOutcome(p.theta, p.loads, true, true);
@@ -356,6 +359,9 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
                         }
                         rf = refine_begin(p, gs.lo);
                         theta = refine_next(&rf, gs.lo, ct_target);
+                        if theta < -1.0e29 {
+                            return TrimOutcome(gs.lo.theta, gs.lo.loads, met(gs.lo, ct_target), false);
+                        }
                         phase = TR_REFINE;
                     } else {
                         theta = gs.a0;
@@ -435,7 +441,7 @@ fn evaluate_hover(d: Design) -> SharedRecord {
         // ct^1.5 as ct sqrt(ct) (ct > 0).
         set_shared(&rec, COL_FIGURE_OF_MERIT, ct * sqrt(ct) / sqrt(2.0) / cp);
     }
-    if ct > 0.0 {
+    if ct > KAPPA_CT_MIN {
         // ideal_induced_inflow > 0 for ct > 0; the floor only guards f32 underflow.
         let kappa = (loads.cp_induced - d.lambda_c * ct) / max(ct * ideal_induced_inflow(ct, d.lambda_c), 1e-30);
         set_shared(&rec, COL_KAPPA, kappa);
@@ -447,6 +453,7 @@ fn evaluate_hover(d: Design) -> SharedRecord {
     set_shared(&rec, COL_TORQUE_NM, cp * scale * d.radius_m);
     set_shared(&rec, COL_INDUCED_VELOCITY_MPS, loads.lambda_i_mean * d.tip_speed_mps);
     set_shared(&rec, COL_TIP_MACH, tip_mach(d));
+    set_shared(&rec, COL_RE_75, re_75(d));
     set_shared(&rec, COL_MAX_ALPHA_DEG, loads.max_alpha / DEG_TO_RAD);
     set_shared(&rec, COL_STALL_FRACTION, loads.stall_fraction);
     return rec;

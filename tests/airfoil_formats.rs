@@ -255,7 +255,9 @@ fn every_format_reads_back_to_the_numbers_of_its_csv() {
 
 #[test]
 fn reynolds_numbers_come_from_each_format_that_gives_one() {
-    let re = |name: &str, text: &str, unit| parse_table(Path::new(name), text, &options(unit)).unwrap().re;
+    let re = |name: &str, text: &str, unit| {
+        parse_table(Path::new(name), text, &options(unit)).unwrap().re.first().copied()
+    };
     for (name, text, _, unit) in fixtures() {
         let want = match name {
             "ref.csv" | "ccblade_old.dat" | "table.c81" => None,
@@ -333,7 +335,7 @@ fn a_table_in_radians_read_as_degrees_is_refused() {
 }
 
 #[test]
-fn several_reynolds_numbers_are_kept_and_refused_at_the_table() {
+fn several_reynolds_numbers_are_kept_one_row_each() {
     let text = aerodyn(&["0.05", "0.1", "0.2"]);
     let curves = read_curves(Path::new("multi.dat"), &text, &ReadOptions::default()).unwrap();
     let res: Vec<Option<f64>> = curves.sets.iter().map(|s| s.re).collect();
@@ -344,28 +346,17 @@ fn several_reynolds_numbers_are_kept_and_refused_at_the_table() {
     assert_eq!(curves.sets[0].drag, reference.sets[0].drag);
     let shift = curves.sets[2].lift[0].values[4] - reference.sets[0].lift[0].values[4];
     assert!((shift - 0.02).abs() < 1e-9, "{shift}");
-    let e = parse_table(Path::new("multi.dat"), &text, &ReadOptions::default()).unwrap_err().to_string();
-    let second = text.lines().position(|l| l.trim_start().starts_with("-20.000")).unwrap();
-    let second = second
-        + 1
-        + text.lines().skip(second + 1).position(|l| l.trim_start().starts_with("-20.000")).unwrap()
-        + 1;
-    assert!(
-        e.starts_with(&format!(
-            "multi.dat:{second}:1: (read as AeroDyn) this table holds 3 Reynolds numbers"
-        )),
-        "{e}"
-    );
-    assert!(e.contains("not built yet") && !e.contains('\n'), "{e}");
+    // The evaluated table: one Re row per table, in increasing Re, row 0 the reference.
+    let t = parse_table(Path::new("multi.dat"), &text, &ReadOptions::default()).unwrap();
+    assert_eq!(t.re, vec![5e4, 1e5, 2e5]);
+    let one = parse_table(Path::new("ref.csv"), &csv_reference(), &ReadOptions::default()).unwrap();
+    assert_eq!((t.alpha.clone(), t.cl[..one.cl.len()].to_vec()), (one.alpha.clone(), one.cl.clone()));
     // A CSV `re` column with two values.
     let two = csv_bom_comments()
         + &rows().iter().map(|[a, cl, cd, cm]| format!("500000,0,{a},{cl},{cd},{cm}\n")).collect::<String>();
     let c = read_curves(Path::new("two.csv"), &two, &ReadOptions::default()).unwrap();
     assert_eq!(c.sets.iter().map(|s| s.re).collect::<Vec<_>>(), vec![Some(2e5), Some(5e5)]);
-    assert!(parse_table(Path::new("two.csv"), &two, &ReadOptions::default())
-        .unwrap_err()
-        .to_string()
-        .contains("holds 2 Reynolds numbers"));
+    assert_eq!(parse_table(Path::new("two.csv"), &two, &ReadOptions::default()).unwrap().re, vec![2e5, 5e5]);
 }
 
 /// Runs `rotorsweep run --backend cpu` on a sweep over the table text `table` named

@@ -500,7 +500,7 @@ fn polar_tables_read_or_fail_in_one_line() {
                     tally.add(0);
                     for a in [-3.2, -std::f64::consts::PI, -1.0, 0.0, 0.1, 1.0, std::f64::consts::PI, 7.0] {
                         for m in [0.0, 0.5, 3.0] {
-                            let s = table_polar(&t, a, m);
+                            let s = table_polar(&t, a, m, 1e5);
                             prop_assert!(
                                 s.cl.is_finite() && s.cd.is_finite() && s.cd >= 0.0,
                                 "{a} {m}: {s:?}\n{text}"

@@ -88,8 +88,8 @@ fn near_stall(sweep: &Sweep, index: u64, cpu: &DesignResult) -> bool {
     let theta_75 = cpu.collective_deg.to_radians();
     st[..n].iter().any(|s| {
         let el = solve_annulus(&d, s, d.theta_at(theta_75, s.r)).element;
-        let mach = d.tip_mach() * s.r / el.phi.cos().abs().max(1e-12);
-        let (lo, hi) = section_stall_angles(&d, mach);
+        let u = s.r / el.phi.cos().abs().max(1e-12);
+        let (lo, hi) = section_stall_angles(&d, d.tip_mach() * u, d.re_per_sigma() * s.sigma * u);
         let alpha = wrap_angle(el.alpha);
         (alpha - lo).abs() < STALL_EPS || (alpha - hi).abs() < STALL_EPS
     })
@@ -330,8 +330,9 @@ fn list(rng: &mut ChaCha8Rng, n: usize, lo: f64, hi: f64) -> String {
 }
 
 /// A random sweep: 6-7 axes of 2-3 random values across the design space, with a random
-/// option set; on the polar table `table` when given (else a random parametric polar).
-fn random_sweep(seed: u64, table: Option<&Path>) -> Sweep {
+/// option set; on the polar table `table` when given (else a random parametric polar),
+/// with the `[airfoil]` lines `airfoil_extra`.
+fn random_sweep(seed: u64, table: Option<&Path>, airfoil_extra: &str) -> Sweep {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let r = &mut rng;
     let n = |r: &mut ChaCha8Rng| r.random_range(2..=3usize);
@@ -419,7 +420,7 @@ fn random_sweep(seed: u64, table: Option<&Path>) -> Sweep {
     let small_angle = r.random_bool(0.1) && table.is_none();
     let stations = [12, 20, 30][r.random_range(0..3)];
     let airfoil = match table {
-        Some(t) => format!("table = {:?}", t.display().to_string()),
+        Some(t) => format!("table = {:?}\n{airfoil_extra}", t.display().to_string()),
         None => format!(
             "lift_slope = {lift_slope}\nalpha0_deg = {alpha0:?}\ncd0 = {cd0}\ncl_max = {cl_max}\ncl_min = {cl_min:?}\nmach_crit = {mach_crit:?}\ncompressibility = {compressibility}"
         ),
@@ -465,7 +466,7 @@ fn random_designs_match_the_cpu() {
     let mut report = Report::default();
     let (mut t_cpu, mut t_gpu) = (0.0, 0.0);
     for seed in 0..16 {
-        let sweep = random_sweep(seed, None);
+        let sweep = random_sweep(seed, None, "");
         let range = 0..sweep.len();
         let t = std::time::Instant::now();
         let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
@@ -544,11 +545,58 @@ fn random_tabulated_designs_match_the_cpu() {
     let mut report = Report::default();
     for seed in 100..110 {
         let table = if seed % 2 == 0 { &naca } else { &mach_table };
-        let sweep = random_sweep(seed, Some(table));
+        let sweep = random_sweep(seed, Some(table), "");
         let range = 0..sweep.len();
         let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
         let (gpu, _) = run(&mut ev, &sweep, range.clone());
         report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    report.check();
+}
+
+/// `mach_table_csv` at three Reynolds numbers (2e5, 1e6, 4e6): lift slope rising with Re
+/// (x0.9, x1, x1.05), drag falling (x1.5, x1, x0.85).
+fn reynolds_table_csv() -> String {
+    let mut s = String::from("re,mach,alpha_deg,cl,cd\n");
+    for (re, lift, drag) in [(2e5, 0.9, 1.5), (1e6, 1.0, 1.0), (4e6, 1.05, 0.85)] {
+        for line in mach_table_csv().lines().skip(1) {
+            let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            s.push_str(&format!("{re:e},{},{},{},{}\n", v[0], v[1], lift * v[2], drag * v[3]));
+        }
+    }
+    s
+}
+
+/// Random designs on a table of three Reynolds numbers (stations below, between and
+/// above them: radii 0.5..10 m), and on the NACA 0012 table with `re_scaling`.
+#[test]
+fn random_reynolds_designs_match_the_cpu() {
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
+    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-re-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let re_table = dir.join("re_table.csv");
+    std::fs::write(&re_table, reynolds_table_csv()).unwrap();
+    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let mut ev = GpuEvaluator::new(ctx);
+    let mut cpu_ev = CpuEvaluator::default();
+    let mut report = Report::default();
+    // The seeds of `random_tabulated_designs_match_the_cpu`: the same random designs,
+    // now on tables that depend on the Reynolds number.
+    for seed in 100..106 {
+        let sweep = if seed % 3 == 2 {
+            random_sweep(seed, Some(&naca), "re_scaling = { re_ref = 2e6, exponent = 0.2 }")
+        } else {
+            random_sweep(seed, Some(&re_table), "")
+        };
+        assert!(sweep.table.as_ref().unwrap().depends_on_re());
+        let range = 0..sweep.len();
+        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
+        let (gpu, _) = run(&mut ev, &sweep, range.clone());
+        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+        for (c, g) in cpu.iter().zip(&gpu) {
+            assert!((g.re_75 - c.re_75).abs() <= 1e-5 * c.re_75, "re_75 {} vs {}", g.re_75, c.re_75);
+        }
     }
     std::fs::remove_dir_all(&dir).ok();
     report.check();

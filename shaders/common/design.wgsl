@@ -1,5 +1,6 @@
 // One design, decoded from its parameter values. Twin of `Design::new` and its methods
-// in `src/model/design.rs`, with the ISA atmosphere of `src/model/atmosphere.rs`.
+// in `src/model/design.rs`, with the ISA atmosphere and Sutherland's viscosity of
+// `src/model/atmosphere.rs`.
 
 const DEG_TO_RAD: f32 = 0.0174532925199;
 
@@ -23,6 +24,7 @@ struct Design {
     tip_speed_mps: f32,
     density_kgm3: f32,
     sound_speed_mps: f32,
+    viscosity_pa_s: f32,
     lambda_c: f32,
     trimmed: bool,
     ct_target: f32,
@@ -35,17 +37,24 @@ struct Design {
     radial_stations: u32,
 }
 
-// Density [kg/m^3] and speed of sound [m/s] (twin of the tuple of `isa`).
+// Density [kg/m^3], speed of sound [m/s] and viscosity [Pa s] (twin of the tuple of
+// `Design::new`).
 struct Atmosphere {
     density_kgm3: f32,
     sound_speed_mps: f32,
+    viscosity_pa_s: f32,
+}
+
+// Sutherland's law (twin of `atmosphere::sutherland`; t > 0).
+fn sutherland(t_k: f32) -> f32 {
+    return SUTHERLAND_C1 * t_k * sqrt(t_k) / (t_k + SUTHERLAND_S);
 }
 
 // ISA troposphere at `altitude_m` (validated to -500..11000 m, so t > 0).
 fn isa(altitude_m: f32) -> Atmosphere {
     let t = T0_K - LAPSE_KPM * altitude_m;
     let p = P0_PA * pow(max(t / T0_K, 1e-6), G0 / (LAPSE_KPM * R_AIR));
-    return Atmosphere(p / (R_AIR * t), sqrt(GAMMA_AIR * R_AIR * t));
+    return Atmosphere(p / (R_AIR * t), sqrt(GAMMA_AIR * R_AIR * t), sutherland(t));
 }
 
 // The sweep's options of the chunk header.
@@ -61,7 +70,13 @@ fn has_flag(o: Options, bit: u32) -> bool {
 fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
     var atm: Atmosphere;
     if has_flag(o, OPT_EXPLICIT_ATMOSPHERE) {
-        atm = Atmosphere(p[P_DENSITY_KGM3], p[P_SOUND_SPEED_MPS]);
+        // Viscosity not given (0): Sutherland at the temperature a^2 / (gamma R).
+        let a = p[P_SOUND_SPEED_MPS];
+        var mu = p[P_VISCOSITY_PA_S];
+        if !(mu > 0.0) {
+            mu = sutherland(a * a / (GAMMA_AIR * R_AIR));
+        }
+        atm = Atmosphere(p[P_DENSITY_KGM3], a, mu);
     } else {
         atm = isa(p[P_ALTITUDE_M]);
     }
@@ -107,6 +122,7 @@ fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
         tip_speed_mps,
         atm.density_kgm3,
         atm.sound_speed_mps,
+        atm.viscosity_pa_s,
         p[P_CLIMB_SPEED_MPS] / max(tip_speed_mps, 1e-30),
         trimmed,
         ct_target,
@@ -123,6 +139,17 @@ fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
 // Tip Mach number (speed of sound validated > 0).
 fn tip_mach(d: Design) -> f32 {
     return d.tip_speed_mps / max(d.sound_speed_mps, 1e-30);
+}
+
+// rho Omega R pi R / (N mu): a station's Reynolds number over its local solidity and
+// resultant u (twin of `Design::re_per_sigma`; blades >= 1, viscosity > 0).
+fn re_per_sigma(d: Design) -> f32 {
+    return d.density_kgm3 * d.tip_speed_mps * PI * d.radius_m / (max(d.blades, 1.0) * max(d.viscosity_pa_s, 1e-30));
+}
+
+// Reynolds number at 0.75 R from the rotational speed (twin of `Design::re_75`).
+fn re_75(d: Design) -> f32 {
+    return re_per_sigma(d) * sigma_at(d, 0.75) * 0.75;
 }
 
 // Local solidity sigma(r) of the linearly tapered blade (taper > 0, so the

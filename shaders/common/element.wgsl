@@ -134,11 +134,17 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     if cos_abs > 1e-12 {
         mach_p = -mach * dc / cos_phi;
     }
-    let sec = section_polar(d, alpha, mach);
+    // The Reynolds number from the same resultant, proportional to the Mach number.
+    let re = re_per_sigma(d) * st.sigma * r / max(cos_abs, 1e-12);
+    var re_p = 0.0;
+    if cos_abs > 1e-12 {
+        re_p = -re * dc / cos_phi;
+    }
+    let sec = section_polar(d, alpha, mach, re);
     let cl = sec.cl;
     let cd = sec.cd;
-    let cl_p = sec.dcl_dmach * mach_p;
-    let cd_p = sec.dcd_dmach * mach_p;
+    let cl_p = sec.dcl_dmach * mach_p + sec.dcl_dre * re_p;
+    let cd_p = sec.dcd_dmach * mach_p + sec.dcd_dre * re_p;
     let cl_a = sec.dcl;
     let cd_a = sec.dcd;
     var cn = cl;
@@ -218,7 +224,8 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     if d.lambda_c != 0.0 {
         momentum_smooth = over(min(abs(lambda_i + 0.5 * d.lambda_c), abs(lambda_i)), lambda_phi);
     }
-    let smooth_phi = min(min(0.5 * sec.smooth_alpha, over(sec.smooth_mach, mach_p)), min(momentum_smooth, swirl_smooth));
+    let smooth_polar = min(min(0.5 * sec.smooth_alpha, over(sec.smooth_mach, mach_p)), over(sec.smooth_re, re_p));
+    let smooth_phi = min(smooth_polar, min(momentum_smooth, swirl_smooth));
     let el = Element(phi, lambda, u2, alpha, cl, cd, loss, cn, cq, sec.stalled, mom.vortex_ring);
     let el_slopes = ElementSlopes(lambda_phi, u2_p - u2_a, cl_p - cl_a, cd_p - cd_a, loss_p, cn_p - cn_a, cq_p - cq_a);
     let slopes = Slopes(residual_p - residual_a, residual_a, blade_p - blade_a, blade_a, el_slopes, smooth_phi);

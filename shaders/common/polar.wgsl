@@ -20,7 +20,9 @@ struct PolarCoeffs {
 
 // Lift and drag of a section at one angle of attack, with their slopes along it
 // (`dcl`, `dcd`: d/d alpha at constant Mach) and along the Mach number (`dcl_dmach`,
-// `dcd_dmach`), and the distances in angle and in Mach number to the nearest kink.
+// `dcd_dmach`), the distances in angle and in Mach number to the nearest kink, and the
+// same along the Reynolds number (`dcl_dre`, `dcd_dre`, `smooth_re`; 0, 0, FAR where
+// the polar does not depend on it).
 struct SectionLoads {
     cl: f32,
     cd: f32,
@@ -30,6 +32,9 @@ struct SectionLoads {
     dcd_dmach: f32,
     smooth_alpha: f32,
     smooth_mach: f32,
+    dcl_dre: f32,
+    dcd_dre: f32,
+    smooth_re: f32,
     stalled: bool,
 }
 
@@ -116,7 +121,7 @@ fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
         let cl = a_m * (alpha_in - p.alpha0);
         let cd = p.cd0 + p.cd1 * alpha_in + p.cd2 * alpha_in * alpha_in + rise;
         return SectionLoads(cl, cd, a_m, p.cd1 + 2.0 * p.cd2 * alpha_in, da_m * (alpha_in - p.alpha0), drise,
-            FAR, mach_kink_distance(p, mach), false);
+            FAR, mach_kink_distance(p, mach), 0.0, 0.0, FAR, false);
     }
     // Reduced to (-pi, pi] before sin/cos (WGSL bounds their error only there).
     let alpha = wrap_angle(alpha_in);
@@ -164,5 +169,6 @@ fn polar(p: PolarCoeffs, alpha_in: f32, mach: f32) -> SectionLoads {
     let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
     let dcl_dmach = (1.0 - w) * dcl_c_dmach + dw_dmach * (cl_f - cl_c);
     let dcd_dmach = dw_dmach * (cd_f - cd_a) + drise;
-    return SectionLoads(cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, mach_kink_distance(p, mach), past > 0.0);
+    return SectionLoads(cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, mach_kink_distance(p, mach), 0.0, 0.0, FAR,
+        past > 0.0);
 }

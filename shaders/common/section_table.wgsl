@@ -2,8 +2,9 @@
 // (twin of `table_polar`), composed instead of `section_parametric.wgsl`.
 //
 // The buffer (built by `gpu::table::table_buffer`) holds a header, then the Mach numbers
-// [n_mach], the angles [n_alpha] (-pi..pi), cl [n_mach * n_alpha] (Mach-major), cd (same),
-// the stall angles lo [n_mach] and hi [n_mach], and the bin index [n_bins]: for each of
+// [n_mach], the angles [n_alpha] (-pi..pi), cl [n_re * n_mach * n_alpha] (Re-major, then
+// Mach-major), cd (same), the stall angles lo [n_re * n_mach] and hi [n_re * n_mach],
+// ln Re per Re row [n_re], and the bin index [n_bins]: for each of
 // n_bins equal bins over -pi..pi, the interval holding the bin's start. Every bin is no
 // wider than the closest two angles, so a bin holds at most one angle: the lookup is the
 // bin plus at most two steps up and one down (f32 rounding of the bin), with no loop.
@@ -15,6 +16,12 @@ struct TableHeader {
     n_bins: u32,
     // n_bins / (2 pi) [1/rad].
     bin_scale: f32,
+    // Re rows (1: no interpolation in Re).
+    n_re: u32,
+    // 1: the drag is scaled by (re_ref / Re)^re_exponent.
+    re_scaled: u32,
+    ln_re_ref: f32,
+    re_exponent: f32,
 }
 
 struct PolarTableData {
@@ -44,7 +51,8 @@ fn alpha_interval(a_in: f32) -> Interval {
     let last = h.n_alpha - 2u;
     let a = clamp(a_in, tab(o), tab(o + h.n_alpha - 1u));
     let b = u32(clamp(floor((a - tab(o)) * h.bin_scale), 0.0, f32(h.n_bins - 1u)));
-    let o_bins = o + h.n_alpha + 2u * h.n_mach * h.n_alpha + 2u * h.n_mach;
+    let rows = h.n_re * h.n_mach;
+    let o_bins = o + h.n_alpha + 2u * rows * h.n_alpha + 2u * rows + h.n_re;
     var i = min(u32(tab(o_bins + b)), last);
     if i < last && tab(o + i + 1u) <= a {
         i += 1u;
@@ -63,13 +71,14 @@ fn alpha_interval(a_in: f32) -> Interval {
     return Interval(i, f);
 }
 
-// One halving of the Mach search `lo..hi` (`tab(lo) <= mach < tab(hi)`).
-fn mach_halving(s: vec2<u32>, mach: f32) -> vec2<u32> {
+// One halving of the search `lo..hi` over the buffer's values (`tab(lo) <= x < tab(hi)`):
+// the Mach numbers, or ln Re.
+fn halving(s: vec2<u32>, x: f32) -> vec2<u32> {
     if s.y - s.x <= 1u {
         return s;
     }
     let mid = (s.x + s.y) / 2u;
-    if tab(mid) <= mach {
+    if tab(mid) <= x {
         return vec2<u32>(mid, s.y);
     }
     return vec2<u32>(s.x, mid);
@@ -87,12 +96,12 @@ fn mach_interval(mach: f32) -> Interval {
         return Interval(nm - 2u, 1.0);
     }
     var s = vec2<u32>(0u, nm - 1u);
-    s = mach_halving(s, mach);
-    s = mach_halving(s, mach);
-    s = mach_halving(s, mach);
-    s = mach_halving(s, mach);
-    s = mach_halving(s, mach);
-    s = mach_halving(s, mach);
+    s = halving(s, mach);
+    s = halving(s, mach);
+    s = halving(s, mach);
+    s = halving(s, mach);
+    s = halving(s, mach);
+    s = halving(s, mach);
     let j = s.x;
     let w = tab(j + 1u) - tab(j);
     var u = 0.0;
@@ -102,28 +111,83 @@ fn mach_interval(mach: f32) -> Interval {
     return Interval(j, u);
 }
 
-// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]) and in Mach (clamped
-// at the table's Mach ends); stalled beyond the stall angles interpolated in Mach.
-fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
+// Offset of ln Re in the buffer.
+fn re_offset() -> u32 {
+    let h = polar_table.head;
+    let rows = h.n_re * h.n_mach;
+    return h.n_mach + h.n_alpha + 2u * rows * h.n_alpha + 2u * rows;
+}
+
+// Re row `q` (the row below), fraction `v` along ln Re, `dv / dRe`, and the distance in Re
+// to the nearest row (twin of `re_interval` and `re_node_distance`): clamped at the
+// table's Reynolds numbers; five unrolled halvings for the 32 rows of
+// `model::table::MAX_TABLE_RES` (`gpu::table::RE_HALVINGS` asserts it).
+struct ReInterval {
+    q: u32,
+    v: f32,
+    dv: f32,
+    node_distance: f32,
+}
+
+fn re_interval(re: f32) -> ReInterval {
+    let n = polar_table.head.n_re;
+    if n < 2u {
+        return ReInterval(0u, 0.0, 0.0, FAR);
+    }
+    let o = re_offset();
+    let x = log(max(re, 1e-30));
+    if x <= tab(o) {
+        return ReInterval(0u, 0.0, 0.0, abs(re - exp(tab(o))));
+    }
+    if x >= tab(o + n - 1u) {
+        return ReInterval(n - 2u, 1.0, 0.0, abs(re - exp(tab(o + n - 1u))));
+    }
+    var s = vec2<u32>(o, o + n - 1u);
+    s = halving(s, x);
+    s = halving(s, x);
+    s = halving(s, x);
+    s = halving(s, x);
+    s = halving(s, x);
+    let lo = tab(s.x);
+    let hi = tab(s.x + 1u);
+    var inv = 0.0;
+    if hi > lo {
+        inv = 1.0 / (hi - lo);
+    }
+    let node_distance = min(abs(re - exp(lo)), abs(exp(hi) - re));
+    return ReInterval(s.x - o, clamp((x - lo) * inv, 0.0, 1.0), inv / max(re, 1e-30), node_distance);
+}
+
+// The loads of Re row `q` at angle interval `ai` and Mach row `j`, fraction `u`, slope
+// `du` (twin of `RowLoads`).
+struct RowLoads {
+    cl: f32,
+    cd: f32,
+    dcl: f32,
+    dcd: f32,
+    dcl_dmach: f32,
+    dcd_dmach: f32,
+    lo: f32,
+    hi: f32,
+}
+
+fn row_loads(q: u32, ai: Interval, mj: u32, u: f32, du: f32) -> RowLoads {
     let h = polar_table.head;
     let na = h.n_alpha;
     let nm = h.n_mach;
-    let alpha = wrap_angle(alpha_in);
-    let ai = alpha_interval(alpha);
-    let mi = mach_interval(mach);
-    let j = mi.i;
-    let k = min(j + 1u, nm - 1u);
+    let rows = h.n_re * nm;
+    let j = q * nm + mj;
+    let k = q * nm + min(mj + 1u, nm - 1u);
     let o_cl = nm + na;
-    let o_cd = o_cl + nm * na;
-    let o_lo = o_cd + nm * na;
-    let o_hi = o_lo + nm;
+    let o_cd = o_cl + rows * na;
+    let o_lo = o_cd + rows * na;
+    let o_hi = o_lo + rows;
     let i = ai.i;
     let f = ai.f;
     let cl_j = tab(o_cl + j * na + i) + f * (tab(o_cl + j * na + i + 1u) - tab(o_cl + j * na + i));
     let cl_k = tab(o_cl + k * na + i) + f * (tab(o_cl + k * na + i + 1u) - tab(o_cl + k * na + i));
     let cd_j = tab(o_cd + j * na + i) + f * (tab(o_cd + j * na + i + 1u) - tab(o_cd + j * na + i));
     let cd_k = tab(o_cd + k * na + i) + f * (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i));
-    let u = mi.f;
     // The slope of the interval (piecewise linear in alpha), interpolated in Mach.
     let width = tab(nm + i + 1u) - tab(nm + i);
     var inv_width = 0.0;
@@ -134,8 +198,30 @@ fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
     let dcl_k = (tab(o_cl + k * na + i + 1u) - tab(o_cl + k * na + i)) * inv_width;
     let dcd_j = (tab(o_cd + j * na + i + 1u) - tab(o_cd + j * na + i)) * inv_width;
     let dcd_k = (tab(o_cd + k * na + i + 1u) - tab(o_cd + k * na + i)) * inv_width;
-    let lo = tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j));
-    let hi = tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j));
+    return RowLoads(
+        cl_j + u * (cl_k - cl_j),
+        cd_j + u * (cd_k - cd_j),
+        dcl_j + u * (dcl_k - dcl_j),
+        dcd_j + u * (dcd_k - dcd_j),
+        du * (cl_k - cl_j),
+        du * (cd_k - cd_j),
+        tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j)),
+        tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j)),
+    );
+}
+
+// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]), in Mach (clamped at
+// the table's Mach ends) and in ln Re between the Re rows (clamped to the nearest row),
+// the drag scaled by `re_scaling`; stalled beyond the stall angles interpolated the same way.
+fn section_polar(d: Design, alpha_in: f32, mach: f32, re: f32) -> SectionLoads {
+    let h = polar_table.head;
+    let na = h.n_alpha;
+    let nm = h.n_mach;
+    let alpha = wrap_angle(alpha_in);
+    let ai = alpha_interval(alpha);
+    let mi = mach_interval(mach);
+    let j = mi.i;
+    let i = ai.i;
     // Along the Mach number: the slope of the row interval, where the fraction is not
     // clamped (the CPU's `mach_interval_slope`).
     var du = 0.0;
@@ -150,15 +236,43 @@ fn section_polar(d: Design, alpha_in: f32, mach: f32) -> SectionLoads {
     }
     // Piecewise linear: the slopes jump at every node.
     let smooth_alpha = min(abs(alpha - tab(nm + i)), abs(tab(nm + i + 1u) - alpha));
-    return SectionLoads(
-        cl_j + u * (cl_k - cl_j),
-        cd_j + u * (cd_k - cd_j),
-        dcl_j + u * (dcl_k - dcl_j),
-        dcd_j + u * (dcd_k - dcd_j),
-        du * (cl_k - cl_j),
-        du * (cd_k - cd_j),
-        smooth_alpha,
-        smooth_mach,
-        alpha > hi || alpha < lo,
-    );
+    let ri = re_interval(re);
+    let a = row_loads(ri.q, ai, j, mi.f, du);
+    var l = SectionLoads(a.cl, a.cd, a.dcl, a.dcd, a.dcl_dmach, a.dcd_dmach, smooth_alpha, smooth_mach, 0.0, 0.0,
+        FAR, alpha > a.hi || alpha < a.lo);
+    if h.n_re > 1u {
+        let b = row_loads(ri.q + 1u, ai, j, mi.f, du);
+        let v = ri.v;
+        let lo = a.lo + v * (b.lo - a.lo);
+        let hi = a.hi + v * (b.hi - a.hi);
+        l = SectionLoads(
+            a.cl + v * (b.cl - a.cl),
+            a.cd + v * (b.cd - a.cd),
+            a.dcl + v * (b.dcl - a.dcl),
+            a.dcd + v * (b.dcd - a.dcd),
+            a.dcl_dmach + v * (b.dcl_dmach - a.dcl_dmach),
+            a.dcd_dmach + v * (b.dcd_dmach - a.dcd_dmach),
+            smooth_alpha,
+            smooth_mach,
+            ri.dv * (b.cl - a.cl),
+            ri.dv * (b.cd - a.cd),
+            ri.node_distance,
+            alpha > hi || alpha < lo,
+        );
+    }
+    if h.re_scaled != 0u {
+        // (re_ref / Re)^exponent, held below RE_SCALING_FLOOR (twin of `ReScaling::factor`).
+        let r = max(re, RE_SCALING_FLOOR);
+        let k = exp(h.re_exponent * (h.ln_re_ref - log(r)));
+        var dk = 0.0;
+        if re > RE_SCALING_FLOOR {
+            dk = -h.re_exponent * k / r;
+        }
+        l.dcd_dre = dk * l.cd;
+        l.cd *= k;
+        l.dcd *= k;
+        l.dcd_dmach *= k;
+        l.smooth_re = abs(re - RE_SCALING_FLOOR);
+    }
+    return l;
 }

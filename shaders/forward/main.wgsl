@@ -191,7 +191,7 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     set_shared(&head, COL_CT, ct);
     set_shared(&head, COL_CP, cp);
     set_shared(&head, COL_CT_OVER_SIGMA, ct / d.solidity);
-    if ct > 0.0 {
+    if ct > KAPPA_CT_MIN {
         // glauert_inflow > 0 for ct > 0; the floor only guards f32 underflow.
         set_shared(&head, COL_KAPPA, l.cp_induced / max(ct * glauert_inflow(ct, mu, lambda_0, 1.0), 1e-30));
     }
@@ -202,6 +202,7 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     set_shared(&head, COL_TORQUE_NM, cp * scale * d.radius_m);
     set_shared(&head, COL_INDUCED_VELOCITY_MPS, l.lambda_i_mean * d.tip_speed_mps);
     set_shared(&head, COL_TIP_MACH, tip_mach(d));
+    set_shared(&head, COL_RE_75, re_75(d));
     set_shared(&head, COL_MAX_ALPHA_DEG, l.max_alpha / DEG_TO_RAD);
     set_shared(&head, COL_STALL_FRACTION, l.stall_fraction);
     rec.head = head;

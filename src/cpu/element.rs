@@ -188,6 +188,10 @@ pub struct Kinks {
     pub mach: f64,
     /// `d M / d phi`.
     pub mach_phi: f64,
+    /// Its distance to its nearest kink in Reynolds number (`SectionLoads::smooth_re`).
+    pub re: f64,
+    /// `d Re / d phi`.
+    pub re_phi: f64,
     /// Distance in `lambda_i` to the nearest momentum branch change (`lambda_i =
     /// -lambda_c / 2`, vortex ring / windmill brake; `lambda_i = 0`, where the
     /// vortex-ring flag may change); infinite in hover, where neither can be crossed.
@@ -206,6 +210,7 @@ impl Kinks {
     pub fn smooth(&self) -> f64 {
         (0.5 * self.alpha)
             .min(self.mach / self.mach_phi.abs())
+            .min(self.re / self.re_phi.abs())
             .min(self.lambda / self.lambda_phi.abs())
             .min(self.swirl)
     }
@@ -322,9 +327,14 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
     let cos_abs = cos_phi.abs();
     let mach = d.tip_mach() * r / cos_abs.max(1e-12);
     let mach_p = if cos_abs > 1e-12 { -mach * dc / cos_phi } else { 0.0 };
-    let sec = section(d, alpha, mach);
+    // The Reynolds number from the same resultant: `Re = re_per_sigma sigma r / |cos phi|`,
+    // proportional to the Mach number, so `dRe/dphi = Re dM/dphi / M`.
+    let re = d.re_per_sigma() * st.sigma * r / cos_abs.max(1e-12);
+    let re_p = if cos_abs > 1e-12 { -re * dc / cos_phi } else { 0.0 };
+    let sec = section(d, alpha, mach, re);
     let (cl, cd) = (sec.cl, sec.cd);
-    let (cl_p, cd_p) = (sec.dcl_dmach * mach_p, sec.dcd_dmach * mach_p);
+    let (cl_p, cd_p) =
+        (sec.dcl_dmach * mach_p + sec.dcl_dre * re_p, sec.dcd_dmach * mach_p + sec.dcd_dre * re_p);
     let (cl_a, cd_a) = (sec.dcl, sec.dcd);
     let (cn, cn_p, cn_a, cq, cq_p, cq_a) = if d.small_angle {
         (cl, cl_p, cl_a, cl * phi + cd, cl_p * phi + cl + cd_p, cl_a * phi + cd_a)
@@ -408,6 +418,8 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
         alpha: sec.smooth_alpha,
         mach: sec.smooth_mach,
         mach_phi: mach_p,
+        re: sec.smooth_re,
+        re_phi: re_p,
         lambda: if d.lambda_c != 0.0 {
             (lambda_i + 0.5 * d.lambda_c).abs().min(lambda_i.abs())
         } else {
@@ -441,7 +453,7 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
 fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {
     let r = st.r;
     let alpha = theta - at.phi;
-    let sec = section(d, alpha, d.tip_mach() * r);
+    let sec = section(d, alpha, d.tip_mach() * r, d.re_per_sigma() * st.sigma * r);
     let u2 = r * r;
     let el = Element {
         phi: at.phi,

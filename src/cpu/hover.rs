@@ -9,6 +9,11 @@ use crate::model::design::Design;
 use crate::model::schema::DesignResult;
 use crate::model::status;
 
+/// Smallest CT with an induced power factor `kappa` (both modes): below it kappa is the
+/// ratio of two vanishing numbers (a zero-thrust trim lands within `CT_REL_TOL *
+/// CT_TOL_FLOOR` of 0, of either sign), and the column is empty.
+pub const KAPPA_CT_MIN: f64 = 1e-9;
+
 /// Per-thread working memory, reused across designs (no allocation per design).
 pub struct Scratch {
     stations: Vec<Station>,
@@ -56,7 +61,7 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
     let scale = d.thrust_scale_n();
     let figure_of_merit =
         (d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0).then(|| ct.powf(1.5) / 2f64.sqrt() / cp);
-    let kappa = (ct > 0.0)
+    let kappa = (ct > KAPPA_CT_MIN)
         .then(|| (loads.cp_induced - d.lambda_c * ct) / (ct * ideal_induced_inflow(ct, d.lambda_c)));
     DesignResult {
         collective_deg: theta_75.to_degrees(),
@@ -72,6 +77,7 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
         torque_nm: cp * scale * d.radius_m,
         induced_velocity_mps: loads.lambda_i_mean * d.tip_speed_mps,
         tip_mach: d.tip_mach(),
+        re_75: d.re_75(),
         max_alpha_deg: loads.max_alpha.to_degrees(),
         stall_fraction: loads.stall_fraction,
         status: bits,

@@ -33,6 +33,14 @@ pub struct SectionLoads {
     /// Distance along the Mach number (at this angle) to the nearest Mach number where
     /// the slopes jump.
     pub smooth_mach: f64,
+    /// `d cl / d Re` (at constant angle and Mach number; 0 where the polar does not
+    /// depend on the Reynolds number).
+    pub dcl_dre: f64,
+    /// `d cd / d Re`.
+    pub dcd_dre: f64,
+    /// Distance along the Reynolds number to the nearest one where the slopes jump (a
+    /// table's Re rows and its clamped ends); infinite where nothing depends on Re.
+    pub smooth_re: f64,
     /// Whether the angle is beyond a stall angle.
     pub stalled: bool,
 }
@@ -118,6 +126,9 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
             dcd_dmach: drise,
             smooth_alpha,
             smooth_mach,
+            dcl_dre: 0.0,
+            dcd_dre: 0.0,
+            smooth_re: f64::INFINITY,
             stalled: false,
         };
     }
@@ -158,6 +169,9 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
             dcd_dmach: drise,
             smooth_alpha,
             smooth_mach,
+            dcl_dre: 0.0,
+            dcd_dre: 0.0,
+            smooth_re: f64::INFINITY,
             stalled: false,
         };
     }
@@ -179,7 +193,20 @@ pub fn polar(p: &PolarCoeffs, alpha: f64, mach: f64) -> SectionLoads {
     let dcd = (1.0 - w) * dcd_a + w * dcd_f + dw * (cd_f - cd_a);
     let dcl_dmach = (1.0 - w) * dcl_c_dmach + dw_dmach * (cl_f - cl_c);
     let dcd_dmach = dw_dmach * (cd_f - cd_a) + drise;
-    SectionLoads { cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, smooth_mach, stalled: true }
+    SectionLoads {
+        cl,
+        cd,
+        dcl,
+        dcd,
+        dcl_dmach,
+        dcd_dmach,
+        smooth_alpha,
+        smooth_mach,
+        dcl_dre: 0.0,
+        dcd_dre: 0.0,
+        smooth_re: f64::INFINITY,
+        stalled: true,
+    }
 }
 
 /// Distance of `mach` from the Prandtl-Glauert cap, where the lift slope stops changing
@@ -193,23 +220,35 @@ fn mach_kink_distance(p: &PolarCoeffs, mach: f64) -> f64 {
     }
 }
 
-/// Section loads of design `d`: its table when it has one, else the parametric polar.
+/// Section loads of design `d` at local Mach `mach` and Reynolds number `re`: its table
+/// when it has one, else the parametric polar (which does not depend on `re`).
 #[inline(always)]
-pub fn section(d: &Design, alpha: f64, mach: f64) -> SectionLoads {
+pub fn section(d: &Design, alpha: f64, mach: f64, re: f64) -> SectionLoads {
     match d.table {
-        Some(t) => table_polar(t, alpha, mach),
+        Some(t) => table_polar(t, alpha, mach, re),
         None => polar(&d.polar, alpha, mach),
     }
 }
 
-/// Stall angles (alpha_lo, alpha_hi) [rad] of design `d` at local Mach `mach`.
-pub fn section_stall_angles(d: &Design, mach: f64) -> (f64, f64) {
+/// Stall angles (alpha_lo, alpha_hi) [rad] of design `d` at local Mach `mach` and
+/// Reynolds number `re`.
+pub fn section_stall_angles(d: &Design, mach: f64, re: f64) -> (f64, f64) {
     match d.table {
         Some(t) => {
             let (j, u) = mach_interval(t, mach);
             let k = (j + 1).min(t.mach.len() - 1);
-            let lerp = |v: &[f64]| v[j] + u * (v[k] - v[j]);
-            (lerp(&t.stall_lo), lerp(&t.stall_hi))
+            let nm = t.mach.len();
+            let lerp = |v: &[f64], q: usize| v[q * nm + j] + u * (v[q * nm + k] - v[q * nm + j]);
+            let (q, v, _) = re_interval(t, re);
+            let both = |s: &[f64]| {
+                let a = lerp(s, q);
+                if t.re.len() < 2 {
+                    a
+                } else {
+                    a + v * (lerp(s, q + 1) - a)
+                }
+            };
+            (both(&t.stall_lo), both(&t.stall_hi))
         }
         None => stall_angles(&d.polar, lift_slope_at(&d.polar, mach)),
     }
@@ -270,15 +309,53 @@ fn mach_node_distance(t: &PolarTable, j: usize, mach: f64) -> f64 {
     (mach - m[j]).abs().min((m[j + 1] - mach).abs())
 }
 
-/// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]) and in Mach (clamped
-/// at the table's Mach ends). Stalled beyond the table's stall angles (its cl maximum
-/// and minimum around the zero-lift angle), interpolated in Mach the same way.
-pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
-    let alpha = wrap_angle(alpha);
+/// Re row `q` (the row below), the fraction `v` along `ln Re` to row `q + 1`, and
+/// `dv / dRe`: clamped at the table's Reynolds numbers (`v` 0 or 1, slope 0 beyond its
+/// ends; `(0, 0, 0)` on a table of one Re row).
+pub fn re_interval(t: &PolarTable, re: f64) -> (usize, f64, f64) {
+    let r = &t.re;
+    let n = r.len();
+    if n < 2 || re <= r[0] {
+        return (0, 0.0, 0.0);
+    }
+    if re >= r[n - 1] {
+        return (n - 2, 1.0, 0.0);
+    }
+    let mut q = 0;
+    while q + 2 < n && r[q + 1] <= re {
+        q += 1;
+    }
+    let (lo, hi) = (r[q].ln(), r[q + 1].ln());
+    let inv = 1.0 / (hi - lo);
+    (q, ((re.ln() - lo) * inv).clamp(0.0, 1.0), inv / re)
+}
+
+/// Distance of `re` from the nearest Reynolds number of the table (of the interval `q`
+/// holding it, or the end it is clamped to); infinite on a table of one Re row.
+fn re_node_distance(t: &PolarTable, q: usize, re: f64) -> f64 {
+    if t.re.len() < 2 {
+        return f64::INFINITY;
+    }
+    (re - t.re[q]).abs().min((t.re[q + 1] - re).abs())
+}
+
+/// The loads of one Re row of a table (at angle interval `i`, fraction `f`, Mach row `j`,
+/// fraction `u`, slope `du`), with its stall angles.
+struct RowLoads {
+    cl: f64,
+    cd: f64,
+    dcl: f64,
+    dcd: f64,
+    dcl_dmach: f64,
+    dcd_dmach: f64,
+    lo: f64,
+    hi: f64,
+}
+
+fn row_loads(t: &PolarTable, q: usize, (i, f): (usize, f64), (j, u, du): (usize, f64, f64)) -> RowLoads {
     let na = t.alpha.len();
-    let (i, f) = alpha_interval(t, alpha);
-    let (j, u, du) = mach_interval_slope(t, mach);
-    let k = (j + 1).min(t.mach.len() - 1);
+    let nm = t.mach.len();
+    let (j, k) = (q * nm + j, q * nm + (j + 1).min(nm - 1));
     let at = |v: &[f64], row: usize| v[row * na + i] + f * (v[row * na + i + 1] - v[row * na + i]);
     // The slope of the interval (piecewise linear in alpha), interpolated in Mach.
     let width = t.alpha[i + 1] - t.alpha[i];
@@ -291,18 +368,78 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64) -> SectionLoads {
     };
     let (cl_j, cl_k) = (at(&t.cl, j), at(&t.cl, k));
     let (cd_j, cd_k) = (at(&t.cd, j), at(&t.cd, k));
-    let cl = cl_j + u * (cl_k - cl_j);
-    let cd = cd_j + u * (cd_k - cd_j);
-    let dcl = slope(&t.cl, j) + u * (slope(&t.cl, k) - slope(&t.cl, j));
-    let dcd = slope(&t.cd, j) + u * (slope(&t.cd, k) - slope(&t.cd, j));
-    let (dcl_dmach, dcd_dmach) = (du * (cl_k - cl_j), du * (cd_k - cd_j));
-    let lo = t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]);
-    let hi = t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]);
+    RowLoads {
+        cl: cl_j + u * (cl_k - cl_j),
+        cd: cd_j + u * (cd_k - cd_j),
+        dcl: slope(&t.cl, j) + u * (slope(&t.cl, k) - slope(&t.cl, j)),
+        dcd: slope(&t.cd, j) + u * (slope(&t.cd, k) - slope(&t.cd, j)),
+        dcl_dmach: du * (cl_k - cl_j),
+        dcd_dmach: du * (cd_k - cd_j),
+        lo: t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]),
+        hi: t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]),
+    }
+}
+
+/// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]), in Mach (clamped at
+/// the table's Mach ends) and in `ln Re` between its Re rows (clamped to the nearest row
+/// outside its Reynolds numbers), with `re_scaling` applied to the drag. Stalled beyond
+/// the table's stall angles (its cl maximum and minimum around the zero-lift angle),
+/// interpolated in Mach and Re the same way.
+pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> SectionLoads {
+    let alpha = wrap_angle(alpha);
+    let ai = alpha_interval(t, alpha);
+    let mi = mach_interval_slope(t, mach);
+    let (i, j) = (ai.0, mi.0);
     // Piecewise linear: the slopes jump at every node, in angle and in Mach number.
     let smooth_alpha = (alpha - t.alpha[i]).abs().min((t.alpha[i + 1] - alpha).abs());
     let smooth_mach = mach_node_distance(t, j, mach);
-    let stalled = alpha > hi || alpha < lo;
-    SectionLoads { cl, cd, dcl, dcd, dcl_dmach, dcd_dmach, smooth_alpha, smooth_mach, stalled }
+    let mut s = if t.re.len() < 2 {
+        let a = row_loads(t, 0, ai, mi);
+        SectionLoads {
+            cl: a.cl,
+            cd: a.cd,
+            dcl: a.dcl,
+            dcd: a.dcd,
+            dcl_dmach: a.dcl_dmach,
+            dcd_dmach: a.dcd_dmach,
+            smooth_alpha,
+            smooth_mach,
+            dcl_dre: 0.0,
+            dcd_dre: 0.0,
+            smooth_re: f64::INFINITY,
+            stalled: alpha > a.hi || alpha < a.lo,
+        }
+    } else {
+        let (q, v, dv) = re_interval(t, re);
+        let a = row_loads(t, q, ai, mi);
+        let b = row_loads(t, q + 1, ai, mi);
+        let mix = |x: f64, y: f64| x + v * (y - x);
+        let (lo, hi) = (mix(a.lo, b.lo), mix(a.hi, b.hi));
+        SectionLoads {
+            cl: mix(a.cl, b.cl),
+            cd: mix(a.cd, b.cd),
+            dcl: mix(a.dcl, b.dcl),
+            dcd: mix(a.dcd, b.dcd),
+            dcl_dmach: mix(a.dcl_dmach, b.dcl_dmach),
+            dcd_dmach: mix(a.dcd_dmach, b.dcd_dmach),
+            smooth_alpha,
+            smooth_mach,
+            dcl_dre: dv * (b.cl - a.cl),
+            dcd_dre: dv * (b.cd - a.cd),
+            smooth_re: re_node_distance(t, q, re),
+            stalled: alpha > hi || alpha < lo,
+        }
+    };
+    if let Some(sc) = t.re_scaling {
+        let (k, dk) = sc.factor(re);
+        s.dcd_dre = dk * s.cd;
+        s.cd *= k;
+        s.dcd *= k;
+        s.dcd_dmach *= k;
+        // The factor is held below the floor: its slope jumps there.
+        s.smooth_re = (re - crate::model::table::RE_SCALING_FLOOR).abs();
+    }
+    s
 }
 
 #[cfg(test)]
@@ -409,8 +546,8 @@ mod tests {
         let h = 1e-7;
         for deg in [-25.3, -7.1, 0.4, 3.3, 11.9, 26.0] {
             let x = f64::to_radians(deg);
-            let s = table_polar(&t, x, 0.45);
-            let (up, down) = (table_polar(&t, x + h, 0.45), table_polar(&t, x - h, 0.45));
+            let s = table_polar(&t, x, 0.45, 0.0);
+            let (up, down) = (table_polar(&t, x + h, 0.45, 0.0), table_polar(&t, x - h, 0.45, 0.0));
             assert!((s.dcl - (up.cl - down.cl) / (2.0 * h)).abs() < 1e-6, "dcl at {deg} deg");
             assert!((s.dcd - (up.cd - down.cd) / (2.0 * h)).abs() < 1e-6, "dcd at {deg} deg");
         }

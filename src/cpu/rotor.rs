@@ -188,7 +188,8 @@ fn integrate(
         out.evaluations += sol.evaluations;
         out.sloped_evaluations += sol.sloped_evaluations;
     }
-    out.stall_fraction /= 1.0 - r0;
+    // The widths sum to 1 - r0 only to rounding: a fully stalled blade is 1, not above.
+    out.stall_fraction = (out.stall_fraction / (1.0 - r0)).min(1.0);
     out.lambda_i_mean /= 1.0 - r0 * r0;
     out
 }

@@ -27,6 +27,9 @@ pub const THETA_TOL: f64 = 1e-12;
 pub const MAX_UP_STEP: f64 = 3.0 * std::f64::consts::PI / 180.0;
 /// Relative tolerance on CT at the trimmed collective.
 pub const CT_REL_TOL: f64 = 1e-10;
+/// Targets below this CT are met to `CT_REL_TOL * CT_TOL_FLOOR` absolute: a zero-thrust
+/// target (`thrust_coefficient = 0`) has no relative tolerance.
+pub const CT_TOL_FLOOR: f64 = 1e-6;
 /// Largest Newton step on the collective at the trimmed collective [rad].
 pub const THETA_STEP_TOL: f64 = 1e-9;
 /// Bound on the search steps before the target is bracketed (30 steps of 3 deg span the
@@ -105,7 +108,7 @@ impl Passes<'_, '_> {
     /// loose).
     fn met(&self, p: &Point) -> bool {
         p.loads.converged
-            && p.f.abs() <= CT_REL_TOL * self.ct_target
+            && p.f.abs() <= CT_REL_TOL * self.ct_target.max(CT_TOL_FLOOR)
             && p.f.abs() <= THETA_STEP_TOL * p.loads.dct_dtheta.abs()
     }
 

@@ -14,8 +14,9 @@ use crate::cpu::forward::trim::{
 };
 use crate::cpu::forward::unknowns::{Sum, Unknown, KIND_ANNULUS_INFLOW, MAX_DENSE, N_SUMS};
 use crate::cpu::forward::STALL_FLAG_FRACTION;
-use crate::cpu::{annulus, brackets, element, inflow, polar, rotor, trim};
-use crate::model::atmosphere::{G0, GAMMA_AIR, LAPSE_KPM, P0_PA, R_AIR, T0_K};
+use crate::cpu::{annulus, brackets, element, hover, inflow, polar, rotor, trim};
+use crate::model::atmosphere::{G0, GAMMA_AIR, LAPSE_KPM, P0_PA, R_AIR, SUTHERLAND_C1, SUTHERLAND_S, T0_K};
+use crate::model::table::RE_SCALING_FLOOR;
 
 /// Invocations of the forward-flight kernel's workgroup: one workgroup per design.
 pub const FORWARD_WORKGROUP_SIZE: u32 = 64;
@@ -86,6 +87,9 @@ fn hover_f32_constants() -> Vec<(&'static str, f64)> {
         ("R_AIR", R_AIR),
         ("G0", G0),
         ("GAMMA_AIR", GAMMA_AIR),
+        ("SUTHERLAND_C1", SUTHERLAND_C1),
+        ("SUTHERLAND_S", SUTHERLAND_S),
+        ("RE_SCALING_FLOOR", RE_SCALING_FLOOR),
         ("STALL_BLEND", polar::STALL_BLEND),
         ("PG_MACH_CAP", polar::PG_MACH_CAP),
         ("SWIRL_K_MIN", element::SWIRL_K_MIN),
@@ -96,6 +100,8 @@ fn hover_f32_constants() -> Vec<(&'static str, f64)> {
         ("MAX_UP_STEP", trim::MAX_UP_STEP),
         ("DOWN_STEP", trim::DOWN_STEP),
         ("JUMP_RATIO", trim::JUMP_RATIO),
+        ("CT_TOL_FLOOR", trim::CT_TOL_FLOOR),
+        ("KAPPA_CT_MIN", hover::KAPPA_CT_MIN),
         ("F32_PRANDTL_F_ONE", F32_PRANDTL_F_ONE),
         ("F32_PHI_EDGE", F32_PHI_EDGE),
         ("F32_DX_LINEAR", F32_DX_LINEAR),

@@ -162,6 +162,14 @@ pub struct TableHeader {
     pub n_bins: u32,
     /// `n_bins / (2 pi)` [1/rad].
     pub bin_scale: f32,
+    /// Re rows (1: the table does not interpolate in Re).
+    pub n_re: u32,
+    /// 1: the drag is scaled by `(re_ref / Re)^re_exponent` (`[airfoil] re_scaling`).
+    pub re_scaled: u32,
+    /// `ln re_ref` of the drag scaling (0 without one).
+    pub ln_re_ref: f32,
+    /// Exponent of the drag scaling (0 without one).
+    pub re_exponent: f32,
 }
 
 /// One axis. WGSL twin: `struct AxisDesc` in `shaders/common/layout.wgsl`.
@@ -346,7 +354,10 @@ mod tests {
     fn wgsl_structs_match_rust_layout() {
         let src = compose(KERNELS[0], PolarSource::Table);
         let module = naga::front::wgsl::parse_str(&src).expect("composed WGSL parses");
-        assert_layout!(&module, TableHeader { n_alpha, n_mach, n_bins, bin_scale });
+        assert_layout!(
+            &module,
+            TableHeader { n_alpha, n_mach, n_bins, bin_scale, n_re, re_scaled, ln_re_ref, re_exponent }
+        );
         assert_layout!(
             &module,
             ChunkHeader {

@@ -2,7 +2,7 @@
 //! of the table pipeline, read by `shaders/common/section_table.wgsl`).
 
 use crate::gpu::layout::TableHeader;
-use crate::model::table::{PolarTable, MAX_TABLE_MACHS};
+use crate::model::table::{PolarTable, MAX_TABLE_MACHS, MAX_TABLE_RES};
 use std::f64::consts::PI;
 
 /// Largest number of bins of the angle lookup (2^18: bins of 0.0014 deg).
@@ -11,6 +11,9 @@ pub const MAX_TABLE_BINS: usize = 1 << 18;
 /// Halvings of the Mach search that the WGSL `mach_interval` unrolls.
 pub const MACH_HALVINGS: u32 = 6;
 const _: () = assert!(MAX_TABLE_MACHS - 1 <= 1 << MACH_HALVINGS);
+/// Halvings of the Reynolds-number search that the WGSL `re_interval` unrolls.
+pub const RE_HALVINGS: u32 = 5;
+const _: () = assert!(MAX_TABLE_RES - 1 <= 1 << RE_HALVINGS);
 
 /// Bins of the angle lookup: the fewest equal bins over -pi..pi no wider than the closest
 /// two angles of `alpha`, so that each bin holds at most one angle.
@@ -34,9 +37,10 @@ fn bin_count(alpha: &[f64]) -> Result<usize, String> {
     Ok((n as usize).max(1))
 }
 
-/// The buffer's header and values: the Mach numbers, the angles, cl and cd (Mach-major),
-/// the stall angles lo and hi per Mach row, and for each bin the interval holding the
-/// bin's start (as f32: exact below 2^24). Errors are phrased for the user.
+/// The buffer's header and values: the Mach numbers, the angles, cl and cd (Re-major,
+/// then Mach-major), the stall angles lo and hi per Re and Mach row, `ln Re` per Re row
+/// (0 for the one row of a table without Re interpolation), and for each bin the interval
+/// holding the bin's start (as f32: exact below 2^24). Errors are phrased for the user.
 pub fn table_buffer(t: &PolarTable) -> Result<(TableHeader, Vec<f32>), String> {
     let n_bins = bin_count(&t.alpha)?;
     let na = t.alpha.len();
@@ -44,6 +48,12 @@ pub fn table_buffer(t: &PolarTable) -> Result<(TableHeader, Vec<f32>), String> {
     let mut v: Vec<f32> = Vec::new();
     for part in [&t.mach, &t.alpha, &t.cl, &t.cd, &t.stall_lo, &t.stall_hi] {
         v.extend(part.iter().map(|&x| x as f32));
+    }
+    let n_re = t.re_rows();
+    if t.re.len() > 1 {
+        v.extend(t.re.iter().map(|&r| r.ln() as f32));
+    } else {
+        v.push(0.0);
     }
     v.extend((0..n_bins).map(|b| {
         let start = -PI + b as f64 * width;
@@ -54,6 +64,10 @@ pub fn table_buffer(t: &PolarTable) -> Result<(TableHeader, Vec<f32>), String> {
         n_mach: t.mach.len() as u32,
         n_bins: n_bins as u32,
         bin_scale: (n_bins as f64 / (2.0 * PI)) as f32,
+        n_re: n_re as u32,
+        re_scaled: u32::from(t.re_scaling.is_some()),
+        ln_re_ref: t.re_scaling.map_or(0.0, |s| s.re_ref.ln() as f32),
+        re_exponent: t.re_scaling.map_or(0.0, |s| s.exponent as f32),
     };
     Ok((head, v))
 }
@@ -76,7 +90,7 @@ mod tests {
         let (head, v) = table_buffer(&t).unwrap();
         let na = t.alpha.len();
         let nm = t.mach.len();
-        let bins = &v[nm + na + 2 * nm * na + 2 * nm..];
+        let bins = &v[nm + na + 2 * nm * na + 2 * nm + 1..];
         assert_eq!(bins.len(), head.n_bins as usize);
         let width = 2.0 * PI / f64::from(head.n_bins);
         assert!(width <= 0.25f64.to_radians() + 1e-15);

@@ -59,6 +59,8 @@ pub struct Design<'a> {
     pub density_kgm3: f64,
     /// Speed of sound [m/s].
     pub sound_speed_mps: f64,
+    /// Dynamic viscosity [Pa s].
+    pub viscosity_pa_s: f64,
     /// Climb inflow ratio lambda_c = Vc / (Omega R).
     pub lambda_c: f64,
     /// Thrust coefficient target when trimmed.
@@ -95,9 +97,20 @@ impl Design<'_> {
     /// parametric polar (see [`Design::with_table`]).
     pub fn new(p: &ParamValues, o: &Options) -> Design<'static> {
         let get = |k: Param| p[k.index()];
-        let (density_kgm3, sound_speed_mps) = match o.atmosphere {
-            AtmosphereSource::Isa => atmosphere::isa(get(Param::AltitudeM)),
-            AtmosphereSource::Explicit => (get(Param::DensityKgm3), get(Param::SoundSpeedMps)),
+        let (density_kgm3, sound_speed_mps, viscosity_pa_s) = match o.atmosphere {
+            AtmosphereSource::Isa => {
+                let (rho, a) = atmosphere::isa(get(Param::AltitudeM));
+                (rho, a, atmosphere::sutherland(atmosphere::isa_temperature(get(Param::AltitudeM))))
+            }
+            AtmosphereSource::Explicit => {
+                let a = get(Param::SoundSpeedMps);
+                // Not given (0 in the base values): Sutherland at the temperature of `a`.
+                let mu = match get(Param::ViscosityPaS) {
+                    v if v > 0.0 => v,
+                    _ => atmosphere::sutherland(atmosphere::temperature_of_sound_speed(a)),
+                };
+                (get(Param::DensityKgm3), a, mu)
+            }
         };
         let radius_m = get(Param::RadiusM);
         let tip_speed_mps = get(Param::TipSpeedMps);
@@ -120,6 +133,7 @@ impl Design<'_> {
             tip_speed_mps,
             density_kgm3,
             sound_speed_mps,
+            viscosity_pa_s,
             lambda_c: get(Param::ClimbSpeedMps) / tip_speed_mps,
             ct_target,
             collective,
@@ -147,6 +161,20 @@ impl Design<'_> {
     /// Tip Mach number Omega R / a.
     pub fn tip_mach(&self) -> f64 {
         self.tip_speed_mps / self.sound_speed_mps
+    }
+
+    /// `rho Omega R pi R / (N mu)`: a station's Reynolds number is this times its local
+    /// solidity and its non-dimensional resultant velocity, `Re = rho W c / mu` with
+    /// `c = sigma(r) pi R / N` and `W = u Omega R`.
+    pub fn re_per_sigma(&self) -> f64 {
+        self.density_kgm3 * self.tip_speed_mps * std::f64::consts::PI * self.radius_m
+            / (self.blades * self.viscosity_pa_s)
+    }
+
+    /// Reynolds number at 0.75 R from the rotational speed there, `rho (0.75 Omega R)
+    /// c(0.75) / mu` (the `re_75` column; the stations' own use their resultant speed).
+    pub fn re_75(&self) -> f64 {
+        self.re_per_sigma() * self.sigma_at(0.75) * 0.75
     }
 
     /// Local solidity sigma(r) = N c(r) / (pi R) of the linearly tapered blade.

@@ -150,7 +150,8 @@ params! {
     AltitudeM => "altitude_m", Operating, Some(0.0), Range::closed(-500.0, 11000.0), "Pressure altitude for the ISA troposphere [m].";
     DensityKgm3 => "density_kgm3", Operating, None, Range::closed(1e-4, 1500.0), "Air density, instead of altitude_m [kg/m^3].";
     SoundSpeedMps => "sound_speed_mps", Operating, None, Range::closed(50.0, 5000.0), "Speed of sound, with density_kgm3 [m/s].";
-    ThrustCoefficient => "thrust_coefficient", Operating, None, Range::closed(1e-4, 1.0), "Trim target CT [-].";
+    ViscosityPaS => "viscosity_pa_s", Operating, None, Range::closed(1e-7, 1.0), "Dynamic viscosity, with density_kgm3 (else Sutherland's law at the temperature of the speed of sound) [Pa s].";
+    ThrustCoefficient => "thrust_coefficient", Operating, None, Range::closed(0.0, 1.0), "Trim target CT [-].";
     WeightN => "weight_n", Operating, None, Range::closed(1e-3, 1e9), "Trim target thrust [N].";
     DiskLoadingNm2 => "disk_loading_nm2", Operating, None, Range::closed(1e-3, 1e6), "Trim target disk loading T/A [N/m^2].";
     CollectiveDeg => "collective_deg", Operating, None, Range::closed(-90.0, 90.0), "Fixed collective theta_75 [deg] (no trim).";

@@ -266,6 +266,7 @@ output_schema! {
         torque_nm: value, "N m", Modes::ALL, "Shaft torque";
         induced_velocity_mps: value, "m/s", Modes::ALL, "Mean induced velocity over the blade annuli (area-weighted), positive down";
         tip_mach: value, "-", Modes::ALL, "Tip Mach number Omega R / a";
+        re_75: value, "-", Modes::ALL, "Reynolds number at 0.75 R from the rotational speed there, rho (0.75 Omega R) c(0.75 R) / mu (the sections' own Reynolds numbers use their resultant speed)";
         max_alpha_deg: value, "deg", Modes::ALL, "Largest section angle of attack (forward: where the flow is mostly chordwise, UT >= |UP|)";
         stall_fraction: value, "-", Modes::ALL, "Fraction of the blade span (r0..1) beyond a stall angle (forward: share of the disk dynamic pressure, area weighted by u^2, where UT >= |UP|: retreating-blade and advancing-tip stall, not the reverse-flow region)";
     }

@@ -18,10 +18,12 @@
 //!
 //! Reynolds number: a file's curves come as [`PolarCurves`], a set of [`ReynoldsCurves`]
 //! (lift and drag at one Reynolds number, one or several Mach numbers each), so a polar
-//! is a set of curves over (Re, Mach). The evaluated grid (`PolarTable`) is built from a
-//! single Reynolds number's curves (one Re, or none given: the table as it always was);
-//! [`PolarCurves::table`] refuses curves at several Reynolds numbers until the
-//! interpolation in Re is built on both paths.
+//! is a set of curves over (Re, Mach). The evaluated grid (`PolarTable`) has one Re row
+//! per Reynolds number (each an alpha x Mach grid as above, on the union of every set's
+//! angles and Mach numbers, so that resampling loses nothing) and is interpolated
+//! linearly in `ln Re` between the rows, clamped to the nearest row outside the table's
+//! Reynolds numbers. A single Reynolds number's curves (one Re, or none given) make one
+//! row: the table as it always was, independent of Re unless [`ReScaling`] is given.
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -46,6 +48,8 @@ pub const MAX_TABLE_VALUES: usize = 1 << 20;
 /// Largest Reynolds number of a table (a Reynolds number of 0 in a file means none
 /// given).
 pub const TABLE_RE_MAX: f64 = 1e10;
+/// Largest number of Reynolds numbers of a table (its Re rows).
+pub const MAX_TABLE_RES: usize = 32;
 
 /// Which coefficient a curve holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -156,21 +160,52 @@ pub struct PolarTable {
     pub mach: Vec<f64>,
     /// Angles of attack [rad], strictly increasing from -pi to pi.
     pub alpha: Vec<f64>,
-    /// Lift coefficient, `cl[m * alpha.len() + i]`.
+    /// Lift coefficient, `cl[(q * mach.len() + m) * alpha.len() + i]` (Re row `q`, Mach
+    /// row `m`, angle `i`).
     pub cl: Vec<f64>,
     /// Drag coefficient, same layout.
     pub cd: Vec<f64>,
-    /// Negative stall angle [rad] per Mach number.
+    /// Negative stall angle [rad] per Re row and Mach number (`q * mach.len() + m`).
     pub stall_lo: Vec<f64>,
-    /// Positive stall angle [rad] per Mach number.
+    /// Positive stall angle [rad], same layout.
     pub stall_hi: Vec<f64>,
     /// Some curve was extended to the full circle.
     pub extended: bool,
-    /// Nominal values for the starting guesses.
+    /// Nominal values for the starting guesses (of the first Re row).
     pub nominal: Nominal,
-    /// The Reynolds number of the curves, where the file gives one (not used by the
-    /// evaluation yet).
-    pub re: Option<f64>,
+    /// The Reynolds numbers of the Re rows, strictly increasing: several (the table is
+    /// interpolated in `ln Re`), one (a single-Re file that gives its Reynolds number),
+    /// or none (a single row without one). One row either way below two.
+    pub re: Vec<f64>,
+    /// The drag scaling of a single-Re table (`[airfoil] re_scaling`).
+    pub re_scaling: Option<ReScaling>,
+}
+
+/// `[airfoil] re_scaling = { re_ref, exponent }`: a single-Re table's drag scaled with
+/// the station's Reynolds number as CCBlade.jl's `SkinFriction(Re0, p)` does it,
+/// `cd *= (re_ref / Re)^exponent` (lift unchanged; exponent 0.5 laminar, about 0.2
+/// turbulent flat-plate friction).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReScaling {
+    /// Reynolds number where the table's drag holds unscaled.
+    pub re_ref: f64,
+    /// Exponent of `re_ref / Re`.
+    pub exponent: f64,
+}
+
+/// Reynolds number below which [`ReScaling`] holds its factor (a station at rest,
+/// `Re = 0`, gets the factor of `Re = 1`, finite).
+pub const RE_SCALING_FLOOR: f64 = 1.0;
+
+impl ReScaling {
+    /// The factor `(re_ref / Re)^exponent` and its derivative along `Re` (zero below
+    /// [`RE_SCALING_FLOOR`], where the factor is held).
+    pub fn factor(&self, re: f64) -> (f64, f64) {
+        let r = re.max(RE_SCALING_FLOOR);
+        let k = (self.re_ref / r).powf(self.exponent);
+        let dk = if re > RE_SCALING_FLOOR { -self.exponent * k / r } else { 0.0 };
+        (k, dk)
+    }
 }
 
 fn union(mut v: Vec<f64>) -> Vec<f64> {
@@ -202,29 +237,50 @@ impl PolarTable {
     pub fn build(
         file: PathBuf,
         format: &'static str,
-        mut lift: Vec<Curve>,
-        mut drag: Vec<Curve>,
+        lift: Vec<Curve>,
+        drag: Vec<Curve>,
         cd_offset: f64,
     ) -> Result<PolarTable, String> {
-        lift.sort_by(|a, b| a.mach.total_cmp(&b.mach));
-        drag.sort_by(|a, b| a.mach.total_cmp(&b.mach));
-        let extended = lift.iter().chain(&drag).any(|c| !c.is_full_circle());
-        let lift: Vec<Curve> = lift.iter().map(|c| c.extended(Coefficient::Lift)).collect();
-        let drag: Vec<Curve> = drag.iter().map(|c| c.extended(Coefficient::Drag)).collect();
-        let mach = union(lift.iter().chain(&drag).map(|c| c.mach).collect());
-        let alpha_deg = union(lift.iter().chain(&drag).flat_map(|c| c.alpha_deg.iter().copied()).collect());
+        PolarTable::build_rows(file, format, vec![(lift, drag)], Vec::new(), cd_offset)
+    }
+
+    /// [`PolarTable::build`] of several Re rows: `rows[q]` the lift and drag curves at
+    /// Reynolds number `re[q]` (`re` strictly increasing, or empty with one row). Every
+    /// row is sampled on the union of all rows' angles and Mach numbers.
+    pub fn build_rows(
+        file: PathBuf,
+        format: &'static str,
+        rows: Vec<(Vec<Curve>, Vec<Curve>)>,
+        re: Vec<f64>,
+        cd_offset: f64,
+    ) -> Result<PolarTable, String> {
+        let mut extended = false;
+        let mut sets = Vec::with_capacity(rows.len());
+        for (mut lift, mut drag) in rows {
+            lift.sort_by(|a, b| a.mach.total_cmp(&b.mach));
+            drag.sort_by(|a, b| a.mach.total_cmp(&b.mach));
+            extended |= lift.iter().chain(&drag).any(|c| !c.is_full_circle());
+            let lift: Vec<Curve> = lift.iter().map(|c| c.extended(Coefficient::Lift)).collect();
+            let drag: Vec<Curve> = drag.iter().map(|c| c.extended(Coefficient::Drag)).collect();
+            sets.push((lift, drag));
+        }
+        let curves = || sets.iter().flat_map(|(l, d)| l.iter().chain(d));
+        let mach = union(curves().map(|c| c.mach).collect());
+        let alpha_deg = union(curves().flat_map(|c| c.alpha_deg.iter().copied()).collect());
         let na = alpha_deg.len();
         if mach.len() > MAX_TABLE_MACHS {
             return Err(format!("the table holds {} Mach numbers; at most {MAX_TABLE_MACHS}", mach.len()));
         }
-        if na.saturating_mul(mach.len()) > MAX_TABLE_VALUES {
+        if na.saturating_mul(mach.len()).saturating_mul(sets.len()) > MAX_TABLE_VALUES {
             return Err(format!("the table holds more than {MAX_TABLE_VALUES} values"));
         }
-        let mut cl = Vec::with_capacity(na * mach.len());
-        let mut cd = Vec::with_capacity(na * mach.len());
-        for &m in &mach {
-            cl.extend(alpha_deg.iter().map(|&a| across_mach(&lift, m, a)));
-            cd.extend(alpha_deg.iter().map(|&a| across_mach(&drag, m, a) + cd_offset));
+        let mut cl = Vec::with_capacity(na * mach.len() * sets.len());
+        let mut cd = Vec::with_capacity(na * mach.len() * sets.len());
+        for (lift, drag) in &sets {
+            for &m in &mach {
+                cl.extend(alpha_deg.iter().map(|&a| across_mach(lift, m, a)));
+                cd.extend(alpha_deg.iter().map(|&a| across_mach(drag, m, a) + cd_offset));
+            }
         }
         let mut alpha: Vec<f64> = alpha_deg.iter().map(|a| a.to_radians()).collect();
         alpha[0] = -PI;
@@ -240,10 +296,11 @@ impl PolarTable {
             stall_hi: Vec::new(),
             extended,
             nominal: Nominal { lift_slope: 0.0, alpha0: 0.0, cl_max: 0.0, cl_min: 0.0 },
-            re: None,
+            re,
+            re_scaling: None,
         };
         let mut nominal = None;
-        for m in 0..t.mach.len() {
+        for m in 0..t.mach.len() * sets.len() {
             let (alpha0, lo, hi) = t.attached_range(m);
             t.stall_lo.push(lo);
             t.stall_hi.push(hi);
@@ -270,7 +327,19 @@ impl PolarTable {
         Ok(t)
     }
 
-    /// Zero-lift angle and stall angles (lo, hi) [rad] of Mach row `m`: the rising zero
+    /// Number of Re rows (one below two Reynolds numbers).
+    pub fn re_rows(&self) -> usize {
+        self.re.len().max(1)
+    }
+
+    /// Whether the table's loads depend on the Reynolds number (several Re rows, or a
+    /// drag scaling).
+    pub fn depends_on_re(&self) -> bool {
+        self.re.len() > 1 || self.re_scaling.is_some()
+    }
+
+    /// Zero-lift angle and stall angles (lo, hi) [rad] of row `m` (Re row times Mach
+    /// rows plus Mach row): the rising zero
     /// crossing of cl nearest 0 deg within +-`STALL_WINDOW_DEG` (0 when there is none),
     /// and the angles of the largest and smallest cl node within `STALL_WINDOW_DEG` above
     /// and below it.
@@ -340,10 +409,11 @@ pub struct PolarCurves {
 }
 
 impl PolarCurves {
-    /// The evaluated table of a single Reynolds number's curves: exactly
-    /// [`PolarTable::build`] of them, with their Reynolds number. Curves at several
-    /// Reynolds numbers are refused (one line) until the interpolation in Re is built;
-    /// errors are phrased for the user (the caller adds the file and line).
+    /// The evaluated table of the curves: one Reynolds number's curves give exactly
+    /// [`PolarTable::build`] of them, with their Reynolds number; curves at several
+    /// Reynolds numbers (each given, distinct, at most [`MAX_TABLE_RES`]) give one Re
+    /// row each, in increasing Re. Errors are phrased for the user (the caller adds the
+    /// file and line).
     pub fn table(&self, cd_offset: f64) -> Result<PolarTable, String> {
         match self.sets.as_slice() {
             [] => Err("the table holds no curves".into()),
@@ -355,17 +425,37 @@ impl PolarCurves {
                     one.drag.clone(),
                     cd_offset,
                 )?;
-                t.re = one.re;
+                t.re = one.re.into_iter().collect();
                 Ok(t)
             }
             sets => {
-                let res: Vec<String> =
-                    sets.iter().map(|s| s.re.map_or("none given".into(), |re| format!("{re:e}"))).collect();
-                Err(format!(
-                    "this table holds {} Reynolds numbers ({}); Reynolds-number interpolation is not built yet: give the curves of one Reynolds number",
-                    sets.len(),
-                    res.join(", ")
-                ))
+                if sets.len() > MAX_TABLE_RES {
+                    return Err(format!(
+                        "the table holds {} Reynolds numbers; at most {MAX_TABLE_RES}",
+                        sets.len()
+                    ));
+                }
+                let mut rows: Vec<(f64, &ReynoldsCurves)> = Vec::with_capacity(sets.len());
+                for (k, s) in sets.iter().enumerate() {
+                    let re = s.re.ok_or_else(|| {
+                        format!(
+                            "table {} (line {}) gives no Reynolds number: a table of several Reynolds numbers needs one for each",
+                            k + 1,
+                            s.line
+                        )
+                    })?;
+                    rows.push((re, s));
+                }
+                rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+                if let Some(w) = rows.windows(2).find(|w| w[0].0 == w[1].0) {
+                    return Err(format!(
+                        "two tables (lines {} and {}) have the same Reynolds number {:e}",
+                        w[0].1.line, w[1].1.line, w[0].0
+                    ));
+                }
+                let re = rows.iter().map(|r| r.0).collect();
+                let curves = rows.iter().map(|(_, s)| (s.lift.clone(), s.drag.clone())).collect();
+                PolarTable::build_rows(self.file.clone(), self.format, curves, re, cd_offset)
             }
         }
     }
@@ -430,7 +520,7 @@ mod tests {
     }
 
     #[test]
-    fn curves_at_one_reynolds_number_build_the_table_others_are_refused() {
+    fn curves_at_one_reynolds_number_build_the_table_as_before() {
         let a = [-10.0, 0.0, 10.0];
         let set = |re: Option<f64>| ReynoldsCurves {
             re,
@@ -448,11 +538,47 @@ mod tests {
             0.001,
         )
         .unwrap();
-        assert_eq!(t, PolarTable { re: Some(2e5), ..built });
-        let three = PolarCurves { sets: vec![set(Some(5e4)), set(Some(1e5)), set(None)], ..one };
+        assert_eq!(t, PolarTable { re: vec![2e5], ..built });
+        let three = PolarCurves { sets: vec![set(Some(5e4)), set(Some(1e5)), set(None)], ..one.clone() };
         let e = three.table(0.0).unwrap_err();
-        assert!(e.starts_with("this table holds 3 Reynolds numbers (5e4, 1e5, none given)"), "{e}");
-        assert!(e.contains("not built yet"), "{e}");
+        assert!(e.starts_with("table 3 (line 3) gives no Reynolds number"), "{e}");
+        let twice = PolarCurves { sets: vec![set(Some(5e4)), set(Some(5e4))], ..one.clone() };
+        assert!(twice.table(0.0).unwrap_err().contains("the same Reynolds number 5e4"));
         assert!(PolarCurves { sets: Vec::new(), ..three }.table(0.0).is_err());
+    }
+
+    /// Several Reynolds numbers: one row each in increasing Re, on the union of the
+    /// rows' angles, each row exactly its own curves (linear between its nodes).
+    #[test]
+    fn curves_at_several_reynolds_numbers_make_one_row_each() {
+        let set = |re: f64, line: usize, a: &[f64], cl: &[f64]| ReynoldsCurves {
+            re: Some(re),
+            line,
+            lift: vec![curve(a, cl)],
+            drag: vec![curve(a, &vec![0.01; a.len()])],
+        };
+        let c = PolarCurves {
+            file: "t.dat".into(),
+            format: "AeroDyn",
+            sets: vec![
+                set(2e5, 20, &[-10.0, 0.0, 10.0], &[-1.0, 0.0, 1.0]),
+                set(5e4, 3, &[-10.0, 5.0, 10.0], &[-0.8, 0.4, 0.8]),
+            ],
+        };
+        let t = c.table(0.0).unwrap();
+        assert_eq!(t.re, vec![5e4, 2e5]);
+        assert_eq!((t.re_rows(), t.mach.len()), (2, 1));
+        let na = t.alpha.len();
+        assert_eq!(t.cl.len(), 2 * na);
+        assert_eq!(t.stall_hi.len(), 2);
+        let at = |q: usize, deg: f64| {
+            let i = t.alpha.iter().position(|&x| (x - deg.to_radians()).abs() < 1e-12).unwrap();
+            t.cl[q * na + i]
+        };
+        // Row 0 is the 5e4 set: 0.4 at 5 deg, and -0.8 + 0.8 * 10/15 at 0 deg.
+        assert!((at(0, 5.0) - 0.4).abs() < 1e-15 && (at(0, 0.0) - (-0.8 + 0.08 * 10.0)).abs() < 1e-15);
+        // Row 1 is the 2e5 set, sampled at the other set's 5 deg node: 0.5.
+        assert!((at(1, 5.0) - 0.5).abs() < 1e-15 && at(1, 0.0) == 0.0);
+        assert!(t.depends_on_re());
     }
 }

@@ -44,7 +44,8 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
     let alpha = theta - phi;
     let loss = prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs());
     let mach = d.tip_mach() * r / cos_phi.abs().max(1e-12);
-    let sec = section(d, alpha, mach);
+    let re = d.re_per_sigma() * st.sigma * r / cos_phi.abs().max(1e-12);
+    let sec = section(d, alpha, mach, re);
     let (cn, cq) = if d.small_angle {
         (sec.cl, sec.cl * phi + sec.cd)
     } else {
@@ -397,6 +398,7 @@ pub fn evaluate_hover(d: &Design) -> DesignResult {
         torque_nm: cp * d.thrust_scale_n() * d.radius_m,
         induced_velocity_mps: loads.lambda_i_mean * d.tip_speed_mps,
         tip_mach: d.tip_mach(),
+        re_75: d.re_75(),
         max_alpha_deg: loads.max_alpha.to_degrees(),
         stall_fraction: loads.stall_fraction,
         status: bits,

@@ -170,8 +170,9 @@ impl<'a> Disk<'a> {
             (up.atan2(ut), u2, sin_phi, cos_phi)
         };
         let mach = d.tip_mach() * u2.sqrt();
+        let re = d.re_per_sigma() * st.sigma * u2.sqrt();
         let alpha = theta - phi;
-        let sec = section(d, alpha, mach);
+        let sec = section(d, alpha, mach, re);
         let (cn, cq) = if d.small_angle {
             (sec.cl, sec.cl * phi + sec.cd)
         } else {

@@ -94,7 +94,8 @@ pub fn evaluate_forward(
     let cp_induced = l.cp_induced + cp_climb;
     let cp_parasite = mu * (ct * s.alpha.tan() - l.ch);
     let lambda_0 = disk.lambda_0(&s);
-    let kappa = (ct > 0.0).then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
+    let kappa = (ct > crate::cpu::hover::KAPPA_CT_MIN)
+        .then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
     let effective = cp - cp_parasite;
     let scale = d.thrust_scale_n();
     let airspeed = mu * d.tip_speed_mps / s.alpha.cos();
@@ -112,6 +113,7 @@ pub fn evaluate_forward(
         torque_nm: cp * scale * d.radius_m,
         induced_velocity_mps: l.lambda_i_mean * d.tip_speed_mps,
         tip_mach: d.tip_mach(),
+        re_75: d.re_75(),
         max_alpha_deg: l.max_alpha.to_degrees(),
         stall_fraction: l.stall_fraction,
         status: bits,

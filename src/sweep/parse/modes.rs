@@ -15,6 +15,7 @@ impl Parser<'_> {
     /// The mode with its settings, after its rules (`control`: how the collective is set).
     pub(super) fn mode(&self, raw: &RawSweep, control: Control) -> Result<Mode, InputError> {
         let mode_at = raw.mode.map_or(0, |m| m.at);
+        self.zero_thrust_rules(raw)?;
         let mode = match raw.mode_kind() {
             ModeKind::Hover => {
                 self.hover_rules(raw)?;
@@ -30,6 +31,20 @@ impl Parser<'_> {
             self.forward_only_params(raw)?;
         }
         Ok(mode)
+    }
+
+    /// A zero thrust target (`thrust_coefficient = 0`) is a hover point: the forward
+    /// trim scales its tolerances with the target, and propulsive trim (`tan alpha_tpp =
+    /// (D + H) / W`, the cruise points of a mission) has no disk angle without a weight.
+    fn zero_thrust_rules(&self, raw: &RawSweep) -> Result<(), InputError> {
+        match raw.values.get(&Param::ThrustCoefficient) {
+            Some((values, offset)) if raw.mode_kind() != ModeKind::Hover && values.contains(&0.0) => Err(self.err(
+                *offset,
+                "operating.thrust_coefficient",
+                "a zero thrust target is a hover point (mode \"hover\"); forward flight and missions need thrust_coefficient > 0",
+            )),
+            _ => Ok(()),
+        }
     }
 
     /// Hover refuses the inflow model of forward flight.

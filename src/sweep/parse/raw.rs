@@ -8,6 +8,7 @@ use crate::error::InputError;
 use crate::model::mode::ModeKind;
 use crate::model::options::{ForwardInflow, TwistKind};
 use crate::model::params::{Param, Section};
+use crate::model::table::ReScaling;
 use std::collections::BTreeMap;
 
 /// A value read from the sweep file, with the offset of its text.
@@ -41,6 +42,8 @@ pub(super) struct RawSweep<'t, 'i> {
     /// The end of `table`'s string in the text (its span is `table.at .. table_end`).
     pub(super) table_end: usize,
     pub(super) cd_offset: Option<At<f64>>,
+    /// `[airfoil] re_scaling = { re_ref, exponent }`.
+    pub(super) re_scaling: Option<At<ReScaling>>,
     /// `[airfoil] format` and `angle_unit` (key, value): the table reader's keys.
     pub(super) table_keys: Vec<(&'t str, &'t Item<'i>)>,
     pub(super) tip_loss: Option<bool>,
@@ -144,6 +147,9 @@ impl Parser<'_> {
                 (Section::Airfoil, "cd_offset") => {
                     raw.cd_offset = Some(At { value: self.number(value, &full)?, at })
                 }
+                (Section::Airfoil, "re_scaling") => {
+                    raw.re_scaling = Some(At { value: self.re_scaling(value, &full)?, at })
+                }
                 (Section::Operating, "tip_loss") => {
                     raw.tip_loss = Some(self.choice(value, &full, sk, TIP_LOSS)?)
                 }
@@ -191,7 +197,9 @@ fn known_keys(section: Section) -> String {
     let mut keys: Vec<&str> = Param::ALL.iter().filter(|p| p.section() == section).map(|p| p.key()).collect();
     keys.extend(match section {
         Section::Rotor => &["twist_kind"][..],
-        Section::Airfoil => &["compressibility", "table", "cd_offset", "format", "angle_unit"][..],
+        Section::Airfoil => {
+            &["compressibility", "table", "cd_offset", "re_scaling", "format", "angle_unit"][..]
+        }
         Section::Operating => &["tip_loss", "hub_loss", "swirl", "inflow"][..],
     });
     keys.join(", ")

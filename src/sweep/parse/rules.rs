@@ -56,8 +56,16 @@ impl Parser<'_> {
         }
     }
 
-    /// Where density and speed of sound come from: ISA at `altitude_m`, or both given.
+    /// Where density and speed of sound come from: ISA at `altitude_m`, or both given
+    /// (with `viscosity_pa_s` optionally: only beside a given density).
     pub(super) fn atmosphere(&self, raw: &RawSweep) -> Result<AtmosphereSource, InputError> {
+        if raw.has(Param::ViscosityPaS) && !raw.has(Param::DensityKgm3) {
+            return Err(self.err(
+                raw.at(Param::ViscosityPaS),
+                "operating.viscosity_pa_s",
+                "viscosity_pa_s belongs to a given atmosphere: give density_kgm3 and sound_speed_mps too (ISA at altitude_m has Sutherland's viscosity)",
+            ));
+        }
         match (raw.has(Param::DensityKgm3), raw.has(Param::SoundSpeedMps)) {
             (false, false) => Ok(AtmosphereSource::Isa),
             (true, true) if raw.has(Param::AltitudeM) => Err(self.err(
@@ -88,6 +96,13 @@ impl Parser<'_> {
                 return Err(self.err(
                     c.at,
                     "airfoil.cd_offset",
+                    "applies to a tabulated polar only: give `table` too",
+                ));
+            }
+            if let Some(c) = &raw.re_scaling {
+                return Err(self.err(
+                    c.at,
+                    "airfoil.re_scaling",
                     "applies to a tabulated polar only: give `table` too",
                 ));
             }

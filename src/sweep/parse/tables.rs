@@ -1,12 +1,12 @@
 //! `[airfoil] table = "FILE"`: where the file is (beside the sweep file, or the copy a
 //! shard folder carries), reading it, and the keys of its reader: `cd_offset`, `format`
-//! and `angle_unit`.
+//! and `angle_unit`, and the drag scaling of a single-Re table, `re_scaling`.
 
 use super::raw::{At, RawSweep};
 use super::{Item, Parser};
 use crate::error::InputError;
 use crate::model::params::{Param, ParamValues};
-use crate::model::table::PolarTable;
+use crate::model::table::{PolarTable, ReScaling, TABLE_RE_MAX};
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
 use crate::sweep::table::{AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
@@ -15,6 +15,8 @@ use std::sync::Arc;
 
 /// Bounds of `[airfoil] cd_offset`.
 pub const CD_OFFSET_BOUNDS: (f64, f64) = (-1.0, 1.0);
+/// Bounds of `re_scaling`'s `exponent`.
+pub const RE_EXPONENT_BOUNDS: (f64, f64) = (0.0, 1.0);
 
 impl Parser<'_> {
     /// Refuses the reader's keys `keys` (`[airfoil] format`, `angle_unit`: key, value)
@@ -27,6 +29,48 @@ impl Parser<'_> {
                 "applies to a tabulated polar only: give `table` too",
             )),
             None => Ok(()),
+        }
+    }
+
+    /// `re_scaling = { re_ref, exponent }` (both required; `re_ref` > 0 and at most
+    /// `TABLE_RE_MAX`, `exponent` within `RE_EXPONENT_BOUNDS`).
+    pub(super) fn re_scaling(&self, item: &Item, key: &str) -> Result<ReScaling, InputError> {
+        let t = self.table(item, key)?;
+        let (mut re_ref, mut exponent) = (None, None);
+        for (k, v) in t.iter() {
+            let name = k.get_ref().as_ref();
+            let full = format!("{key}.{name}");
+            let x = self.number(v, &full)?;
+            match name {
+                "re_ref" if x > 0.0 && x <= TABLE_RE_MAX => re_ref = Some(x),
+                "re_ref" => {
+                    return Err(self.err(
+                        v.span().start,
+                        &full,
+                        format!("value {x} out of range: re_ref must be > 0 and <= {TABLE_RE_MAX:e}"),
+                    ))
+                }
+                "exponent" if (RE_EXPONENT_BOUNDS.0..=RE_EXPONENT_BOUNDS.1).contains(&x) => exponent = Some(x),
+                "exponent" => {
+                    return Err(self.err(
+                        v.span().start,
+                        &full,
+                        format!(
+                            "value {x} out of range: exponent must be >= {} and <= {} (0.5 laminar, about 0.2 turbulent)",
+                            RE_EXPONENT_BOUNDS.0, RE_EXPONENT_BOUNDS.1
+                        ),
+                    ))
+                }
+                _ => return Err(self.unknown(k, &full, "re_ref, exponent")),
+            }
+        }
+        match (re_ref, exponent) {
+            (Some(re_ref), Some(exponent)) => Ok(ReScaling { re_ref, exponent }),
+            _ => Err(self.err(
+                item.span().start,
+                key,
+                "give both re_ref and exponent: re_scaling = { re_ref = 1e6, exponent = 0.2 } scales cd by (re_ref / Re)^exponent",
+            )),
         }
     }
 
@@ -55,8 +99,22 @@ impl Parser<'_> {
         base: &mut ParamValues,
     ) -> Result<(Option<Arc<PolarTable>>, Vec<InputFile>), InputError> {
         let Some(file) = &raw.table else { return Ok((None, Vec::new())) };
-        let (t, mut input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
+        let (mut t, mut input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
         input.span = file.at..raw.table_end;
+        if let Some(s) = &raw.re_scaling {
+            if t.re.len() > 1 {
+                return Err(self.err(
+                    s.at,
+                    "airfoil.re_scaling",
+                    format!(
+                        "applies to a table of one Reynolds number; {} holds {} and is interpolated in Re (remove re_scaling)",
+                        file.value,
+                        t.re.len()
+                    ),
+                ));
+            }
+            t.re_scaling = Some(s.value);
+        }
         base[Param::LiftSlope.index()] = t.nominal.lift_slope;
         base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
         base[Param::ClMax.index()] = t.nominal.cl_max;

@@ -21,10 +21,10 @@ fn csv_exact_at_nodes_and_linear_between() {
     let t = parse(CSV).unwrap();
     assert_eq!(t.format, "CSV");
     for (a, cl, cd) in [(-10.0, -1.0, 0.02), (0.0, 0.0, 0.01), (10.0, 1.0, 0.02)] {
-        let s = table_polar(&t, f64::to_radians(a), 0.3);
+        let s = table_polar(&t, f64::to_radians(a), 0.3, 0.0);
         assert!((s.cl - cl).abs() < 1e-12 && (s.cd - cd).abs() < 1e-12, "{a}: {s:?}");
     }
-    let s = table_polar(&t, 2.5f64.to_radians(), 0.0);
+    let s = table_polar(&t, 2.5f64.to_radians(), 0.0, 0.0);
     assert!((s.cl - 0.25).abs() < 1e-12 && (s.cd - 0.0125).abs() < 1e-12, "{s:?}");
     assert!(t.extended);
 }
@@ -35,7 +35,7 @@ fn csv_with_mach_interpolates_linearly_in_mach_and_clamps() {
     let t = parse(text).unwrap();
     assert_eq!(t.mach, vec![0.2, 0.6]);
     assert!(!t.extended);
-    let at = |m: f64| table_polar(&t, 0.0, m);
+    let at = |m: f64| table_polar(&t, 0.0, m, 0.0);
     assert!((at(0.4).cl - 0.2).abs() < 1e-12 && (at(0.4).cd - 0.025).abs() < 1e-12);
     assert!((at(0.0).cl - 0.0).abs() < 1e-12 && (at(0.9).cl - 0.4).abs() < 1e-12);
 }
@@ -45,7 +45,7 @@ fn xfoil_csv_reads_as_published() {
     let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/airfoils/naca0015_xfoil_re200k_ncrit5.csv");
     let Ok(text) = std::fs::read_to_string(p) else { return };
     let t = parse(&text).unwrap();
-    let s = table_polar(&t, 7f64.to_radians(), 0.1);
+    let s = table_polar(&t, 7f64.to_radians(), 0.1, 0.0);
     assert!(s.cl > 0.6 && s.cl < 1.0 && !s.stalled, "{s:?}");
     assert!(t.extended && t.stall_hi[0].to_degrees() > 10.0);
 }
@@ -58,9 +58,9 @@ fn text_format_reads_the_ccblade_file() {
     assert_eq!(t.format, "CCBlade");
     assert!(!t.extended);
     // Nodes of the file: 180 0.0 0.001 and -174.92857142857144 0.25007462966349114 0.005166086475097268.
-    let s = table_polar(&t, std::f64::consts::PI, 0.0);
+    let s = table_polar(&t, std::f64::consts::PI, 0.0, 0.0);
     assert!((s.cl - 0.0).abs() < 1e-12 && (s.cd - 0.001).abs() < 1e-12);
-    let s = table_polar(&t, (-174.92857142857144f64).to_radians(), 0.5);
+    let s = table_polar(&t, (-174.92857142857144f64).to_radians(), 0.5, 0.0);
     assert!((s.cl - 0.25007462966349114).abs() < 1e-12 && (s.cd - 0.005166086475097268).abs() < 1e-12);
     assert!(s.stalled);
     assert!((t.nominal.lift_slope - 6.0).abs() < 1.0, "{:?}", t.nominal);
@@ -73,7 +73,7 @@ fn c81_whitespace_and_fixed_width() {
     let t = parse(C81_WS).unwrap();
     assert_eq!(t.format, "C81");
     assert_eq!(t.mach, vec![0.3, 0.6]);
-    let s = table_polar(&t, 0.0, 0.45);
+    let s = table_polar(&t, 0.0, 0.45, 0.0);
     assert!((s.cl - 0.15).abs() < 1e-12 && (s.cd - 0.015).abs() < 1e-12, "{s:?}");
     // Classic layout: name in 30 columns, I2 counts, F7 fields that run together.
     let f7 = |v: &[f64]| v.iter().map(|x| format!("{x:7.4}")).collect::<String>();
@@ -89,7 +89,7 @@ fn c81_whitespace_and_fixed_width() {
     let t = parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
     assert_eq!(t.format, "C81");
     // (-180 deg wraps to +180: just above it.)
-    let s = table_polar(&t, -std::f64::consts::PI + 1e-12, 0.6);
+    let s = table_polar(&t, -std::f64::consts::PI + 1e-12, 0.6, 0.0);
     assert!((s.cl + 0.0456).abs() < 1e-9 && (s.cd - 0.0456).abs() < 1e-9, "{s:?}");
 }
 
@@ -106,7 +106,7 @@ fn c81_continuation_lines_after_nine_values() {
     }
     let t = parse(&text).unwrap_or_else(|e| panic!("{e}\n{text}"));
     assert_eq!(t.mach.len(), 11);
-    assert!((table_polar(&t, 0.0, 0.55).cl - 0.55).abs() < 1e-6);
+    assert!((table_polar(&t, 0.0, 0.55, 0.0).cl - 0.55).abs() < 1e-6);
 }
 
 #[test]
@@ -145,7 +145,7 @@ fn sweep_keys_of_a_table() {
     let t = s.table.as_ref().unwrap();
     assert!((s.base[crate::model::params::Param::LiftSlope.index()] - t.nominal.lift_slope).abs() < 1e-15);
     assert!(!s.options.compressibility);
-    assert!((table_polar(t, 0.0, 0.0).cd - (0.0072009427609759 + 0.014)).abs() < 1e-9);
+    assert!((table_polar(t, 0.0, 0.0, 0.0).cd - (0.0072009427609759 + 0.014)).abs() < 1e-9);
     let d = s.design(0);
     assert!(d.table.is_some());
     for (airfoil, numerics, needle) in [
@@ -165,7 +165,7 @@ fn csv_lines_count_comments_blank_lines_and_quotes() {
     let text = "# a comment, with commas\n\n\"alpha\",\"cl\",\"cd\",\"note\"\n# c2\n-10,-1.0,0.02,\"a, b\"\n\n0,0.0,0.01,x\n5,NaN,0.02,y\n";
     fault(text, 8, "(read as CSV) cl `NaN` is not a finite number");
     let t = parse("Mach,0.3\nReynolds number,5e5\nalpha,cl,cd\n-10,-1,0.02\n10,1,0.02\n").unwrap();
-    assert_eq!((t.mach.clone(), t.re), (vec![0.3], Some(5e5)));
+    assert_eq!((t.mach.clone(), t.re), (vec![0.3], vec![5e5]));
     fault("Re,-5\nalpha,cl,cd\n-10,-1,0.02\n10,1,0.02\n", 1, "Reynolds number -5 is outside");
     fault(
         "re,alpha,cl,cd\n2e5,-10,-1,0.02\n3e5,10,1,0.02\n",
@@ -177,10 +177,10 @@ fn csv_lines_count_comments_blank_lines_and_quotes() {
 #[test]
 fn ccblade_variants_old_mac_line_ends_and_one_number_line() {
     let t = parse("name, with commas\r1e6\r0.0\r-10 -1 0.02\r0 0 0.01\r10 1 0.02\r").unwrap();
-    assert_eq!((t.format, t.re), ("CCBlade", Some(1e6)));
+    assert_eq!((t.format, t.re), ("CCBlade", vec![1e6]));
     // One line of one number: the Reynolds number; tabs between the values.
     let t = parse("name\n2e5\n-10\t-1\t0.02\n10\t1\t0.02\n").unwrap();
-    assert_eq!((t.re, t.mach.clone()), (Some(2e5), vec![0.0]));
+    assert_eq!((t.re, t.mach.clone()), (vec![2e5], vec![0.0]));
     fault(
         "name\nabc\n-10 -1 0.02\n10 1 0.02\n",
         2,
@@ -201,7 +201,7 @@ fn aerodyn(tables: &[(&str, &str)]) -> String {
 #[test]
 fn aerodyn_keywords_and_its_refusals() {
     let t = parse(&aerodyn(&[("0.5", "Ctrl")])).unwrap();
-    assert_eq!((t.format, t.re), ("AeroDyn", Some(5e5)));
+    assert_eq!((t.format, t.re), ("AeroDyn", vec![5e5]));
     let two = aerodyn(&[("0.5", "UserProp"), ("0.5", "UserProp")]);
     fault(&two, 11, "(read as AeroDyn) table 2 has the Reynolds number of table 1 (0.5 million): tables that differ by UserProp only are not read");
     fault(
@@ -226,9 +226,9 @@ fn xfoil_layouts_sorted_rows_and_refusals() {
     let ruled = "  alpha    CL        CD\n ------ -------- ---------\n   0.000   0.0000   0.01000\n  10.000   1.0000   0.02000\n   0.000   0.5000   0.01000\n -10.000  -1.0000   0.02000\n";
     assert_eq!(detect(ruled), Some(TableFormat::Xfoil));
     let t = parse(ruled).unwrap();
-    assert_eq!(t.re, None);
+    assert!(t.re.is_empty());
     // Sorted, and the repeated 0 deg keeps its first row.
-    let s = table_polar(&t, 0.0, 0.0);
+    let s = table_polar(&t, 0.0, 0.0, 0.0);
     assert!(s.cl.abs() < 1e-12 && (s.cd - 0.01).abs() < 1e-12, "{s:?}");
     let type4 = "xflr5 v6.47\n\n Calculated polar for: X\n\n  alpha     Re      CL        CD\n ------- -------- -------- ---------\n   2.000   100000   0.2000   0.01000\n   2.000   200000   0.2100   0.00900\n";
     fault(type4, 5, "(read as XFLR5) a column of Reynolds numbers");
