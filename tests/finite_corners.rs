@@ -109,6 +109,10 @@ fn cases(p: Param) -> Vec<(String, String)> {
             Param::SoundSpeedMps => {
                 vec![("hover", set(hover("thrust_coefficient = 0.006"), &[("density_kgm3", "1.2")]))]
             }
+            Param::ViscosityPaS => {
+                let given = [("density_kgm3", "1.2"), ("sound_speed_mps", "340.0")];
+                vec![("hover", set(hover("thrust_coefficient = 0.006"), &given))]
+            }
             // |climb speed| <= 10 tip speeds: at the largest tip speed, the key's own bounds.
             Param::ClimbSpeedMps => {
                 let mut k = set(hover("collective_deg = 8.0"), &[]);
