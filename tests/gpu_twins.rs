@@ -262,6 +262,8 @@ fn random_design(r: &mut impl Rng) -> Design<'static> {
         tip_speed_mps: f(r.random_range(150.0..240.0)),
         density_kgm3: f(r.random_range(0.9..1.3)),
         sound_speed_mps: f(r.random_range(320.0..345.0)),
+        // Sea-level air; the parametric polar does not read the Reynolds number.
+        viscosity_pa_s: f(1.7894e-5),
         lambda_c: f(climb),
         ct_target: Some(0.007),
         collective: None,
@@ -306,7 +308,7 @@ fn design_words(d: &Design) -> [[f32; 4]; 6] {
         [g(d.sound_speed_mps), g(d.lambda_c), g(d.ct_target.unwrap_or(0.0)), g(d.collective.unwrap_or(0.0))],
         [g(p.lift_slope), g(p.alpha0), g(p.cd0), g(p.cd1)],
         [g(p.cd2), g(p.cl_max), g(p.cl_min), g(p.mach_crit)],
-        [flags as f32, d.radial_stations as f32, 0.0, 0.0],
+        [flags as f32, d.radial_stations as f32, g(d.viscosity_pa_s), 0.0],
     ]
 }
 

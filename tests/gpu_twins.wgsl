@@ -37,7 +37,7 @@ fn twin_design(base: u32) -> Design {
     let v2 = twin_in[base + 2u];
     let v5 = twin_in[base + 5u];
     let flags = u32(v5.x);
-    return Design(v0.x, v0.y, v0.z, v0.w, twin_bit(flags, TWIN_IDEAL_TWIST), v1.x, v1.y, v1.z, v1.w, v2.x, v2.y,
+    return Design(v0.x, v0.y, v0.z, v0.w, twin_bit(flags, TWIN_IDEAL_TWIST), v1.x, v1.y, v1.z, v1.w, v2.x, v5.z, v2.y,
         twin_bit(flags, TWIN_TRIMMED), v2.z, v2.w, twin_polar(base), twin_bit(flags, TWIN_TIP_LOSS),
         twin_bit(flags, TWIN_HUB_LOSS), twin_bit(flags, TWIN_SWIRL), twin_bit(flags, TWIN_SMALL_ANGLE), u32(v5.y));
 }

@@ -128,7 +128,7 @@ fn element_flow(disk: &Disk, ring: &Ring, trig: (f64, f64), s: &State, lambda: f
     } else {
         0.0
     };
-    let sec = section(d, el.alpha, d.tip_mach() * u);
+    let sec = section(d, el.alpha, d.tip_mach() * u, d.re_per_sigma() * ring.st.sigma * u);
     let chord = chord_m(d, ring.st.sigma);
     ElementFlow {
         theta,
