@@ -430,13 +430,10 @@ fn evaluate_hover(d: Design) -> SharedRecord {
     }
     let ct = loads.ct;
     let cp = loads.cq;
-    let scale = thrust_scale_n(d);
     var rec: SharedRecord;
     rec.status = bits;
     set_shared(&rec, COL_COLLECTIVE_DEG, theta_75 / DEG_TO_RAD);
-    set_shared(&rec, COL_CT, ct);
-    set_shared(&rec, COL_CP, cp);
-    set_shared(&rec, COL_CT_OVER_SIGMA, ct / d.solidity);
+    set_design_columns(&rec, d, ct, cp);
     if d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0 {
         // ct^1.5 as ct sqrt(ct) (ct > 0).
         set_shared(&rec, COL_FIGURE_OF_MERIT, ct * sqrt(ct) / sqrt(2.0) / cp);
@@ -448,16 +445,9 @@ fn evaluate_hover(d: Design) -> SharedRecord {
     }
     set_shared(&rec, COL_CP_INDUCED, loads.cp_induced);
     set_shared(&rec, COL_CP_PROFILE, cp - loads.cp_induced);
-    set_shared(&rec, COL_THRUST_N, ct * scale);
-    set_shared(&rec, COL_POWER_KW, cp * scale * d.tip_speed_mps / 1000.0);
-    set_shared(&rec, COL_TORQUE_NM, cp * scale * d.radius_m);
     set_shared(&rec, COL_INDUCED_VELOCITY_MPS, loads.lambda_i_mean * d.tip_speed_mps);
-    set_shared(&rec, COL_TIP_MACH, tip_mach(d));
-    set_shared(&rec, COL_RE_75, re_75(d));
     set_shared(&rec, COL_MAX_ALPHA_DEG, loads.max_alpha / DEG_TO_RAD);
     set_shared(&rec, COL_STALL_FRACTION, loads.stall_fraction);
-    set_shared(&rec, COL_RPM, rpm(d));
-    set_shared(&rec, COL_CHORD_M, chord_75_m(d));
     return rec;
 }
 

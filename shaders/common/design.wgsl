@@ -186,6 +186,22 @@ fn theta_slope(d: Design, r: f32) -> f32 {
     return 1.0;
 }
 
+// The columns that follow from the design and its CT and CP alone (twin of
+// `Design::design_columns`), written into a record by both kernels.
+fn set_design_columns(rec: ptr<function, SharedRecord>, d: Design, ct: f32, cp: f32) {
+    let scale = thrust_scale_n(d);
+    set_shared(rec, COL_CT, ct);
+    set_shared(rec, COL_CP, cp);
+    set_shared(rec, COL_CT_OVER_SIGMA, ct / d.solidity);
+    set_shared(rec, COL_THRUST_N, ct * scale);
+    set_shared(rec, COL_POWER_KW, cp * scale * d.tip_speed_mps / 1000.0);
+    set_shared(rec, COL_TORQUE_NM, cp * scale * d.radius_m);
+    set_shared(rec, COL_TIP_MACH, tip_mach(d));
+    set_shared(rec, COL_RE_75, re_75(d));
+    set_shared(rec, COL_RPM, rpm(d));
+    set_shared(rec, COL_CHORD_M, chord_75_m(d));
+}
+
 // rho A (Omega R)^2 [N]: thrust per unit CT.
 fn thrust_scale_n(d: Design) -> f32 {
     return d.density_kgm3 * PI * d.radius_m * d.radius_m * d.tip_speed_mps * d.tip_speed_mps;

@@ -180,7 +180,6 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     let cp_induced = l.cp_induced + cp_climb;
     let cp_parasite = mu * (ct * tan(s.alpha) - l.ch);
     let lambda_0 = lambda_0_of(d, c, s);
-    let scale = thrust_scale_n(d);
     var rec: ForwardRecord;
     if loops_cut {
         rec.flags = RECORD_LOOPS_CUT;
@@ -188,25 +187,16 @@ fn forward_record(d: Design, c: FlightCase, t: TrimOutcome, loops_cut: bool) -> 
     var head: SharedRecord;
     head.status = bits;
     set_shared(&head, COL_COLLECTIVE_DEG, s.theta_75 / DEG_TO_RAD);
-    set_shared(&head, COL_CT, ct);
-    set_shared(&head, COL_CP, cp);
-    set_shared(&head, COL_CT_OVER_SIGMA, ct / d.solidity);
+    set_design_columns(&head, d, ct, cp);
     if ct > KAPPA_CT_MIN {
         // glauert_inflow > 0 for ct > 0; the floor only guards f32 underflow.
         set_shared(&head, COL_KAPPA, l.cp_induced / max(ct * glauert_inflow(ct, mu, lambda_0, 1.0), 1e-30));
     }
     set_shared(&head, COL_CP_INDUCED, cp_induced);
     set_shared(&head, COL_CP_PROFILE, cp - cp_induced - cp_parasite);
-    set_shared(&head, COL_THRUST_N, ct * scale);
-    set_shared(&head, COL_POWER_KW, cp * scale * d.tip_speed_mps / 1000.0);
-    set_shared(&head, COL_TORQUE_NM, cp * scale * d.radius_m);
     set_shared(&head, COL_INDUCED_VELOCITY_MPS, l.lambda_i_mean * d.tip_speed_mps);
-    set_shared(&head, COL_TIP_MACH, tip_mach(d));
-    set_shared(&head, COL_RE_75, re_75(d));
     set_shared(&head, COL_MAX_ALPHA_DEG, l.max_alpha / DEG_TO_RAD);
     set_shared(&head, COL_STALL_FRACTION, l.stall_fraction);
-    set_shared(&head, COL_RPM, rpm(d));
-    set_shared(&head, COL_CHORD_M, chord_75_m(d));
     rec.head = head;
     let airspeed = mu * d.tip_speed_mps / cos(s.alpha);
     set_forward(&rec, COL_AIRSPEED_MPS, airspeed);

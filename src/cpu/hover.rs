@@ -58,32 +58,22 @@ pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
     }
     let ct = loads.ct;
     let cp = loads.cq;
-    let scale = d.thrust_scale_n();
     let figure_of_merit =
         (d.lambda_c == 0.0 && ct > 0.0 && cp > 0.0).then(|| ct.powf(1.5) / 2f64.sqrt() / cp);
     let kappa = (ct > KAPPA_CT_MIN)
         .then(|| (loads.cp_induced - d.lambda_c * ct) / (ct * ideal_induced_inflow(ct, d.lambda_c)));
     DesignResult {
         collective_deg: theta_75.to_degrees(),
-        ct,
-        cp,
         cp_induced: loads.cp_induced,
         cp_profile: cp - loads.cp_induced,
-        ct_over_sigma: ct / d.solidity,
         figure_of_merit,
         kappa,
-        thrust_n: ct * scale,
-        power_kw: cp * scale * d.tip_speed_mps / 1000.0,
-        torque_nm: cp * scale * d.radius_m,
         induced_velocity_mps: loads.lambda_i_mean * d.tip_speed_mps,
-        tip_mach: d.tip_mach(),
-        re_75: d.re_75(),
         max_alpha_deg: loads.max_alpha.to_degrees(),
         stall_fraction: loads.stall_fraction,
-        rpm: d.rpm(),
-        chord_m: d.chord_75_m(),
         status: bits,
         forward: None,
         mission: None,
+        ..d.design_columns(ct, cp)
     }
 }

@@ -5,6 +5,7 @@
 use crate::model::atmosphere;
 use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
 use crate::model::params::{Param, ParamValues};
+use crate::model::schema::DesignResult;
 use crate::model::table::PolarTable;
 
 /// Parametric airfoil polar coefficients (docs/physics.md, "Parametric polar"), angles in radians.
@@ -208,6 +209,26 @@ impl Design<'_> {
             0.75 / r
         } else {
             1.0
+        }
+    }
+
+    /// A result holding the columns that follow from the design and its CT and CP alone
+    /// (CT, CP, CT/sigma, thrust, power, torque, tip Mach, Re at 0.75 R, rpm, chord), the
+    /// rest default: the base every evaluator completes. WGSL twin: `set_design_columns`.
+    pub fn design_columns(&self, ct: f64, cp: f64) -> DesignResult {
+        let scale = self.thrust_scale_n();
+        DesignResult {
+            ct,
+            cp,
+            ct_over_sigma: ct / self.solidity,
+            thrust_n: ct * scale,
+            power_kw: cp * scale * self.tip_speed_mps / 1000.0,
+            torque_nm: cp * scale * self.radius_m,
+            tip_mach: self.tip_mach(),
+            re_75: self.re_75(),
+            rpm: self.rpm(),
+            chord_m: self.chord_75_m(),
+            ..DesignResult::default()
         }
     }
 

@@ -98,27 +98,16 @@ pub fn evaluate_forward(
     let kappa = (ct > crate::cpu::hover::KAPPA_CT_MIN)
         .then(|| l.cp_induced / (ct * glauert_inflow(ct, mu, lambda_0, 1.0)));
     let effective = cp - cp_parasite;
-    let scale = d.thrust_scale_n();
     let airspeed = mu * d.tip_speed_mps / s.alpha.cos();
     DesignResult {
         collective_deg: s.theta_75.to_degrees(),
-        ct,
-        cp,
         cp_induced,
         cp_profile: cp - cp_induced - cp_parasite,
-        ct_over_sigma: ct / d.solidity,
         figure_of_merit: None,
         kappa,
-        thrust_n: ct * scale,
-        power_kw: cp * scale * d.tip_speed_mps / 1000.0,
-        torque_nm: cp * scale * d.radius_m,
         induced_velocity_mps: l.lambda_i_mean * d.tip_speed_mps,
-        tip_mach: d.tip_mach(),
-        re_75: d.re_75(),
         max_alpha_deg: l.max_alpha.to_degrees(),
         stall_fraction: l.stall_fraction,
-        rpm: d.rpm(),
-        chord_m: d.chord_75_m(),
         status: bits,
         forward: Some(ForwardOutputs {
             airspeed_mps: airspeed,
@@ -139,5 +128,6 @@ pub fn evaluate_forward(
             trim_iterations: t.iterations,
         }),
         mission: None,
+        ..d.design_columns(ct, cp)
     }
 }
