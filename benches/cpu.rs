@@ -31,7 +31,7 @@ fn rotor(control: &str) -> Sweep {
 /// Residual evaluations over every design of the bench grid, fixed collective and
 /// trimmed: per annulus, per design, and the trim's rotor passes per design.
 fn evaluations(_: &mut Criterion) {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = [zero; MAX_STATIONS];
     let mut warm = [WarmStart::default(); MAX_STATIONS];
     for (label, control) in
@@ -66,7 +66,7 @@ fn evaluations(_: &mut Criterion) {
 fn annulus(c: &mut Criterion) {
     let s = rotor("collective_deg = 10.0");
     let d = s.design(200);
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = [zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
     let mid = st[n / 2];

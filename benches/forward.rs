@@ -34,7 +34,7 @@ fn forward(c: &mut Criterion) {
     let p = s.design_params(0);
     let d = Design::new(&p, &s.options);
     let case = FlightCase::new(&p, settings);
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; 40];
     let n = stations(&d, &mut st);
     let (mut rings, mut trig) = (Vec::new(), Vec::new());

@@ -95,11 +95,14 @@ fn set_threads(threads: Option<usize>) -> anyhow::Result<()> {
 }
 
 /// Reads the sweep file at `path`, printing the notices about its tables (a polar
-/// table extended to the full circle) on stderr unless `quiet`.
+/// table extended to the full circle, stations outside a blade table) on stderr unless
+/// `quiet`.
 fn load(path: &Path, quiet: bool) -> anyhow::Result<crate::sweep::Sweep> {
     let s = parse::load(path)?;
-    if let (false, Some(notice)) = (quiet, parse::notice(&s)) {
-        eprintln!("{notice}");
+    if !quiet {
+        for notice in parse::notices(&s) {
+            eprintln!("{notice}");
+        }
     }
     Ok(s)
 }

@@ -47,7 +47,7 @@ struct Compared {
 fn compare(label: String, sweep: &Sweep, i: u64) -> Compared {
     let Mode::Forward(settings) = sweep.mode else { panic!("a forward sweep") };
     let p = sweep.design_params(i);
-    let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
+    let d = sweep.design_of(&p);
     let case = FlightCase::new(&p, settings);
     let new = evaluate_forward(&d, case, settings, &mut ForwardScratch::default());
     let old = oracle::evaluate(&d, &case, settings.azimuth_stations);
@@ -123,7 +123,7 @@ fn trimmed_state(r: &rotorsweep::model::schema::DesignResult) -> disk::State {
 
 /// Elements the coupled solver evaluates for design `d`: its passes over the disk.
 fn new_elements(d: &Design, case: FlightCase, azimuth: u32) -> u64 {
-    let zero = rotorsweep::cpu::annulus::Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = rotorsweep::cpu::annulus::Station::default();
     let mut st = vec![zero; d.radial_stations as usize];
     let n = rotorsweep::cpu::rotor::stations(d, &mut st);
     let (mut rings, mut trig) = (Vec::new(), Vec::new());

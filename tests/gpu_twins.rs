@@ -252,6 +252,7 @@ fn random_design(r: &mut impl Rng) -> Design<'static> {
         _ => r.random_range(-0.08..0.0),
     };
     Design {
+        blade: None,
         radius_m: f(r.random_range(3.0..9.0)),
         blades: f64::from(r.random_range(2..=5u32)),
         root_cutout: f(r.random_range(0.05..0.25)),
@@ -480,6 +481,7 @@ fn element_twin() {
             sigma: f(d.sigma_at(rr)),
             tip_k: if losses { f(half_n * (1.0 - rr) / rr) } else { 0.0 },
             hub_k: if losses { f(half_n * (rr - d.root_cutout) / d.root_cutout) } else { 0.0 },
+            ..Station::default()
         };
         let theta = f(r.random_range(-0.2..0.55));
         let phi = f(match r.random_range(0..10) {

@@ -86,7 +86,7 @@ fn twin_element(@builtin(global_invocation_id) id: vec3<u32>) {
     let d = twin_design(8u * i);
     let a = twin_in[8u * i + 6u];
     let b = twin_in[8u * i + 7u];
-    let e = element(d, Station(a.x, a.y, a.z, a.w, b.x), b.y, b.z);
+    let e = element(d, Station(a.x, a.y, a.z, a.w, b.x, Foil(0u, 0u, 0.0)), b.y, b.z);
     let s = e.slopes;
     twin_out[4u * i] = vec4<f32>(e.residual, e.el.lambda, e.el.u2, e.el.loss);
     twin_out[4u * i + 1u] = vec4<f32>(e.el.cl, e.el.cd, e.el.cn, e.el.cq);

@@ -86,14 +86,14 @@ fn run(ev: &mut dyn Evaluator, sweep: &Sweep, range: Range<u64>) -> (Vec<DesignR
 /// attack within `STALL_EPS` of a stall angle.
 fn near_stall(sweep: &Sweep, index: u64, cpu: &DesignResult) -> bool {
     let d = sweep.design(index);
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
     let theta_75 = cpu.collective_deg.to_radians();
     st[..n].iter().any(|s| {
         let el = solve_annulus(&d, s, d.theta_at(theta_75, s.r)).element;
         let u = s.r / el.phi.cos().abs().max(1e-12);
-        let (lo, hi) = section_stall_angles(&d, d.tip_mach() * u, d.re_per_sigma() * s.sigma * u);
+        let (lo, hi) = section_stall_angles(&d, s.foil, d.tip_mach() * u, d.re_per_sigma() * s.sigma * u);
         let alpha = wrap_angle(el.alpha);
         (alpha - lo).abs() < STALL_EPS || (alpha - hi).abs() < STALL_EPS
     })
@@ -104,7 +104,7 @@ fn near_stall(sweep: &Sweep, index: u64, cpu: &DesignResult) -> bool {
 /// that does not hold, between `phi_c` and the edge the walk heads for).
 fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
     let d = sweep.design(index);
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
     collectives_deg.iter().any(|c| {
@@ -141,7 +141,7 @@ fn multi_root(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> bool {
 fn other_trim_root(sweep: &Sweep, index: u64, gpu: &DesignResult) -> bool {
     let d = sweep.design(index);
     let Some(target) = d.ct_target else { return false };
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
     let ct = rotor_loads(&d, &st[..n], gpu.collective_deg.to_radians()).ct;
@@ -158,7 +158,7 @@ fn trim_branch_jump(sweep: &Sweep, index: u64, collectives_deg: [f64; 2]) -> boo
     if d.ct_target.is_none() {
         return false;
     }
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(&d, &mut st);
     let [a, b] = collectives_deg;
@@ -349,6 +349,12 @@ fn list(rng: &mut ChaCha8Rng, n: usize, lo: f64, hi: f64) -> String {
 /// option set; on the polar table `table` when given (else a random parametric polar),
 /// with the `[airfoil]` lines `airfoil_extra`.
 fn random_sweep(seed: u64, table: Option<&Path>, airfoil_extra: &str) -> Sweep {
+    let text = random_sweep_text(seed, table, airfoil_extra);
+    parse_str(Path::new(&format!("random-{seed}.toml")), &text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+}
+
+/// The text of [`random_sweep`].
+fn random_sweep_text(seed: u64, table: Option<&Path>, airfoil_extra: &str) -> String {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let r = &mut rng;
     let n = |r: &mut ChaCha8Rng| r.random_range(2..=3usize);
@@ -441,7 +447,7 @@ fn random_sweep(seed: u64, table: Option<&Path>, airfoil_extra: &str) -> Sweep {
             "lift_slope = {lift_slope}\nalpha0_deg = {alpha0:?}\ncd0 = {cd0}\ncl_max = {cl_max}\ncl_min = {cl_min:?}\nmach_crit = {mach_crit:?}\ncompressibility = {compressibility}"
         ),
     };
-    let text = format!(
+    format!(
         r#"
 name = "random {seed}"
 mode = "hover"
@@ -469,8 +475,7 @@ small_angle = {small_angle}
 "#,
         radius = r.random_range(0.5..10.0),
         climb = climb.join(", "),
-    );
-    parse_str(Path::new(&format!("random-{seed}.toml")), &text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    )
 }
 
 #[test]
@@ -613,6 +618,74 @@ fn random_reynolds_designs_match_the_cpu() {
         for (c, g) in cpu.iter().zip(&gpu) {
             assert!((g.re_75 - c.re_75).abs() <= 1e-5 * c.re_75, "re_75 {} vs {}", g.re_75, c.re_75);
         }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    report.check();
+}
+
+/// A random blade table in `dir` (3 to 8 rows from 0.1..0.3 R to 0.95..1 R, chords and
+/// twists at random, the airfoils `foils` in spanwise order over equal shares of rows) and
+/// the random sweep of `seed` on it: its `[airfoil]` replaced by the airfoils' tables, its
+/// twist linear, its solidity given or the table's own.
+fn random_blade_sweep(seed: u64, dir: &Path, foils: &[(&str, &Path)]) -> Sweep {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed + 1000);
+    let r = &mut rng;
+    let n = r.random_range(3..=8usize);
+    let (r0, r1) = (r.random_range(0.1..0.3), r.random_range(0.95..1.0));
+    let mut csv = String::from("r_R,c_R,twist_deg,airfoil\n");
+    for i in 0..n {
+        let x = r0 + (r1 - r0) * i as f64 / (n - 1) as f64;
+        let foil = foils[i * foils.len() / n].0;
+        let (c, t) = (r.random_range(0.02..0.12), r.random_range(-15.0..15.0));
+        csv.push_str(&format!("{x:?},{c:?},{t:?},{foil}\n"));
+    }
+    let blade = dir.join(format!("blade-{seed}.csv"));
+    std::fs::write(&blade, csv).unwrap();
+    let mut text = random_sweep_text(seed, Some(foils[0].1), "")
+        .replace("twist_kind = \"ideal\"", "twist_kind = \"linear\"");
+    let start = text.find("[airfoil]").unwrap();
+    let end = text.find("[operating]").unwrap();
+    let named: String = foils
+        .iter()
+        .map(|(name, path)| format!("[airfoil.{name}]\ntable = {:?}\n", path.display().to_string()))
+        .collect();
+    text.replace_range(start..end, &named);
+    text =
+        text.replacen("[rotor]", &format!("[blade]\ntable = {:?}\n[rotor]", blade.display().to_string()), 1);
+    if r.random_bool(0.5) {
+        let line = text.lines().find(|l| l.starts_with("solidity =")).unwrap().to_string();
+        text = text.replace(&format!("{line}\n"), "");
+    }
+    parse_str(&dir.join(format!("random-{seed}.toml")), &text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+}
+
+/// Random designs of random blade tables with two or three airfoils (a Mach table, a
+/// table of three Reynolds numbers, the NACA 0012 file: merged on one grid), against the
+/// CPU path.
+#[test]
+fn random_blade_table_designs_match_the_cpu() {
+    let Some(ctx) = gpu_context("GPU comparisons") else { return };
+    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-blade-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (mach, re) = (dir.join("mach.csv"), dir.join("re.csv"));
+    std::fs::write(&mach, mach_table_csv()).unwrap();
+    std::fs::write(&re, reynolds_table_csv()).unwrap();
+    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let mut ev = GpuEvaluator::new(ctx);
+    let mut cpu_ev = CpuEvaluator::default();
+    let mut report = Report::default();
+    for seed in 200..204 {
+        let foils: Vec<(&str, &Path)> = if seed % 2 == 0 {
+            vec![("root", &re), ("mid", &mach), ("tip", &naca)]
+        } else {
+            vec![("root", &naca), ("tip", &re)]
+        };
+        let sweep = random_blade_sweep(seed, &dir, &foils);
+        assert_eq!(sweep.table.as_ref().unwrap().foils, foils.len());
+        let range = 0..sweep.len();
+        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
+        let (gpu, _) = run(&mut ev, &sweep, range.clone());
+        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
     }
     std::fs::remove_dir_all(&dir).ok();
     report.check();

@@ -49,7 +49,7 @@ fn rel(a: f64, b: f64, floor: f64) -> f64 {
 }
 
 fn station_list(d: &Design) -> Vec<Station> {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; MAX_STATIONS];
     let n = stations(d, &mut st);
     st.truncate(n);

@@ -89,7 +89,7 @@ fn power_positive_and_every_section_on_its_physical_root_over_collective_0_to_16
 }
 
 fn stations_zero() -> rotorsweep::cpu::annulus::Station {
-    rotorsweep::cpu::annulus::Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 }
+    rotorsweep::cpu::annulus::Station::default()
 }
 
 #[test]

@@ -11,7 +11,6 @@ use common::{gpu_context, sweep};
 use rotorsweep::cpu::forward::disk::FlightCase;
 use rotorsweep::cpu::forward::spanwise::forward_stations;
 use rotorsweep::model::atmosphere::isa;
-use rotorsweep::model::design::Design;
 use rotorsweep::output::png::disk::REVERSE_FLOW;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -203,7 +202,7 @@ fn the_disk_reverse_flow_region_is_the_circle() {
     let settings = s.mode.forward().expect("forward");
     for index in 0..s.len() {
         let p = s.design_params(index);
-        let d = Design::new(&p, &s.options).with_table(s.table.as_deref());
+        let d = s.design_of(&p);
         let mut rows = Vec::new();
         let (loads, map) = forward_stations(&d, FlightCase::new(&p, settings), settings, index, &mut rows);
         let ct: f64 = rows.iter().map(|r| r.dct_dr * r.dr).sum();

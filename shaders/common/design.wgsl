@@ -111,6 +111,11 @@ fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
         has_flag(o, OPT_COMPRESSIBILITY),
         small_angle,
     );
+    // A blade table's own solidity where the sweep gives none (twin of `with_tables`).
+    var solidity = p[P_SOLIDITY];
+    if solidity == 0.0 && blade_rows() > 0u {
+        solidity = p[P_BLADES] * blade_at(1u, 0.75) / PI;
+    }
     return Design(
         radius_m,
         p[P_BLADES],
@@ -118,7 +123,7 @@ fn design_from_params(p: array<f32, N_PARAMS>, o: Options) -> Design {
         p[P_TWIST_DEG] * DEG_TO_RAD,
         has_flag(o, OPT_IDEAL_TWIST),
         p[P_TAPER],
-        p[P_SOLIDITY],
+        solidity,
         tip_speed_mps,
         atm.density_kgm3,
         atm.sound_speed_mps,
@@ -163,18 +168,36 @@ fn re_75(d: Design) -> f32 {
 }
 
 // Local solidity sigma(r) of the linearly tapered blade (taper > 0, so the
-// denominator 1 - 0.75 (1 - taper) > 0.25).
+// denominator 1 - 0.75 (1 - taper) > 0.25), times a blade table's chord over its chord
+// at 0.75 R (c/R > 0).
 fn sigma_at(d: Design, r: f32) -> f32 {
     let k = 1.0 - d.taper;
-    return d.solidity * (1.0 - k * r) / max(1.0 - 0.75 * k, 1e-6);
+    let linear = d.solidity * (1.0 - k * r) / max(1.0 - 0.75 * k, 1e-6);
+    if blade_rows() == 0u {
+        return linear;
+    }
+    return linear * blade_at(1u, r) / blade_at(1u, 0.75);
 }
 
-// Blade pitch theta(r) [rad] at collective `theta_75` (r > 0 at every station).
+// Blade pitch theta(r) [rad] at collective `theta_75` (r > 0 at every station), with a
+// blade table's twist relative to 0.75 R.
 fn theta_at(d: Design, theta_75: f32, r: f32) -> f32 {
     if d.ideal_twist {
         return 0.75 * theta_75 / max(r, 1e-12);
     }
-    return theta_75 + d.twist * (r - 0.75);
+    var table = 0.0;
+    if blade_rows() > 0u {
+        table = blade_twist_from_75(r);
+    }
+    return theta_75 + d.twist * (r - 0.75) + table;
+}
+
+// The linear twist of the closed-form starting guesses (twin of `Design::guess_twist`).
+fn guess_twist(d: Design) -> f32 {
+    if d.ideal_twist {
+        return 0.0;
+    }
+    return (theta_at(d, 0.0, 1.0) - theta_at(d, 0.0, 0.5)) / 0.5;
 }
 
 // d theta(r) / d theta_75: 1 for linear twist, 0.75 / r for ideal twist (twin of

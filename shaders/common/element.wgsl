@@ -11,6 +11,7 @@ struct Station {
     sigma: f32,
     tip_k: f32,
     hub_k: f32,
+    foil: Foil,
 }
 
 // The flow at one station for one inflow angle.
@@ -73,7 +74,7 @@ fn station_at(d: Design, i: u32) -> Station {
     if d.hub_loss && r0 > 0.0 {
         hub_k = half_n * (r - r0) / r0;
     }
-    return Station(r, dr, sigma_at(d, r), tip_k, hub_k);
+    return Station(r, dr, sigma_at(d, r), tip_k, hub_k, foil_at(r));
 }
 
 // Prandtl's factor and its derivative along phi (twin of `prandtl_slope`).
@@ -140,7 +141,7 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
     if cos_abs > 1e-12 {
         re_p = -re * dc / cos_phi;
     }
-    let sec = section_polar(d, alpha, mach, re);
+    let sec = section_polar(d, st.foil, alpha, mach, re);
     let cl = sec.cl;
     let cd = sec.cd;
     let cl_p = sec.dcl_dmach * mach_p + sec.dcl_dre * re_p;

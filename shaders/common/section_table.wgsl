@@ -2,8 +2,9 @@
 // (twin of `table_polar`), composed instead of `section_parametric.wgsl`.
 //
 // The buffer (built by `gpu::table::table_buffer`) holds a header, then the Mach numbers
-// [n_mach], the angles [n_alpha] (-pi..pi), cl [n_re * n_mach * n_alpha] (Re-major, then
-// Mach-major), cd (same), the stall angles lo [n_re * n_mach] and hi [n_re * n_mach],
+// [n_mach], the angles [n_alpha] (-pi..pi), cl [n_foils * n_re * n_mach * n_alpha]
+// (airfoil-major, then Re, then Mach), cd (same), the stall angles lo and hi
+// [n_foils * n_re * n_mach] each,
 // ln Re per Re row [n_re], and the bin index [n_bins]: for each of
 // n_bins equal bins over -pi..pi, the interval holding the bin's start. Every bin is no
 // wider than the closest two angles, so a bin holds at most one angle: the lookup is the
@@ -22,6 +23,8 @@ struct TableHeader {
     re_scaled: u32,
     ln_re_ref: f32,
     re_exponent: f32,
+    // Airfoils (1: one polar), outermost in the layout: row `foil * n_re + q`.
+    n_foils: u32,
 }
 
 struct PolarTableData {
@@ -51,7 +54,7 @@ fn alpha_interval(a_in: f32) -> Interval {
     let last = h.n_alpha - 2u;
     let a = clamp(a_in, tab(o), tab(o + h.n_alpha - 1u));
     let b = u32(clamp(floor((a - tab(o)) * h.bin_scale), 0.0, f32(h.n_bins - 1u)));
-    let rows = h.n_re * h.n_mach;
+    let rows = h.n_foils * h.n_re * h.n_mach;
     let o_bins = o + h.n_alpha + 2u * rows * h.n_alpha + 2u * rows + h.n_re;
     var i = min(u32(tab(o_bins + b)), last);
     if i < last && tab(o + i + 1u) <= a {
@@ -114,7 +117,7 @@ fn mach_interval(mach: f32) -> Interval {
 // Offset of ln Re in the buffer.
 fn re_offset() -> u32 {
     let h = polar_table.head;
-    let rows = h.n_re * h.n_mach;
+    let rows = h.n_foils * h.n_re * h.n_mach;
     return h.n_mach + h.n_alpha + 2u * rows * h.n_alpha + 2u * rows;
 }
 
@@ -158,8 +161,8 @@ fn re_interval(re: f32) -> ReInterval {
     return ReInterval(s.x - o, clamp((x - lo) * inv, 0.0, 1.0), inv / max(re, 1e-30), node_distance);
 }
 
-// The loads of Re row `q` at angle interval `ai` and Mach row `j`, fraction `u`, slope
-// `du` (twin of `RowLoads`).
+// The loads of row `q` (airfoil times Re rows plus Re row) at angle interval `ai` and
+// Mach row `j`, fraction `u`, slope `du` (twin of `RowLoads`).
 struct RowLoads {
     cl: f32,
     cd: f32,
@@ -175,7 +178,7 @@ fn row_loads(q: u32, ai: Interval, mj: u32, u: f32, du: f32) -> RowLoads {
     let h = polar_table.head;
     let na = h.n_alpha;
     let nm = h.n_mach;
-    let rows = h.n_re * nm;
+    let rows = h.n_foils * h.n_re * nm;
     let j = q * nm + mj;
     let k = q * nm + min(mj + 1u, nm - 1u);
     let o_cl = nm + na;
@@ -210,10 +213,46 @@ fn row_loads(q: u32, ai: Interval, mj: u32, u: f32, du: f32) -> RowLoads {
     );
 }
 
+// The loads of airfoil `foil` (interpolated in ln Re) with its stall angles lo, hi (twin
+// of `foil_loads`); the smooth distances and the stall flag are the caller's.
+struct FoilLoads {
+    l: SectionLoads,
+    lo: f32,
+    hi: f32,
+}
+
+fn foil_loads(foil: u32, ai: Interval, j: u32, u: f32, du: f32, ri: ReInterval) -> FoilLoads {
+    let h = polar_table.head;
+    let row0 = foil * h.n_re;
+    let a = row_loads(row0 + ri.q, ai, j, u, du);
+    if h.n_re < 2u {
+        return FoilLoads(SectionLoads(a.cl, a.cd, a.dcl, a.dcd, a.dcl_dmach, a.dcd_dmach, 0.0, 0.0, 0.0, 0.0, FAR, false),
+            a.lo, a.hi);
+    }
+    let b = row_loads(row0 + ri.q + 1u, ai, j, u, du);
+    let v = ri.v;
+    let l = SectionLoads(
+        a.cl + v * (b.cl - a.cl),
+        a.cd + v * (b.cd - a.cd),
+        a.dcl + v * (b.dcl - a.dcl),
+        a.dcd + v * (b.dcd - a.dcd),
+        a.dcl_dmach + v * (b.dcl_dmach - a.dcl_dmach),
+        a.dcd_dmach + v * (b.dcd_dmach - a.dcd_dmach),
+        0.0,
+        0.0,
+        ri.dv * (b.cl - a.cl),
+        ri.dv * (b.cd - a.cd),
+        ri.node_distance,
+        false,
+    );
+    return FoilLoads(l, a.lo + v * (b.lo - a.lo), a.hi + v * (b.hi - a.hi));
+}
+
 // Tabulated section loads: linear in alpha (wrapped to (-pi, pi]), in Mach (clamped at
 // the table's Mach ends) and in ln Re between the Re rows (clamped to the nearest row),
-// the drag scaled by `re_scaling`; stalled beyond the stall angles interpolated the same way.
-fn section_polar(d: Design, alpha_in: f32, mach: f32, re: f32) -> SectionLoads {
+// blended linearly between the airfoils `foil`, the drag scaled by `re_scaling`; stalled
+// beyond the stall angles interpolated the same way (twin of `table_polar_blend`).
+fn section_polar(d: Design, foil: Foil, alpha_in: f32, mach: f32, re: f32) -> SectionLoads {
     let h = polar_table.head;
     let na = h.n_alpha;
     let nm = h.n_mach;
@@ -237,29 +276,35 @@ fn section_polar(d: Design, alpha_in: f32, mach: f32, re: f32) -> SectionLoads {
     // Piecewise linear: the slopes jump at every node.
     let smooth_alpha = min(abs(alpha - tab(nm + i)), abs(tab(nm + i + 1u) - alpha));
     let ri = re_interval(re);
-    let a = row_loads(ri.q, ai, j, mi.f, du);
-    var l = SectionLoads(a.cl, a.cd, a.dcl, a.dcd, a.dcl_dmach, a.dcd_dmach, smooth_alpha, smooth_mach, 0.0, 0.0,
-        FAR, alpha > a.hi || alpha < a.lo);
-    if h.n_re > 1u {
-        let b = row_loads(ri.q + 1u, ai, j, mi.f, du);
-        let v = ri.v;
-        let lo = a.lo + v * (b.lo - a.lo);
-        let hi = a.hi + v * (b.hi - a.hi);
+    let fa = foil_loads(min(foil.a, h.n_foils - 1u), ai, j, mi.f, du, ri);
+    var l = fa.l;
+    var lo = fa.lo;
+    var hi = fa.hi;
+    if foil.w != 0.0 {
+        let fb = foil_loads(min(foil.b, h.n_foils - 1u), ai, j, mi.f, du, ri);
+        let w = foil.w;
+        let a = fa.l;
+        let b = fb.l;
         l = SectionLoads(
-            a.cl + v * (b.cl - a.cl),
-            a.cd + v * (b.cd - a.cd),
-            a.dcl + v * (b.dcl - a.dcl),
-            a.dcd + v * (b.dcd - a.dcd),
-            a.dcl_dmach + v * (b.dcl_dmach - a.dcl_dmach),
-            a.dcd_dmach + v * (b.dcd_dmach - a.dcd_dmach),
-            smooth_alpha,
-            smooth_mach,
-            ri.dv * (b.cl - a.cl),
-            ri.dv * (b.cd - a.cd),
-            ri.node_distance,
-            alpha > hi || alpha < lo,
+            a.cl + w * (b.cl - a.cl),
+            a.cd + w * (b.cd - a.cd),
+            a.dcl + w * (b.dcl - a.dcl),
+            a.dcd + w * (b.dcd - a.dcd),
+            a.dcl_dmach + w * (b.dcl_dmach - a.dcl_dmach),
+            a.dcd_dmach + w * (b.dcd_dmach - a.dcd_dmach),
+            0.0,
+            0.0,
+            a.dcl_dre + w * (b.dcl_dre - a.dcl_dre),
+            a.dcd_dre + w * (b.dcd_dre - a.dcd_dre),
+            a.smooth_re,
+            false,
         );
+        lo = fa.lo + w * (fb.lo - fa.lo);
+        hi = fa.hi + w * (fb.hi - fa.hi);
     }
+    l.smooth_alpha = smooth_alpha;
+    l.smooth_mach = smooth_mach;
+    l.stalled = alpha > hi || alpha < lo;
     if h.re_scaled != 0u {
         // (re_ref / Re)^exponent, held below RE_SCALING_FLOOR (twin of `ReScaling::factor`).
         let r = max(re, RE_SCALING_FLOOR);

@@ -88,7 +88,7 @@ fn fwd_element(d: Design, c: FlightCase, st: Station, theta_base: f32, theta_slo
         let phi = up / ut_safe;
         let u2 = ut * ut;
         let alpha = theta - phi;
-        let sec = section_polar(d, alpha, tip_mach(d) * sqrt(u2), re_per_sigma(d) * st.sigma * sqrt(u2));
+        let sec = section_polar(d, st.foil, alpha, tip_mach(d) * sqrt(u2), re_per_sigma(d) * st.sigma * sqrt(u2));
         let q = 0.5 * st.sigma * u2;
         let dcl_up = -sec.dcl / ut_safe;
         let dcd_up = -sec.dcd / ut_safe;
@@ -117,7 +117,7 @@ fn fwd_element(d: Design, c: FlightCase, st: Station, theta_base: f32, theta_slo
         cos_phi = ut / u;
     }
     let alpha = theta - phi;
-    let sec = section_polar(d, alpha, tip_mach(d) * u, re_per_sigma(d) * st.sigma * u);
+    let sec = section_polar(d, st.foil, alpha, tip_mach(d) * u, re_per_sigma(d) * st.sigma * u);
     let cn = sec.cl * cos_phi - sec.cd * sin_phi;
     let cq = sec.cl * sin_phi + sec.cd * cos_phi;
     let half_sigma = 0.5 * st.sigma;

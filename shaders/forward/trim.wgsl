@@ -88,10 +88,7 @@ fn initial_state(d: Design, c: FlightCase, alpha: f32) -> State {
     let mu = c.mu;
     let gamma = c.lock_number;
     let sa = d.solidity * d.polar.lift_slope;
-    var tw = d.twist;
-    if d.ideal_twist {
-        tw = 0.0;
-    }
+    let tw = guess_twist(d);
     var s = State(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, alpha);
     let lambda_0 = lambda_0_of(d, c, s);
     var ct = 0.0;

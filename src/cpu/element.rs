@@ -16,6 +16,7 @@
 
 use crate::cpu::inflow::momentum_loading;
 use crate::cpu::polar::section;
+use crate::model::blade::FoilBlend;
 use crate::model::design::Design;
 use std::f64::consts::PI;
 
@@ -27,7 +28,7 @@ pub const SWIRL_K_MIN: f64 = -0.5;
 pub const PRANDTL_F_ONE: f64 = 37.0;
 
 /// One radial station: the fixed geometry of its annulus.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Station {
     /// Radius r = y/R of the midpoint.
     pub r: f64,
@@ -39,6 +40,8 @@ pub struct Station {
     pub tip_k: f64,
     /// Hub-loss exponent factor `(N/2)(r - r0)/r0` (0: no hub loss).
     pub hub_k: f64,
+    /// The airfoils of its section (a blade table's blend; the one polar otherwise).
+    pub foil: FoilBlend,
 }
 
 /// The flow at one station for one inflow angle.
@@ -331,7 +334,7 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
     // proportional to the Mach number, so `dRe/dphi = Re dM/dphi / M`.
     let re = d.re_per_sigma() * st.sigma * r / cos_abs.max(1e-12);
     let re_p = if cos_abs > 1e-12 { -re * dc / cos_phi } else { 0.0 };
-    let sec = section(d, alpha, mach, re);
+    let sec = section(d, st.foil, alpha, mach, re);
     let (cl, cd) = (sec.cl, sec.cd);
     let (cl_p, cd_p) =
         (sec.dcl_dmach * mach_p + sec.dcl_dre * re_p, sec.dcd_dmach * mach_p + sec.dcd_dre * re_p);
@@ -454,7 +457,7 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
 fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {
     let r = st.r;
     let alpha = theta - at.phi;
-    let sec = section(d, alpha, d.tip_mach() * r, d.re_per_sigma() * st.sigma * r);
+    let sec = section(d, st.foil, alpha, d.tip_mach() * r, d.re_per_sigma() * st.sigma * r);
     let u2 = r * r;
     let el = Element {
         phi: at.phi,
@@ -508,7 +511,7 @@ mod tests {
     /// range), with swirl and in small-angle mode.
     #[test]
     fn slopes_are_the_derivatives_of_the_values() {
-        let st = Station { r: 0.8, dr: 0.05, sigma: 0.08, tip_k: 2.0 * 0.2 / 0.8, hub_k: 0.0 };
+        let st = Station { r: 0.8, dr: 0.05, sigma: 0.08, tip_k: 2.0 * 0.2 / 0.8, ..Station::default() };
         let h = 1e-7;
         for (swirl, small, climb) in [
             (false, false, 0.0),

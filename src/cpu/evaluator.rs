@@ -7,7 +7,6 @@ use crate::cpu::hover::{evaluate_hover, Scratch};
 use crate::cpu::mission::evaluate_mission;
 use crate::eval::chunk::ChunkSizer;
 use crate::eval::{BackendInfo, Evaluator, Precision, Sink};
-use crate::model::design::Design;
 use crate::model::mode::Mode;
 use crate::model::schema::DesignResult;
 use crate::sweep::Sweep;
@@ -58,7 +57,7 @@ pub fn evaluate_index(sweep: &Sweep, index: u64, scratch: &mut DesignScratch) ->
         Mode::Hover => evaluate_hover(&sweep.design(index), &mut scratch.hover),
         Mode::Forward(settings) => {
             let p = sweep.design_params(index);
-            let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
+            let d = sweep.design_of(&p);
             evaluate_forward(&d, FlightCase::new(&p, *settings), *settings, &mut scratch.forward)
         }
         Mode::Mission(m) => evaluate_mission(sweep, m, index, scratch),

@@ -23,7 +23,7 @@ pub struct Scratch {
 
 impl Default for Scratch {
     fn default() -> Self {
-        let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+        let zero = Station::default();
         Scratch { stations: vec![zero; MAX_STATIONS], warm: vec![WarmStart::default(); MAX_STATIONS] }
     }
 }

@@ -7,7 +7,6 @@ use crate::cpu::evaluator::DesignScratch;
 use crate::cpu::forward::disk::FlightCase;
 use crate::cpu::forward::evaluate_forward;
 use crate::cpu::hover::evaluate_hover;
-use crate::model::design::Design;
 use crate::model::mission::{Mission, MAX_CRUISE_POINTS};
 use crate::model::params::Param;
 use crate::model::schema::DesignResult;
@@ -21,7 +20,7 @@ pub fn evaluate_mission(
     scratch: &mut DesignScratch,
 ) -> DesignResult {
     let p = sweep.design_params(index);
-    let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
+    let d = sweep.design_of(&p);
     let hover = evaluate_hover(&d, &mut scratch.hover);
     let mut cruise = [DesignResult::default(); MAX_CRUISE_POINTS];
     for (f, c) in cruise.iter_mut().zip(&mission.cruise) {

@@ -1,5 +1,6 @@
 //! The section polar: parametric, or a tabulated one. Twin of `shaders/common/polar.wgsl`.
 
+use crate::model::blade::FoilBlend;
 use crate::model::design::{Design, PolarCoeffs};
 use crate::model::table::PolarTable;
 use std::f64::consts::PI;
@@ -220,19 +221,20 @@ fn mach_kink_distance(p: &PolarCoeffs, mach: f64) -> f64 {
     }
 }
 
-/// Section loads of design `d` at local Mach `mach` and Reynolds number `re`: its table
-/// when it has one, else the parametric polar (which does not depend on `re`).
+/// Section loads of design `d` at local Mach `mach` and Reynolds number `re`, for the
+/// airfoils `foil` of its station: its table when it has one, else the parametric polar
+/// (which depends on neither `re` nor `foil`).
 #[inline(always)]
-pub fn section(d: &Design, alpha: f64, mach: f64, re: f64) -> SectionLoads {
+pub fn section(d: &Design, foil: FoilBlend, alpha: f64, mach: f64, re: f64) -> SectionLoads {
     match d.table {
-        Some(t) => table_polar(t, alpha, mach, re),
+        Some(t) => table_polar_blend(t, foil, alpha, mach, re),
         None => polar(&d.polar, alpha, mach),
     }
 }
 
 /// Stall angles (alpha_lo, alpha_hi) [rad] of design `d` at local Mach `mach` and
-/// Reynolds number `re`.
-pub fn section_stall_angles(d: &Design, mach: f64, re: f64) -> (f64, f64) {
+/// Reynolds number `re`, for the airfoils `foil`.
+pub fn section_stall_angles(d: &Design, foil: FoilBlend, mach: f64, re: f64) -> (f64, f64) {
     match d.table {
         Some(t) => {
             let (j, u) = mach_interval(t, mach);
@@ -240,12 +242,21 @@ pub fn section_stall_angles(d: &Design, mach: f64, re: f64) -> (f64, f64) {
             let nm = t.mach.len();
             let lerp = |v: &[f64], q: usize| v[q * nm + j] + u * (v[q * nm + k] - v[q * nm + j]);
             let (q, v, _) = re_interval(t, re);
-            let both = |s: &[f64]| {
+            let of_foil = |s: &[f64], f: u32| {
+                let q = f as usize * t.re_rows() + q;
                 let a = lerp(s, q);
                 if t.re.len() < 2 {
                     a
                 } else {
                     a + v * (lerp(s, q + 1) - a)
+                }
+            };
+            let both = |s: &[f64]| {
+                let a = of_foil(s, foil.a);
+                if foil.w == 0.0 {
+                    a
+                } else {
+                    a + foil.w * (of_foil(s, foil.b) - a)
                 }
             };
             (both(&t.stall_lo), both(&t.stall_hi))
@@ -380,12 +391,28 @@ fn row_loads(t: &PolarTable, q: usize, (i, f): (usize, f64), (j, u, du): (usize,
     }
 }
 
+/// Lift and drag of a one-airfoil table at angle `alpha` [rad] within -pi..pi (not
+/// wrapped: the angles -pi and pi are both its own), Mach `mach` and Reynolds number
+/// `re`, without drag scaling: the values `PolarTable::merge` samples.
+pub fn table_point(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> (f64, f64) {
+    let ai = alpha_interval(t, alpha);
+    let mi = mach_interval_slope(t, mach);
+    let (s, _, _) = foil_loads(t, 0, ai, mi, re_interval(t, re));
+    (s.cl, s.cd)
+}
+
+/// Tabulated section loads of the table's first airfoil (see [`table_polar_blend`]).
+pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> SectionLoads {
+    table_polar_blend(t, FoilBlend::default(), alpha, mach, re)
+}
+
 /// Tabulated section loads: linear in alpha (wrapped to (-pi, pi]), in Mach (clamped at
 /// the table's Mach ends) and in `ln Re` between its Re rows (clamped to the nearest row
-/// outside its Reynolds numbers), with `re_scaling` applied to the drag. Stalled beyond
-/// the table's stall angles (its cl maximum and minimum around the zero-lift angle),
-/// interpolated in Mach and Re the same way.
-pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> SectionLoads {
+/// outside its Reynolds numbers), then blended linearly between the airfoils `foil`,
+/// with `re_scaling` applied to the drag. Stalled beyond the table's stall angles (its
+/// cl maximum and minimum around the zero-lift angle), interpolated in Mach, Re and
+/// airfoil the same way.
+pub fn table_polar_blend(t: &PolarTable, foil: FoilBlend, alpha: f64, mach: f64, re: f64) -> SectionLoads {
     let alpha = wrap_angle(alpha);
     let ai = alpha_interval(t, alpha);
     let mi = mach_interval_slope(t, mach);
@@ -393,43 +420,33 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> SectionLoa
     // Piecewise linear: the slopes jump at every node, in angle and in Mach number.
     let smooth_alpha = (alpha - t.alpha[i]).abs().min((t.alpha[i + 1] - alpha).abs());
     let smooth_mach = mach_node_distance(t, j, mach);
-    let mut s = if t.re.len() < 2 {
-        let a = row_loads(t, 0, ai, mi);
-        SectionLoads {
-            cl: a.cl,
-            cd: a.cd,
-            dcl: a.dcl,
-            dcd: a.dcd,
-            dcl_dmach: a.dcl_dmach,
-            dcd_dmach: a.dcd_dmach,
-            smooth_alpha,
-            smooth_mach,
-            dcl_dre: 0.0,
-            dcd_dre: 0.0,
-            smooth_re: f64::INFINITY,
-            stalled: alpha > a.hi || alpha < a.lo,
-        }
+    let re_i = re_interval(t, re);
+    let a = foil_loads(t, foil.a, ai, mi, re_i);
+    let (mut s, lo, hi) = if foil.w == 0.0 {
+        a
     } else {
-        let (q, v, dv) = re_interval(t, re);
-        let a = row_loads(t, q, ai, mi);
-        let b = row_loads(t, q + 1, ai, mi);
-        let mix = |x: f64, y: f64| x + v * (y - x);
-        let (lo, hi) = (mix(a.lo, b.lo), mix(a.hi, b.hi));
-        SectionLoads {
-            cl: mix(a.cl, b.cl),
-            cd: mix(a.cd, b.cd),
-            dcl: mix(a.dcl, b.dcl),
-            dcd: mix(a.dcd, b.dcd),
-            dcl_dmach: mix(a.dcl_dmach, b.dcl_dmach),
-            dcd_dmach: mix(a.dcd_dmach, b.dcd_dmach),
-            smooth_alpha,
-            smooth_mach,
-            dcl_dre: dv * (b.cl - a.cl),
-            dcd_dre: dv * (b.cd - a.cd),
-            smooth_re: re_node_distance(t, q, re),
-            stalled: alpha > hi || alpha < lo,
-        }
+        let b = foil_loads(t, foil.b, ai, mi, re_i);
+        let w = foil.w;
+        let mix = |x: f64, y: f64| x + w * (y - x);
+        let s = SectionLoads {
+            cl: mix(a.0.cl, b.0.cl),
+            cd: mix(a.0.cd, b.0.cd),
+            dcl: mix(a.0.dcl, b.0.dcl),
+            dcd: mix(a.0.dcd, b.0.dcd),
+            dcl_dmach: mix(a.0.dcl_dmach, b.0.dcl_dmach),
+            dcd_dmach: mix(a.0.dcd_dmach, b.0.dcd_dmach),
+            dcl_dre: mix(a.0.dcl_dre, b.0.dcl_dre),
+            dcd_dre: mix(a.0.dcd_dre, b.0.dcd_dre),
+            ..a.0
+        };
+        (s, mix(a.1, b.1), mix(a.2, b.2))
     };
+    s.smooth_alpha = smooth_alpha;
+    s.smooth_mach = smooth_mach;
+    if t.re.len() >= 2 {
+        s.smooth_re = re_node_distance(t, re_i.0, re);
+    }
+    s.stalled = alpha > hi || alpha < lo;
     if let Some(sc) = t.re_scaling {
         let (k, dk) = sc.factor(re);
         s.dcd_dre = dk * s.cd;
@@ -440,6 +457,51 @@ pub fn table_polar(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> SectionLoa
         s.smooth_re = (re - crate::model::table::RE_SCALING_FLOOR).abs();
     }
     s
+}
+
+/// The loads of airfoil `foil` of a table (angle interval `ai`, Mach interval `mi`, Re
+/// interval `re_i`: `(q, v, dv)`), interpolated in `ln Re`, with its stall angles
+/// (lo, hi); the smooth distances and the stall flag are the caller's.
+fn foil_loads(
+    t: &PolarTable,
+    foil: u32,
+    ai: (usize, f64),
+    mi: (usize, f64, f64),
+    (q, v, dv): (usize, f64, f64),
+) -> (SectionLoads, f64, f64) {
+    let row0 = foil as usize * t.re_rows();
+    let a = row_loads(t, row0 + q, ai, mi);
+    let base = SectionLoads {
+        cl: a.cl,
+        cd: a.cd,
+        dcl: a.dcl,
+        dcd: a.dcd,
+        dcl_dmach: a.dcl_dmach,
+        dcd_dmach: a.dcd_dmach,
+        smooth_alpha: 0.0,
+        smooth_mach: 0.0,
+        dcl_dre: 0.0,
+        dcd_dre: 0.0,
+        smooth_re: f64::INFINITY,
+        stalled: false,
+    };
+    if t.re.len() < 2 {
+        return (base, a.lo, a.hi);
+    }
+    let b = row_loads(t, row0 + q + 1, ai, mi);
+    let mix = |x: f64, y: f64| x + v * (y - x);
+    let s = SectionLoads {
+        cl: mix(a.cl, b.cl),
+        cd: mix(a.cd, b.cd),
+        dcl: mix(a.dcl, b.dcl),
+        dcd: mix(a.dcd, b.dcd),
+        dcl_dmach: mix(a.dcl_dmach, b.dcl_dmach),
+        dcd_dmach: mix(a.dcd_dmach, b.dcd_dmach),
+        dcl_dre: dv * (b.cl - a.cl),
+        dcd_dre: dv * (b.cd - a.cd),
+        ..base
+    };
+    (s, mix(a.lo, b.lo), mix(a.hi, b.hi))
 }
 
 #[cfg(test)]

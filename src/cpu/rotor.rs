@@ -69,6 +69,7 @@ pub fn stations(d: &Design, out: &mut [Station]) -> usize {
         st.r = r;
         st.dr = dr;
         st.sigma = d.sigma_at(r);
+        st.foil = d.foil_at(r);
         st.tip_k = if d.tip_loss { half_n * (1.0 - r) / r } else { 0.0 };
         st.hub_k = if d.hub_loss && r0 > 0.0 { half_n * (r - r0) / r0 } else { 0.0 };
     }

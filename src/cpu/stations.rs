@@ -15,7 +15,7 @@ use crate::model::stations::StationRow;
 /// Appends the stations of design `d` (grid index `design_index`) to `out`, root to tip;
 /// returns the loads they integrate to.
 pub fn hover_stations(d: &Design, design_index: u64, out: &mut Vec<StationRow>) -> RotorLoads {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut all = vec![zero; d.radial_stations as usize];
     let n = stations(d, &mut all);
     let st = &all[..n];

@@ -170,6 +170,8 @@ pub struct TableHeader {
     pub ln_re_ref: f32,
     /// Exponent of the drag scaling (0 without one).
     pub re_exponent: f32,
+    /// Airfoils (1: one polar), outermost in the layout of the values.
+    pub n_foils: u32,
 }
 
 /// One axis. WGSL twin: `struct AxisDesc` in `shaders/common/layout.wgsl`.
@@ -356,7 +358,17 @@ mod tests {
         let module = naga::front::wgsl::parse_str(&src).expect("composed WGSL parses");
         assert_layout!(
             &module,
-            TableHeader { n_alpha, n_mach, n_bins, bin_scale, n_re, re_scaled, ln_re_ref, re_exponent }
+            TableHeader {
+                n_alpha,
+                n_mach,
+                n_bins,
+                bin_scale,
+                n_re,
+                re_scaled,
+                ln_re_ref,
+                re_exponent,
+                n_foils
+            }
         );
         assert_layout!(
             &module,

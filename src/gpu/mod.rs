@@ -23,6 +23,7 @@
 //! ```
 
 pub mod bindings;
+pub mod blade;
 pub mod constants;
 pub mod context;
 pub mod dispatch;

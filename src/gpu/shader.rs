@@ -1,7 +1,7 @@
 //! Composition of the WGSL kernels: generated prelude, shared snippets, kernel.
 //!
 //! The final source of a kernel is the fixed concatenation
-//! `prelude + common/layout + common/polar + common/inflow + common/design + common/brent + common/element + common/annulus + section +
+//! `prelude + common/layout + common/polar + common/inflow + common/blade + common/design + common/brent + common/element + common/annulus + section +
 //! kernel`, where `section` is `common/section_parametric` or `common/section_table`
 //! ([`PolarSource`]: each pipeline compiles one polar only). WGSL resolves module-scope
 //! names in any order, so the order only keeps the text readable. The prelude is generated from Rust, the one source of truth for indices
@@ -19,6 +19,7 @@ pub const COMMON: &[(&str, &str)] = &[
     ("common/layout.wgsl", include_str!("../../shaders/common/layout.wgsl")),
     ("common/polar.wgsl", include_str!("../../shaders/common/polar.wgsl")),
     ("common/inflow.wgsl", include_str!("../../shaders/common/inflow.wgsl")),
+    ("common/blade.wgsl", include_str!("../../shaders/common/blade.wgsl")),
     ("common/design.wgsl", include_str!("../../shaders/common/design.wgsl")),
     ("common/brent.wgsl", include_str!("../../shaders/common/brent.wgsl")),
     ("common/element.wgsl", include_str!("../../shaders/common/element.wgsl")),

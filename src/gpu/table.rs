@@ -37,8 +37,8 @@ fn bin_count(alpha: &[f64]) -> Result<usize, String> {
     Ok((n as usize).max(1))
 }
 
-/// The buffer's header and values: the Mach numbers, the angles, cl and cd (Re-major,
-/// then Mach-major), the stall angles lo and hi per Re and Mach row, `ln Re` per Re row
+/// The buffer's header and values: the Mach numbers, the angles, cl and cd (airfoil-major,
+/// then Re, then Mach), the stall angles lo and hi per airfoil, Re and Mach row, `ln Re` per Re row
 /// (0 for the one row of a table without Re interpolation), and for each bin the interval
 /// holding the bin's start (as f32: exact below 2^24). Errors are phrased for the user.
 pub fn table_buffer(t: &PolarTable) -> Result<(TableHeader, Vec<f32>), String> {
@@ -68,6 +68,7 @@ pub fn table_buffer(t: &PolarTable) -> Result<(TableHeader, Vec<f32>), String> {
         re_scaled: u32::from(t.re_scaling.is_some()),
         ln_re_ref: t.re_scaling.map_or(0.0, |s| s.re_ref.ln() as f32),
         re_exponent: t.re_scaling.map_or(0.0, |s| s.exponent as f32),
+        n_foils: t.foils as u32,
     };
     Ok((head, v))
 }

@@ -3,6 +3,7 @@
 //! Twin of `design_from_params` in `shaders/common/design.wgsl`.
 
 use crate::model::atmosphere;
+use crate::model::blade::{BladeTable, FoilBlend};
 use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
 use crate::model::params::{Param, ParamValues};
 use crate::model::schema::DesignResult;
@@ -35,9 +36,11 @@ pub struct PolarCoeffs {
 
 /// A design in non-dimensional form plus what turns it back into SI units.
 ///
-/// `table` is the sweep's tabulated polar (the same for every design), borrowed from the
-/// [`crate::sweep::Sweep`]; with a table, `polar` holds the table's nominal values (for
-/// the closed-form starting guesses) and compressibility off.
+/// `table` is the sweep's tabulated polar (the same for every design; one table per
+/// airfoil of a blade table), borrowed from the [`crate::sweep::Sweep`]; with a table,
+/// `polar` holds the table's nominal values (for the closed-form starting guesses) and
+/// compressibility off. `blade` is the sweep's blade table, which the parametric
+/// geometry (`twist`, `taper`, `solidity`) transforms.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Design<'a> {
     /// Radius R [m].
@@ -82,13 +85,23 @@ pub struct Design<'a> {
     pub radial_stations: u32,
     /// Tabulated polar instead of the parametric one.
     pub table: Option<&'a PolarTable>,
+    /// Blade table instead of the linear blade.
+    pub blade: Option<&'a BladeTable>,
 }
 
 impl Design<'static> {
-    /// The design with the sweep's tabulated polar (`None`: the parametric one).
-    pub fn with_table(self, table: Option<&PolarTable>) -> Design<'_> {
-        let mut d: Design<'_> = self;
+    /// The design with the sweep's tabulated polar (`None`: the parametric one) and blade
+    /// table (`None`: the linear blade). With a blade table, a solidity of 0 (the sweep
+    /// gives none) becomes the table's own, `N c(0.75) / pi`.
+    pub fn with_tables<'a>(self, table: Option<&'a PolarTable>, blade: Option<&'a BladeTable>) -> Design<'a> {
+        let mut d: Design<'a> = self;
         d.table = table;
+        d.blade = blade;
+        if let Some(b) = blade {
+            if d.solidity == 0.0 {
+                d.solidity = d.blades * b.chord_at(0.75) / std::f64::consts::PI;
+            }
+        }
         d
     }
 }
@@ -156,6 +169,7 @@ impl Design<'_> {
             small_angle: o.small_angle,
             radial_stations: o.radial_stations,
             table: None,
+            blade: None,
         }
     }
 
@@ -188,19 +202,43 @@ impl Design<'_> {
         self.re_per_sigma() * self.sigma_at(0.75) * 0.75
     }
 
-    /// Local solidity sigma(r) = N c(r) / (pi R) of the linearly tapered blade.
+    /// Local solidity sigma(r) = N c(r) / (pi R): of the linearly tapered blade, or of
+    /// the blade table's chord scaled to `solidity` at 0.75 R and tapered linearly by
+    /// `taper` about 0.75 R (1: the table's own chord distribution).
     pub fn sigma_at(&self, r: f64) -> f64 {
         let k = 1.0 - self.taper;
-        self.solidity * (1.0 - k * r) / (1.0 - 0.75 * k)
+        let linear = self.solidity * (1.0 - k * r) / (1.0 - 0.75 * k);
+        match self.blade {
+            None => linear,
+            Some(b) => linear * b.chord_at(r) / b.chord_at(0.75),
+        }
     }
 
-    /// Blade pitch theta(r) [rad] at collective `theta_75`.
+    /// Blade pitch theta(r) [rad] at collective `theta_75`: linear or ideal twist, plus
+    /// a blade table's twist relative to its 0.75 R value.
     pub fn theta_at(&self, theta_75: f64, r: f64) -> f64 {
         if self.ideal_twist {
             0.75 * theta_75 / r
         } else {
-            theta_75 + self.twist * (r - 0.75)
+            let table = self.blade.map_or(0.0, |b| b.twist_from_75(r));
+            theta_75 + self.twist * (r - 0.75) + table
         }
+    }
+
+    /// The linear twist of the closed-form starting guesses [rad per radius]: the slope
+    /// of the pitch from 0.5 R to the tip (`twist` itself for the linear blade, bit for
+    /// bit; 0 for ideal twist).
+    pub fn guess_twist(&self) -> f64 {
+        if self.ideal_twist {
+            0.0
+        } else {
+            (self.theta_at(0.0, 1.0) - self.theta_at(0.0, 0.5)) / 0.5
+        }
+    }
+
+    /// The airfoils of the section at `r` (the one polar without a blade table).
+    pub fn foil_at(&self, r: f64) -> FoilBlend {
+        self.blade.map_or(FoilBlend::default(), |b| b.foil_at(r))
     }
 
     /// `d theta(r) / d theta_75`: 1 for linear twist, `0.75 / r` for ideal twist.

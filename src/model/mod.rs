@@ -2,6 +2,7 @@
 //! status flags and results.
 
 pub mod atmosphere;
+pub mod blade;
 pub mod design;
 pub mod exact;
 pub mod mission;

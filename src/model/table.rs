@@ -179,6 +179,12 @@ pub struct PolarTable {
     pub re: Vec<f64>,
     /// The drag scaling of a single-Re table (`[airfoil] re_scaling`).
     pub re_scaling: Option<ReScaling>,
+    /// Airfoils: the tables of a blade table's `[airfoil.NAME]`s on one grid (1 for the
+    /// one polar of `[airfoil] table`), outermost in the layout of `cl`, `cd` and the
+    /// stall angles: row `foil * re_rows() + q`.
+    pub foils: usize,
+    /// The files whose curves were extended to the full circle (`extended`).
+    pub extended_files: Vec<PathBuf>,
 }
 
 /// `[airfoil] re_scaling = { re_ref, exponent }`: a single-Re table's drag scaled with
@@ -192,6 +198,9 @@ pub struct ReScaling {
     /// Exponent of `re_ref / Re`.
     pub exponent: f64,
 }
+
+/// Relative gap below which two tables' nodes are one node of the grid they are merged on.
+pub const MERGE_GAP: f64 = 1e-12;
 
 /// Reynolds number below which [`ReScaling`] holds its factor (a station at rest,
 /// `Re = 0`, gets the factor of `Re = 1`, finite).
@@ -298,9 +307,24 @@ impl PolarTable {
             nominal: Nominal { lift_slope: 0.0, alpha0: 0.0, cl_max: 0.0, cl_min: 0.0 },
             re,
             re_scaling: None,
+            foils: 1,
+            extended_files: Vec::new(),
         };
+        if extended {
+            t.extended_files.push(t.file.clone());
+        }
+        t.find_stall_angles();
+        Ok(t)
+    }
+
+    /// The stall angles of every row and the nominal values of the first.
+    fn find_stall_angles(&mut self) {
+        let t = self;
+        let na = t.alpha.len();
+        t.stall_lo.clear();
+        t.stall_hi.clear();
         let mut nominal = None;
-        for m in 0..t.mach.len() * sets.len() {
+        for m in 0..t.mach.len() * t.re_rows() * t.foils {
             let (alpha0, lo, hi) = t.attached_range(m);
             t.stall_lo.push(lo);
             t.stall_hi.push(hi);
@@ -324,6 +348,72 @@ impl PolarTable {
             }
         }
         t.nominal = nominal.expect("a table has a Mach number");
+    }
+
+    /// The tables `tables` (one per airfoil, each of one airfoil, all with the same drag
+    /// scaling or none) on one grid: every table sampled at the union of their angles, Mach
+    /// numbers and Reynolds numbers by its own interpolation, which the union grid
+    /// reproduces exactly (each of its cells lies within one cell of every table, where
+    /// that table is multilinear). The stall angles are found again on the union grid's
+    /// rows. Errors are phrased for the user.
+    pub fn merge(tables: &[PolarTable]) -> Result<PolarTable, String> {
+        let first = &tables[0];
+        if tables.len() == 1 {
+            return Ok(first.clone());
+        }
+        if tables.iter().any(|t| t.re_scaling != first.re_scaling) {
+            return Err("the airfoils' tables scale their drag differently: give every [airfoil.NAME] the same re_scaling, or none".into());
+        }
+        // Values within `MERGE_GAP` of each other (one angle in degrees converted by two
+        // files' readers) are one node.
+        let all = |f: fn(&PolarTable) -> &Vec<f64>| {
+            let mut v = union(tables.iter().flat_map(|t| f(t).iter().copied()).collect());
+            v.dedup_by(|b, a| *b - *a <= MERGE_GAP * a.abs().max(1.0));
+            v
+        };
+        let (alpha, mach, re) = (all(|t| &t.alpha), all(|t| &t.mach), all(|t| &t.re));
+        let rows = mach.len() * re.len().max(1) * tables.len();
+        if mach.len() > MAX_TABLE_MACHS || re.len() > MAX_TABLE_RES {
+            return Err(format!(
+                "the airfoils' tables hold {} Mach numbers and {} Reynolds numbers together; at most {MAX_TABLE_MACHS} and {MAX_TABLE_RES}",
+                mach.len(),
+                re.len()
+            ));
+        }
+        if alpha.len().saturating_mul(rows) > MAX_TABLE_VALUES {
+            return Err(format!("the airfoils' tables hold more than {MAX_TABLE_VALUES} values on one grid"));
+        }
+        let (mut cl, mut cd) =
+            (Vec::with_capacity(alpha.len() * rows), Vec::with_capacity(alpha.len() * rows));
+        let res: Vec<f64> = if re.is_empty() { vec![0.0] } else { re.clone() };
+        for t in tables {
+            for &r in &res {
+                for &m in &mach {
+                    for &a in &alpha {
+                        let (l, d) = crate::cpu::polar::table_point(t, a, m, r);
+                        cl.push(l);
+                        cd.push(d);
+                    }
+                }
+            }
+        }
+        let mut t = PolarTable {
+            file: first.file.clone(),
+            format: first.format,
+            mach,
+            alpha,
+            cl,
+            cd,
+            stall_lo: Vec::new(),
+            stall_hi: Vec::new(),
+            extended: tables.iter().any(|t| t.extended),
+            nominal: first.nominal,
+            re,
+            re_scaling: first.re_scaling,
+            foils: tables.len(),
+            extended_files: tables.iter().flat_map(|t| t.extended_files.iter().cloned()).collect(),
+        };
+        t.find_stall_angles();
         Ok(t)
     }
 
@@ -376,7 +466,7 @@ impl PolarTable {
         self.extended.then(|| {
             format!(
                 "notice: polar table {} does not cover -180..180 deg; extended to the full circle by a {EXTENSION_BLEND_DEG} deg blend to the flat plate",
-                self.file.display()
+                self.extended_files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
             )
         })
     }

@@ -9,7 +9,6 @@
 use crate::cpu::forward::disk::FlightCase;
 use crate::cpu::forward::spanwise::forward_stations;
 use crate::cpu::stations::hover_stations;
-use crate::model::design::Design;
 use crate::model::mode::Mode;
 use crate::model::stations::Spanwise;
 use crate::reduce::Reducers;
@@ -21,7 +20,7 @@ pub fn spanwise(sweep: &Sweep, reducers: &Reducers) -> Spanwise {
     let mut out = Spanwise::default();
     for (rank, ranked) in reducers.topk.ranked().iter().enumerate() {
         let p = sweep.design_params(ranked.index);
-        let d = Design::new(&p, &sweep.options).with_table(sweep.table.as_deref());
+        let d = sweep.design_of(&p);
         match &sweep.mode {
             Mode::Hover | Mode::Mission(_) => {
                 hover_stations(&d, ranked.index, &mut out.rows);

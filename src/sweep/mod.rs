@@ -6,10 +6,12 @@
 //! the axis indices; designs are decoded from it and never stored.
 
 pub mod axis;
+pub mod blade;
 pub mod files;
 pub mod parse;
 pub mod table;
 
+use crate::model::blade::BladeTable;
 use crate::model::design::Design;
 use crate::model::mode::Mode;
 use crate::model::options::Options;
@@ -152,8 +154,11 @@ pub struct Sweep {
     pub axes: Vec<Axis>,
     /// What to write.
     pub output: OutputSpec,
-    /// The tabulated polar of `[airfoil] table`, shared by every design.
+    /// The tabulated polar of `[airfoil] table`, shared by every design (with a blade
+    /// table naming airfoils, the tables of its `[airfoil.NAME]`s on one grid).
     pub table: Option<Arc<PolarTable>>,
+    /// The blade table of `[blade] table`.
+    pub blade: Option<Arc<BladeTable>>,
     /// Every file the sweep read besides itself (its polar tables), in the order read.
     pub inputs: Vec<InputFile>,
 }
@@ -191,7 +196,12 @@ impl Sweep {
 
     /// Design `index`, with the sweep's tabulated polar when it has one.
     pub fn design(&self, index: u64) -> Design<'_> {
-        Design::new(&self.design_params(index), &self.options).with_table(self.table.as_deref())
+        self.design_of(&self.design_params(index))
+    }
+
+    /// The design of parameter values `p`, with the sweep's polar and blade tables.
+    pub fn design_of(&self, p: &ParamValues) -> Design<'_> {
+        Design::new(p, &self.options).with_tables(self.table.as_deref(), self.blade.as_deref())
     }
 
     /// The parts of a mission sweep, each a sweep of the same grid: its hover condition (the

@@ -51,9 +51,18 @@ pub fn load(path: &Path) -> Result<Sweep, InputError> {
 }
 
 /// What a user should know about how the sweep's tables were read (a polar table
-/// extended to the full circle), if anything: the command line prints it.
-pub fn notice(sweep: &Sweep) -> Option<String> {
-    sweep.table.as_ref().and_then(|t| t.extension_notice())
+/// extended to the full circle, stations outside a blade table's rows), one line each:
+/// the command line prints them.
+pub fn notices(sweep: &Sweep) -> Vec<String> {
+    let mut out: Vec<String> = sweep.table.iter().filter_map(|t| t.extension_notice()).collect();
+    if let Some(b) = &sweep.blade {
+        let root = match sweep.axis(Param::RootCutout) {
+            Some((_, a)) => a.values.iter().copied().fold(f64::INFINITY, f64::min),
+            None => sweep.base[Param::RootCutout.index()],
+        };
+        out.extend(b.range_notice(root, sweep.options.radial_stations));
+    }
+    out
 }
 
 /// Parses sweep-file text (`path` names it in errors; tables are read beside it).
@@ -100,7 +109,8 @@ impl Parser<'_> {
         let atmosphere = self.atmosphere(&raw)?;
         let mode = self.mode(&raw, control)?;
         self.check_polar_keys(&raw)?;
-        self.check_limits(&raw, &base, raw.table.is_some())?;
+        self.check_blade_keys(&raw)?;
+        self.check_limits(&raw, &base, raw.tabulated())?;
         let options = Options {
             twist_kind: raw.twist_kind.unwrap_or(TwistKind::Linear),
             control,
@@ -109,13 +119,13 @@ impl Parser<'_> {
             hub_loss: raw.hub_loss.unwrap_or(false),
             swirl: raw.swirl.is_some_and(|s| s.value),
             // A table's Mach numbers give its compressibility.
-            compressibility: raw.table.is_none() && raw.compressibility.is_none_or(|c| c.value),
+            compressibility: !raw.tabulated() && raw.compressibility.is_none_or(|c| c.value),
             small_angle: raw.small_angle.is_some_and(|s| s.value),
             radial_stations: raw.radial_stations.unwrap_or(DEFAULT_RADIAL_STATIONS),
         };
         let scope = Scope { kind: mode.kind(), cruise_points: mode.cruise_points() };
         let output = self.output(raw.output, &axes, scope)?;
-        let (table, inputs) = self.load_tables(&raw, &mut base)?;
+        let (table, blade, inputs) = self.load_tables(&raw, &mut base)?;
         let name = raw.name.clone().unwrap_or_else(|| {
             self.path.file_stem().map_or_else(|| "sweep".into(), |s| s.to_string_lossy().into_owned())
         });
@@ -132,6 +142,7 @@ impl Parser<'_> {
             axes,
             output,
             table,
+            blade,
             inputs,
         })
     }
@@ -143,7 +154,8 @@ impl Parser<'_> {
 /// the cruise points give in a mission).
 fn fixed_inputs(raw: &RawSweep, mode: &Mode) -> Vec<Param> {
     let unused = |p: Param| {
-        (raw.table.is_some() && p.section() == Section::Airfoil)
+        (raw.tabulated() && p.section() == Section::Airfoil)
+            || (raw.blade.is_some() && p == Param::Solidity)
             || (mode.kind() == ModeKind::Mission && p == Param::AdvanceRatio)
             || (mode.kind() == ModeKind::Hover && matches!(p, Param::AdvanceRatio | Param::LockNumber))
     };

@@ -45,7 +45,7 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
     let loss = prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs());
     let mach = d.tip_mach() * r / cos_phi.abs().max(1e-12);
     let re = d.re_per_sigma() * st.sigma * r / cos_phi.abs().max(1e-12);
-    let sec = section(d, alpha, mach, re);
+    let sec = section(d, st.foil, alpha, mach, re);
     let (cn, cq) = if d.small_angle {
         (sec.cl, sec.cl * phi + sec.cd)
     } else {
@@ -354,7 +354,7 @@ fn max_thrust(
 /// One axial-flight design by the oracle (`cpu::hover::evaluate_hover` of 2b445c1, the
 /// columns the comparisons read).
 pub fn evaluate_hover(d: &Design) -> DesignResult {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut buf = vec![zero; MAX_STATIONS];
     let n = stations(d, &mut buf);
     let st = &buf[..n];

@@ -44,7 +44,7 @@ pub fn evaluate(
         disk_angle: case.disk_angle,
         inflow: case.inflow,
     };
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; d.radial_stations as usize];
     let n = stations(d, &mut st);
     let disk = Disk::new(d, &st[..n], case, azimuth_stations);
@@ -84,7 +84,7 @@ pub fn residual_at(
         disk_angle: case.disk_angle,
         inflow: case.inflow,
     };
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut st = vec![zero; d.radial_stations as usize];
     let n = stations(d, &mut st);
     let disk = Disk::new(d, &st[..n], case, azimuth_stations);

@@ -172,7 +172,7 @@ impl<'a> Disk<'a> {
         let mach = d.tip_mach() * u2.sqrt();
         let re = d.re_per_sigma() * st.sigma * u2.sqrt();
         let alpha = theta - phi;
-        let sec = section(d, alpha, mach, re);
+        let sec = section(d, st.foil, alpha, mach, re);
         let (cn, cq) = if d.small_angle {
             (sec.cl, sec.cl * phi + sec.cd)
         } else {

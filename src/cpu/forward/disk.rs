@@ -255,7 +255,13 @@ impl Disk<'_> {
             let phi = up / ut_safe;
             let u2 = ut * ut;
             let alpha = theta - phi;
-            let sec = section(d, alpha, d.tip_mach() * u2.sqrt(), d.re_per_sigma() * sigma * u2.sqrt());
+            let sec = section(
+                d,
+                ring.st.foil,
+                alpha,
+                d.tip_mach() * u2.sqrt(),
+                d.re_per_sigma() * sigma * u2.sqrt(),
+            );
             let q = 0.5 * sigma * u2;
             let (cn, cq) = (sec.cl, sec.cl * phi + sec.cd);
             // d alpha / d UP = -1 / UT, d phi / d UP = 1 / UT.
@@ -278,7 +284,7 @@ impl Disk<'_> {
         let u = u2.sqrt();
         let (phi, sin_phi, cos_phi) = if u > 0.0 { (up.atan2(ut), up / u, ut / u) } else { (0.0, 0.0, 1.0) };
         let alpha = theta - phi;
-        let sec = section(d, alpha, d.tip_mach() * u, d.re_per_sigma() * sigma * u);
+        let sec = section(d, ring.st.foil, alpha, d.tip_mach() * u, d.re_per_sigma() * sigma * u);
         let cn = sec.cl * cos_phi - sec.cd * sin_phi;
         let cq = sec.cl * sin_phi + sec.cd * cos_phi;
         let half_sigma = 0.5 * sigma;

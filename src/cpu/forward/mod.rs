@@ -67,7 +67,7 @@ pub fn evaluate_forward(
     settings: ForwardSettings,
     scratch: &mut ForwardScratch,
 ) -> DesignResult {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     scratch.stations.resize(d.radial_stations as usize, zero);
     let n = stations(d, &mut scratch.stations);
     let n_psi = settings.azimuth_stations as usize;

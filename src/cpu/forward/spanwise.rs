@@ -28,7 +28,7 @@ pub fn forward_stations(
     design_index: u64,
     out: &mut Vec<StationRow>,
 ) -> (DiskLoads, DiskMap) {
-    let zero = Station { r: 0.0, dr: 0.0, sigma: 0.0, tip_k: 0.0, hub_k: 0.0 };
+    let zero = Station::default();
     let mut all = vec![zero; d.radial_stations as usize];
     let n = stations(d, &mut all);
     let n_psi = settings.azimuth_stations as usize;
@@ -128,7 +128,7 @@ fn element_flow(disk: &Disk, ring: &Ring, trig: (f64, f64), s: &State, lambda: f
     } else {
         0.0
     };
-    let sec = section(d, el.alpha, d.tip_mach() * u, d.re_per_sigma() * ring.st.sigma * u);
+    let sec = section(d, ring.st.foil, el.alpha, d.tip_mach() * u, d.re_per_sigma() * ring.st.sigma * u);
     let chord = chord_m(d, ring.st.sigma);
     ElementFlow {
         theta,

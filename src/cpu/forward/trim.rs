@@ -144,7 +144,7 @@ fn initial_state(disk: &Disk, ct_target: Option<f64>, alpha: f64) -> State {
     let mu = disk.case.mu;
     let gamma = disk.case.lock_number;
     let sa = d.solidity * d.polar.lift_slope;
-    let tw = if d.ideal_twist { 0.0 } else { d.twist };
+    let tw = d.guess_twist();
     let mut s = State { alpha, ..Default::default() };
     let lambda_0 = disk.lambda_0(&s);
     let ct = ct_target.unwrap_or(0.0).max(1e-5);

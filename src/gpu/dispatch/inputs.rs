@@ -1,8 +1,9 @@
-//! A sweep's inputs on the device: base values, axis descriptors and values, the
-//! tabulated polar, the chunk header they are decoded with, and the evaluation kernel's
+//! A sweep's inputs on the device: base values (and the blade table after them), axis
+//! descriptors and values, the tabulated polar, the chunk header they are decoded with, and the evaluation kernel's
 //! bind group over them.
 
 use crate::gpu::bindings::{self, Binding};
+use crate::gpu::blade::blade_values;
 use crate::gpu::context::GpuContext;
 use crate::gpu::layout::{control_code, inflow_code, option_flags, AxisDesc, ChunkHeader, MAX_AXES};
 use crate::gpu::shader::{Kernel, PolarSource};
@@ -35,8 +36,9 @@ impl SweepInputs {
         kernel: Kernel,
         polar: PolarSource,
     ) -> anyhow::Result<Self> {
-        let base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
+        let mut base: Vec<f32> = sweep.base.iter().map(|&v| v as f32).collect();
         debug_assert_eq!(base.len(), N_PARAMS);
+        base.extend(blade_values(sweep.blade.as_deref()));
         let mut descs = Vec::with_capacity(sweep.axes.len().max(1));
         let mut values: Vec<f32> = Vec::new();
         for a in &sweep.axes {

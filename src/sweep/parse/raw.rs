@@ -22,7 +22,11 @@ pub(super) struct At<T> {
 const TIP_LOSS: &[(&str, bool)] = &[("prandtl", true), ("none", false)];
 
 /// The top-level keys and tables.
-const TOP_KEYS: &str = "name, mode, [rotor], [airfoil], [operating], [numerics], [mission], [output]";
+const TOP_KEYS: &str =
+    "name, mode, [rotor], [blade], [airfoil], [operating], [numerics], [mission], [output]";
+
+/// The keys of an `[airfoil.NAME]` table.
+const FOIL_KEYS: &str = "table, format, angle_unit, cd_offset, re_scaling";
 
 /// The keys of `[numerics]`.
 const NUMERICS_KEYS: &str = "radial_stations, azimuth_stations, small_angle";
@@ -57,6 +61,24 @@ pub(super) struct RawSweep<'t, 'i> {
     pub(super) output: Option<&'t Item<'i>>,
     /// The `[mission]` table: the offset of its key, and the item (read with the mode).
     pub(super) mission: Option<(usize, &'t Item<'i>)>,
+    /// `[blade] table`: the file as the sweep file names it, and the end of its string.
+    pub(super) blade: Option<(At<String>, usize)>,
+    /// The `[airfoil.NAME]` tables, in the order of the sweep file.
+    pub(super) foils: Vec<RawFoil<'t, 'i>>,
+}
+
+/// One `[airfoil.NAME]` table as read: a polar table file and its reader's keys.
+pub(super) struct RawFoil<'t, 'i> {
+    /// NAME.
+    pub(super) name: String,
+    /// The offset of its key.
+    pub(super) at: usize,
+    /// `table`, and the end of its string.
+    pub(super) table: Option<(At<String>, usize)>,
+    pub(super) cd_offset: Option<At<f64>>,
+    pub(super) re_scaling: Option<At<ReScaling>>,
+    /// `format` and `angle_unit` (key, value).
+    pub(super) keys: Vec<(&'t str, &'t Item<'i>)>,
 }
 
 impl RawSweep<'_, '_> {
@@ -73,6 +95,11 @@ impl RawSweep<'_, '_> {
     /// The mode, hover when not given.
     pub(super) fn mode_kind(&self) -> ModeKind {
         self.mode.map_or(ModeKind::Hover, |m| m.value)
+    }
+
+    /// Whether the polar is tabulated: `[airfoil] table`, or `[airfoil.NAME]` tables.
+    pub(super) fn tabulated(&self) -> bool {
+        self.table.is_some() || !self.foils.is_empty()
     }
 
     /// The offset of `swirl = true`, if given so.
@@ -99,6 +126,7 @@ impl Parser<'_> {
                 }
                 "rotor" => self.read_section(Section::Rotor, item, &mut raw)?,
                 "airfoil" => self.read_section(Section::Airfoil, item, &mut raw)?,
+                "blade" => self.read_blade(item, &mut raw)?,
                 "operating" => self.read_section(Section::Operating, item, &mut raw)?,
                 "numerics" => self.read_numerics(item, &mut raw)?,
                 "output" => raw.output = Some(item),
@@ -126,6 +154,13 @@ impl Parser<'_> {
                 continue;
             }
             let at = value.span().start;
+            if section == Section::Airfoil
+                && matches!(value.get_ref(), toml::de::DeValue::Table(_))
+                && sk != "re_scaling"
+            {
+                raw.foils.push(self.read_foil(sk, sub.span().start, value)?);
+                continue;
+            }
             match (section, sk) {
                 (Section::Rotor, "twist_kind") => raw.twist_kind = Some(self.spelled(value, &full, sk)?),
                 (Section::Airfoil, "compressibility") => {
@@ -166,6 +201,75 @@ impl Parser<'_> {
         Ok(())
     }
 
+    /// Reads `[blade]`: its `table`.
+    fn read_blade<'t, 'i>(&self, item: &'t Item<'i>, raw: &mut RawSweep<'t, 'i>) -> Result<(), InputError> {
+        for (sub, value) in self.table(item, "blade")?.iter() {
+            match sub.get_ref().as_ref() {
+                "table" => raw.blade = Some(self.file_key(value, "blade.table", "blade table")?),
+                k => return Err(self.unknown(sub, &format!("blade.{k}"), "table")),
+            }
+        }
+        if raw.blade.is_none() {
+            return Err(self.err(
+                item.span().start,
+                "blade",
+                "give `table`, the blade table file (r_R, c_R, twist_deg[, airfoil])",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Reads `[airfoil.NAME]` (`name`, its key at offset `at`).
+    fn read_foil<'t, 'i>(
+        &self,
+        name: &str,
+        at: usize,
+        item: &'t Item<'i>,
+    ) -> Result<RawFoil<'t, 'i>, InputError> {
+        let mut foil = RawFoil {
+            name: name.to_string(),
+            at,
+            table: None,
+            cd_offset: None,
+            re_scaling: None,
+            keys: Vec::new(),
+        };
+        for (sub, value) in self.table(item, &format!("airfoil.{name}"))?.iter() {
+            let sk = sub.get_ref().as_ref();
+            let full = format!("airfoil.{name}.{sk}");
+            let at = value.span().start;
+            match sk {
+                "table" => foil.table = Some(self.file_key(value, &full, "polar table")?),
+                "format" | "angle_unit" => foil.keys.push((sk, value)),
+                "cd_offset" => foil.cd_offset = Some(At { value: self.number(value, &full)?, at }),
+                "re_scaling" => foil.re_scaling = Some(At { value: self.re_scaling(value, &full)?, at }),
+                _ => return Err(self.unknown(sub, &full, FOIL_KEYS)),
+            }
+        }
+        if foil.table.is_none() {
+            return Err(self.err(
+                at,
+                &format!("airfoil.{name}"),
+                "give `table`, the airfoil's polar table file",
+            ));
+        }
+        Ok(foil)
+    }
+
+    /// A file name (`what`: a blade or polar table) at key `full`: the string and the end
+    /// of its span.
+    fn file_key(&self, value: &Item, full: &str, what: &str) -> Result<(At<String>, usize), InputError> {
+        let t = self.string(value, full)?;
+        if t.trim().is_empty() {
+            return Err(self.err(
+                value.span().start,
+                full,
+                format!("empty path: give the {what} file, relative to the sweep file's folder"),
+            ));
+        }
+        Ok((At { value: t.to_string(), at: value.span().start }, value.span().end))
+    }
+
     /// Reads `[numerics]`.
     fn read_numerics<'t, 'i>(
         &self,
@@ -198,7 +302,8 @@ fn known_keys(section: Section) -> String {
     keys.extend(match section {
         Section::Rotor => &["twist_kind"][..],
         Section::Airfoil => {
-            &["compressibility", "table", "cd_offset", "re_scaling", "format", "angle_unit"][..]
+            &["compressibility", "table", "cd_offset", "re_scaling", "format", "angle_unit", "[airfoil.NAME]"]
+                [..]
         }
         Section::Operating => &["tip_loss", "hub_loss", "swirl", "inflow"][..],
     });

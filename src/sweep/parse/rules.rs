@@ -5,14 +5,16 @@
 use super::raw::{full_key, RawSweep};
 use super::Parser;
 use crate::error::InputError;
-use crate::model::options::{AtmosphereSource, Control};
+use crate::model::options::{AtmosphereSource, Control, TwistKind};
 use crate::model::params::{Param, Section};
 
 impl Parser<'_> {
-    /// Refuses a sweep without one of the keys every design needs.
+    /// Refuses a sweep without one of the keys every design needs (the solidity but
+    /// with a blade table, whose chord gives it).
     pub(super) fn check_required(&self, raw: &RawSweep) -> Result<(), InputError> {
         for p in [Param::RadiusM, Param::Blades, Param::Solidity, Param::TipSpeedMps] {
-            if !raw.has(p) {
+            let optional = p == Param::Solidity && raw.blade.is_some();
+            if !raw.has(p) && !optional {
                 return Err(InputError {
                     file: self.path.to_path_buf(),
                     position: None,
@@ -87,10 +89,47 @@ impl Parser<'_> {
         }
     }
 
+    /// `[blade]` and `[airfoil.NAME]`: named airfoils only with a blade table and without
+    /// `[airfoil] table` or its reader's keys; a blade table not with ideal twist.
+    pub(super) fn check_blade_keys(&self, raw: &RawSweep) -> Result<(), InputError> {
+        if let Some(foil) = raw.foils.first() {
+            let key = format!("airfoil.{}", foil.name);
+            if raw.blade.is_none() {
+                return Err(self.err(
+                    foil.at,
+                    &key,
+                    "named airfoils need a blade table to place them: give [blade] table",
+                ));
+            }
+            if let Some(t) = &raw.table {
+                return Err(self.err(
+                    t.at,
+                    "airfoil.table",
+                    "with [airfoil.NAME] tables, each gives its own `table` (remove this one)",
+                ));
+            }
+            let shared = raw.table_keys.first().map(|(k, i)| (*k, i.span().start));
+            let shared = shared
+                .or(raw.cd_offset.map(|c| ("cd_offset", c.at)))
+                .or(raw.re_scaling.map(|c| ("re_scaling", c.at)));
+            if let Some((k, at)) = shared {
+                return Err(self.err(
+                    at,
+                    &format!("airfoil.{k}"),
+                    format!("with [airfoil.NAME] tables, give `{k}` in each of them"),
+                ));
+            }
+        }
+        if let (Some((b, _)), Some(TwistKind::Ideal)) = (&raw.blade, raw.twist_kind) {
+            return Err(self.err(b.at, "blade.table", "a blade table gives its own twist; remove `twist_kind = \"ideal\"` (twist_deg adds linear twist to it)"));
+        }
+        Ok(())
+    }
+
     /// The polar's keys: the reader's keys only with `table`; beside `table`, none of the
     /// parametric polar's keys, `compressibility` or the textbook small-angle mode.
     pub(super) fn check_polar_keys(&self, raw: &RawSweep) -> Result<(), InputError> {
-        if raw.table.is_none() {
+        if !raw.tabulated() {
             self.table_keys_without_table(&raw.table_keys)?;
             if let Some(c) = raw.cd_offset {
                 return Err(self.err(

@@ -1,22 +1,29 @@
-//! `[airfoil] table = "FILE"`: where the file is (beside the sweep file, or the copy a
-//! shard folder carries), reading it, and the keys of its reader: `cd_offset`, `format`
-//! and `angle_unit`, and the drag scaling of a single-Re table, `re_scaling`.
+//! `[airfoil] table = "FILE"` (or one per `[airfoil.NAME]`) and `[blade] table`: where
+//! the files are (beside the sweep file, or the copies a shard folder carries), reading
+//! them, and the keys of the polar reader: `cd_offset`, `format` and `angle_unit`, and
+//! the drag scaling of a single-Re table, `re_scaling`.
 
 use super::raw::{At, RawSweep};
 use super::{Item, Parser};
 use crate::error::InputError;
+use crate::model::blade::BladeTable;
 use crate::model::params::{Param, ParamValues};
 use crate::model::table::{PolarTable, ReScaling, TABLE_RE_MAX};
+use crate::sweep::blade::parse_blade;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
 use crate::sweep::table::{AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// Bounds of `[airfoil] cd_offset`.
 pub const CD_OFFSET_BOUNDS: (f64, f64) = (-1.0, 1.0);
 /// Bounds of `re_scaling`'s `exponent`.
 pub const RE_EXPONENT_BOUNDS: (f64, f64) = (0.0, 1.0);
+
+/// The tables a sweep read: its polar (all its airfoils on one grid), its blade table,
+/// and the files read.
+type LoadedTables = (Option<Arc<PolarTable>>, Option<Arc<BladeTable>>, Vec<InputFile>);
 
 impl Parser<'_> {
     /// Refuses the reader's keys `keys` (`[airfoil] format`, `angle_unit`: key, value)
@@ -74,12 +81,17 @@ impl Parser<'_> {
         }
     }
 
-    /// The reader's options: `format` and `angle_unit` from `keys` (key, value), with
-    /// `cd_offset`.
-    fn read_options(&self, keys: &[(&str, &Item)], cd_offset: f64) -> Result<ReadOptions, InputError> {
+    /// The reader's options: `format` and `angle_unit` from `keys` (key, value, under
+    /// `prefix`: `airfoil` or `airfoil.NAME`), with `cd_offset`.
+    fn read_options(
+        &self,
+        prefix: &str,
+        keys: &[(&str, &Item)],
+        cd_offset: f64,
+    ) -> Result<ReadOptions, InputError> {
         let mut options = ReadOptions { cd_offset, ..ReadOptions::default() };
         for &(k, item) in keys {
-            let key = format!("airfoil.{k}");
+            let key = format!("{prefix}.{k}");
             if k == "format" {
                 options.format = Some(self.spelled::<TableFormat>(item, &key, k)?);
             } else {
@@ -89,23 +101,102 @@ impl Parser<'_> {
         Ok(options)
     }
 
-    /// Reads the tables the sweep names, once it is valid: the polar table (its nominal
-    /// lift slope, zero-lift angle and stall lifts stand in for the parametric polar's in
-    /// `base`: the closed-form starting guesses of the solvers use them). Returns the
-    /// table and the files read.
+    /// Reads the tables the sweep names, once it is valid: the polar table, or the
+    /// tables of the `[airfoil.NAME]`s on one grid (their nominal lift slope, zero-lift
+    /// angle and stall lifts, of the first, stand in for the parametric polar's in
+    /// `base`: the closed-form starting guesses of the solvers use them), and the blade
+    /// table (its first radius is the root cut-out where the sweep gives none). Returns
+    /// the tables and the files read.
     pub(super) fn load_tables(
         &self,
         raw: &RawSweep,
         base: &mut ParamValues,
-    ) -> Result<(Option<Arc<PolarTable>>, Vec<InputFile>), InputError> {
-        let Some(file) = &raw.table else { return Ok((None, Vec::new())) };
-        let (mut t, mut input) = self.polar_table(&file.value, file.at, raw.cd_offset, &raw.table_keys)?;
-        input.span = file.at..raw.table_end;
-        if let Some(s) = &raw.re_scaling {
+    ) -> Result<LoadedTables, InputError> {
+        let mut inputs = Vec::new();
+        let mut polars = Vec::new();
+        if let Some(file) = &raw.table {
+            let t = self.foil_table(
+                "airfoil",
+                (file, raw.table_end),
+                raw.cd_offset,
+                raw.re_scaling,
+                &raw.table_keys,
+                &mut inputs,
+            )?;
+            polars.push(t);
+        }
+        for foil in &raw.foils {
+            let key = format!("airfoil.{}", foil.name);
+            let (file, end) = foil.table.as_ref().expect("read_foil requires table");
+            polars.push(self.foil_table(
+                &key,
+                (file, *end),
+                foil.cd_offset,
+                foil.re_scaling,
+                &foil.keys,
+                &mut inputs,
+            )?);
+        }
+        let table = match polars.as_slice() {
+            [] => None,
+            [_] => polars.pop(),
+            _ => {
+                let at = raw.foils[0].at;
+                let t = PolarTable::merge(&polars)
+                    .map_err(|e| self.err(at, &format!("airfoil.{}", raw.foils[0].name), e))?;
+                Some(t)
+            }
+        };
+        if let Some(t) = &table {
+            base[Param::LiftSlope.index()] = t.nominal.lift_slope;
+            base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
+            base[Param::ClMax.index()] = t.nominal.cl_max;
+            base[Param::ClMin.index()] = t.nominal.cl_min;
+        }
+        let blade = match &raw.blade {
+            Some((file, end)) => {
+                let names: Vec<String> = raw.foils.iter().map(|f| f.name.clone()).collect();
+                let key = "blade.table";
+                let (path, bytes, sha256) = self.read_input(&file.value, file.at, key, "blade table")?;
+                let text = text(bytes)
+                    .ok_or_else(|| InputError::file(&path, "the blade table is not UTF-8 text"))?;
+                let b = parse_blade(&path, &text, &names)?;
+                if !raw.has(Param::RootCutout) {
+                    base[Param::RootCutout.index()] = b.r[0];
+                }
+                inputs.push(InputFile {
+                    key: key.into(),
+                    given: file.value.clone(),
+                    path,
+                    sha256,
+                    span: file.at..*end,
+                });
+                Some(Arc::new(b))
+            }
+            None => None,
+        };
+        Ok((table.map(Arc::new), blade, inputs))
+    }
+
+    /// Reads the polar table of `[key]` (`file` and the end of its string), with its
+    /// `cd_offset`, `re_scaling` and reader's keys, into `inputs`.
+    fn foil_table(
+        &self,
+        key: &str,
+        (file, end): (&At<String>, usize),
+        cd_offset: Option<At<f64>>,
+        re_scaling: Option<At<ReScaling>>,
+        keys: &[(&str, &Item)],
+        inputs: &mut Vec<InputFile>,
+    ) -> Result<PolarTable, InputError> {
+        let (mut t, mut input) =
+            self.polar_table(&format!("{key}.table"), &file.value, file.at, cd_offset, keys)?;
+        input.span = file.at..end;
+        if let Some(s) = &re_scaling {
             if t.re.len() > 1 {
                 return Err(self.err(
                     s.at,
-                    "airfoil.re_scaling",
+                    &format!("{key}.re_scaling"),
                     format!(
                         "applies to a table of one Reynolds number; {} holds {} and is interpolated in Re (remove re_scaling)",
                         file.value,
@@ -115,34 +206,47 @@ impl Parser<'_> {
             }
             t.re_scaling = Some(s.value);
         }
-        base[Param::LiftSlope.index()] = t.nominal.lift_slope;
-        base[Param::Alpha0Deg.index()] = t.nominal.alpha0.to_degrees();
-        base[Param::ClMax.index()] = t.nominal.cl_max;
-        base[Param::ClMin.index()] = t.nominal.cl_min;
-        Ok((Some(Arc::new(t)), vec![input]))
+        inputs.push(input);
+        Ok(t)
     }
 
-    /// Reads the polar table `file` (as the sweep file writes it, at offset `at`), with
-    /// `cd_offset` (value, offset) added to its drag and the reader's keys `keys`.
+    /// Where the file `file` (as the sweep file writes it, at offset `at`, key `key`) is,
+    /// and its bytes and SHA-256 (`what` names it in errors).
+    fn read_input(
+        &self,
+        file: &str,
+        at: usize,
+        key: &str,
+        what: &str,
+    ) -> Result<(PathBuf, Vec<u8>, String), InputError> {
+        let path = match self.tables {
+            Some(copies) => copies.get(file).cloned().ok_or_else(|| {
+                self.err(at, key, format!("no copy of the {what} {file} beside this sweep file"))
+            })?,
+            None => self.path.parent().unwrap_or(Path::new("")).join(file),
+        };
+        let bytes = read_limited(&path, MAX_TABLE_BYTES, false)
+            .map_err(|why| self.err(at, key, format!("cannot read the {what} {}: {why}", path.display())))?;
+        let sha256 = sha256_hex(&bytes);
+        Ok((path, bytes, sha256))
+    }
+
+    /// Reads the polar table `file` (as the sweep file writes it at key `key`, offset
+    /// `at`), with `cd_offset` (value, offset) added to its drag and the reader's keys
+    /// `keys`.
     fn polar_table(
         &self,
+        key: &str,
         file: &str,
         at: usize,
         cd_offset: Option<At<f64>>,
         keys: &[(&str, &Item)],
     ) -> Result<(PolarTable, InputFile), InputError> {
-        let key = "airfoil.table";
-        let path = match self.tables {
-            Some(copies) => copies.get(file).cloned().ok_or_else(|| {
-                self.err(at, key, format!("no copy of the polar table {file} beside this sweep file"))
-            })?,
-            None => self.path.parent().unwrap_or(Path::new("")).join(file),
-        };
         let offset = match cd_offset {
             Some(At { value: v, at: off }) if !(CD_OFFSET_BOUNDS.0..=CD_OFFSET_BOUNDS.1).contains(&v) => {
                 return Err(self.err(
                     off,
-                    "airfoil.cd_offset",
+                    &key.replace(".table", ".cd_offset"),
                     format!(
                         "value {v} out of range: cd_offset must be >= {} and <= {}",
                         CD_OFFSET_BOUNDS.0, CD_OFFSET_BOUNDS.1
@@ -152,11 +256,9 @@ impl Parser<'_> {
             Some(c) => c.value,
             None => 0.0,
         };
-        let options = self.read_options(keys, offset)?;
-        let bytes = read_limited(&path, MAX_TABLE_BYTES, false).map_err(|why| {
-            self.err(at, key, format!("cannot read the polar table {}: {why}", path.display()))
-        })?;
-        let sha256 = sha256_hex(&bytes);
+        let prefix = key.trim_end_matches(".table");
+        let options = self.read_options(prefix, keys, offset)?;
+        let (path, bytes, sha256) = self.read_input(file, at, key, "polar table")?;
         let text = text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
         let table = crate::sweep::table::parse_table(&path, &text, &options)?;
         Ok((table, InputFile { key: key.into(), given: file.into(), path, sha256, span: at..at }))
