@@ -279,3 +279,28 @@ fn airfoils_merged_on_one_grid_keep_their_own_loads() {
     let e = PolarTable::merge(&[root, scaled]).unwrap_err();
     assert!(e.contains("re_scaling"), "{e}");
 }
+
+#[test]
+fn the_shipped_blade_table_rotor_is_the_fm_maps_rotor() {
+    // sweeps/uh60_blade_table.toml's table is hover_fm_map.toml's blade at twist -16 deg
+    // and taper 1: its designs are that map's taper-1 designs at twist_deg - 16.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let load = |f: &str| rotorsweep::sweep::parse::load(&root.join(f)).unwrap();
+    let (table, map) = (load("uh60_blade_table.toml"), load("hover_fm_map.toml"));
+    let (t, m) = (evaluate(&table), evaluate(&map));
+    let key = |s: &Sweep, i: u64| {
+        let p = s.design_params(i);
+        let at = |q: rotorsweep::model::params::Param| p[q.index()];
+        use rotorsweep::model::params::Param::{Solidity, Taper, TwistDeg};
+        (at(TwistDeg), at(Solidity), at(Taper))
+    };
+    let mut matched = 0;
+    for (i, r) in t.iter().enumerate() {
+        let (twist, sigma, _) = key(&table, i as u64);
+        let j =
+            (0..map.len()).find(|&j| key(&map, j) == (twist - 16.0, sigma, 1.0)).expect("the map's design");
+        assert_same(std::slice::from_ref(r), std::slice::from_ref(&m[j as usize]), 1e-9, "shipped");
+        matched += 1;
+    }
+    assert_eq!(matched, 375);
+}

@@ -221,3 +221,34 @@ fn stall_fraction_never_exceeds_one() {
     assert!(r.iter().any(|x| x.stall_fraction == 1.0), "{r:?}");
     assert!(r.iter().all(|x| x.stall_fraction <= 1.0 && x.status & status::STALLED != 0));
 }
+
+#[test]
+fn several_files_of_one_reynolds_number_are_one_multi_re_table() {
+    // The drone table as four CSV files with a `Reynolds number,N` preamble each (the
+    // airfoiltools layout), listed in `table = [...]`, against the one file with an `re`
+    // column: the same table, so the same rotors, exactly.
+    let whole = drone_table();
+    let mut files = Vec::new();
+    for re in ["5e4", "1e5", "2e5", "4e5"] {
+        let rows: Vec<&str> = whole.lines().filter(|l| l.starts_with(&format!("{re},"))).collect();
+        let body: Vec<String> = rows.iter().map(|l| l.split_once(',').unwrap().1.to_string()).collect();
+        let text = format!("Reynolds number,{re}\nalpha_deg,cl,cd\n{}\n", body.join("\n"));
+        files.push(table_file(&format!("drone-{re}.csv"), &text).display().to_string());
+    }
+    let one = table_file("drone.csv", &whole);
+    let list = format!("{files:?}");
+    let listed = drone_sweep(&one, "").replace(&format!("{:?}", one.display().to_string()), &list);
+    let (a, b) = (sweep(&listed), sweep(&drone_sweep(&one, "")));
+    assert_eq!(a.table.as_ref().unwrap().re, vec![5e4, 1e5, 2e5, 4e5]);
+    assert_eq!(a.inputs.len(), 4);
+    assert_eq!(evaluate(&a), evaluate(&b));
+    // Each file of a list holds one table at one Reynolds number.
+    let err = |text: String| parse_str(Path::new("drone.toml"), &text).unwrap_err().to_string();
+    let e = err(listed.replace(&files[1], &one.display().to_string()));
+    assert!(e.contains("drone.csv:") && e.contains("one table at one Reynolds number"), "{e}");
+    let no_re = table_file("no-re.csv", "alpha_deg,cl,cd\n-10,-1,0.02\n10,1,0.02\n").display().to_string();
+    let e = err(listed.replace(&files[2], &no_re));
+    assert!(e.contains("no-re.csv:") && e.contains("without a Reynolds number"), "{e}");
+    let e = err(listed.replace(&files[2], &files[1]));
+    assert!(e.contains("airfoil.table") && e.contains("same Reynolds number"), "{e}");
+}

@@ -8,7 +8,7 @@ use crate::error::InputError;
 use crate::model::mode::ModeKind;
 use crate::model::options::{ForwardInflow, TwistKind};
 use crate::model::params::{Param, Section};
-use crate::model::table::ReScaling;
+use crate::model::table::{ReScaling, MAX_TABLE_RES};
 use std::collections::BTreeMap;
 
 /// A value read from the sweep file, with the offset of its text.
@@ -41,10 +41,8 @@ pub(super) struct RawSweep<'t, 'i> {
     pub(super) values: BTreeMap<Param, (Vec<f64>, usize)>,
     pub(super) twist_kind: Option<TwistKind>,
     pub(super) compressibility: Option<At<bool>>,
-    /// `[airfoil] table`: the file as the sweep file names it.
-    pub(super) table: Option<At<String>>,
-    /// The end of `table`'s string in the text (its span is `table.at .. table_end`).
-    pub(super) table_end: usize,
+    /// `[airfoil] table`: the files as the sweep file names them.
+    pub(super) table: Option<Files>,
     pub(super) cd_offset: Option<At<f64>>,
     /// `[airfoil] re_scaling = { re_ref, exponent }`.
     pub(super) re_scaling: Option<At<ReScaling>>,
@@ -67,14 +65,18 @@ pub(super) struct RawSweep<'t, 'i> {
     pub(super) foils: Vec<RawFoil<'t, 'i>>,
 }
 
+/// The files of a `table` key: each name as the sweep file gives it (with its offset)
+/// and the end of its string (the span `at .. end` is the string, quotes included).
+pub(super) type Files = Vec<(At<String>, usize)>;
+
 /// One `[airfoil.NAME]` table as read: a polar table file and its reader's keys.
 pub(super) struct RawFoil<'t, 'i> {
     /// NAME.
     pub(super) name: String,
     /// The offset of its key.
     pub(super) at: usize,
-    /// `table`, and the end of its string.
-    pub(super) table: Option<(At<String>, usize)>,
+    /// `table`: its files.
+    pub(super) table: Option<Files>,
     pub(super) cd_offset: Option<At<f64>>,
     pub(super) re_scaling: Option<At<ReScaling>>,
     /// `format` and `angle_unit` (key, value).
@@ -166,18 +168,7 @@ impl Parser<'_> {
                 (Section::Airfoil, "compressibility") => {
                     raw.compressibility = Some(At { value: self.boolean(value, &full)?, at })
                 }
-                (Section::Airfoil, "table") => {
-                    let t = self.string(value, &full)?;
-                    if t.trim().is_empty() {
-                        return Err(self.err(
-                            at,
-                            &full,
-                            "empty path: give the polar table file, relative to the sweep file's folder",
-                        ));
-                    }
-                    raw.table = Some(At { value: t.to_string(), at });
-                    raw.table_end = value.span().end;
-                }
+                (Section::Airfoil, "table") => raw.table = Some(self.polar_files(value, &full)?),
                 (Section::Airfoil, "format" | "angle_unit") => raw.table_keys.push((sk, value)),
                 (Section::Airfoil, "cd_offset") => {
                     raw.cd_offset = Some(At { value: self.number(value, &full)?, at })
@@ -239,7 +230,7 @@ impl Parser<'_> {
             let full = format!("airfoil.{name}.{sk}");
             let at = value.span().start;
             match sk {
-                "table" => foil.table = Some(self.file_key(value, &full, "polar table")?),
+                "table" => foil.table = Some(self.polar_files(value, &full)?),
                 "format" | "angle_unit" => foil.keys.push((sk, value)),
                 "cd_offset" => foil.cd_offset = Some(At { value: self.number(value, &full)?, at }),
                 "re_scaling" => foil.re_scaling = Some(At { value: self.re_scaling(value, &full)?, at }),
@@ -254,6 +245,25 @@ impl Parser<'_> {
             ));
         }
         Ok(foil)
+    }
+
+    /// The polar table files of `table` at key `full`: one file, or a list of files of one
+    /// Reynolds number each, read as one table interpolated in Re.
+    fn polar_files(&self, value: &Item, full: &str) -> Result<Files, InputError> {
+        let what = "polar table";
+        match value.get_ref() {
+            toml::de::DeValue::Array(items) => {
+                if items.is_empty() || items.len() > MAX_TABLE_RES {
+                    return Err(self.err(
+                        value.span().start,
+                        full,
+                        format!("give 1 to {MAX_TABLE_RES} polar table files, one Reynolds number each"),
+                    ));
+                }
+                items.iter().map(|i| self.file_key(i, full, what)).collect()
+            }
+            _ => Ok(vec![self.file_key(value, full, what)?]),
+        }
     }
 
     /// A file name (`what`: a blade or polar table) at key `full`: the string and the end

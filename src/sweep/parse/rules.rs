@@ -101,9 +101,9 @@ impl Parser<'_> {
                     "named airfoils need a blade table to place them: give [blade] table",
                 ));
             }
-            if let Some(t) = &raw.table {
+            if let Some(t) = raw.table.as_ref().and_then(|t| t.first()) {
                 return Err(self.err(
-                    t.at,
+                    t.0.at,
                     "airfoil.table",
                     "with [airfoil.NAME] tables, each gives its own `table` (remove this one)",
                 ));

@@ -3,15 +3,15 @@
 //! them, and the keys of the polar reader: `cd_offset`, `format` and `angle_unit`, and
 //! the drag scaling of a single-Re table, `re_scaling`.
 
-use super::raw::{At, RawSweep};
+use super::raw::{At, Files, RawSweep};
 use super::{Item, Parser};
 use crate::error::InputError;
 use crate::model::blade::BladeTable;
 use crate::model::params::{Param, ParamValues};
-use crate::model::table::{PolarTable, ReScaling, TABLE_RE_MAX};
+use crate::model::table::{PolarCurves, PolarTable, ReScaling, TABLE_RE_MAX};
 use crate::sweep::blade::parse_blade;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
-use crate::sweep::table::{AngleUnit, ReadOptions, TableFormat};
+use crate::sweep::table::{read_curves, AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -114,10 +114,10 @@ impl Parser<'_> {
     ) -> Result<LoadedTables, InputError> {
         let mut inputs = Vec::new();
         let mut polars = Vec::new();
-        if let Some(file) = &raw.table {
+        if let Some(files) = &raw.table {
             let t = self.foil_table(
                 "airfoil",
-                (file, raw.table_end),
+                files,
                 raw.cd_offset,
                 raw.re_scaling,
                 &raw.table_keys,
@@ -127,10 +127,10 @@ impl Parser<'_> {
         }
         for foil in &raw.foils {
             let key = format!("airfoil.{}", foil.name);
-            let (file, end) = foil.table.as_ref().expect("read_foil requires table");
+            let files = foil.table.as_ref().expect("read_foil requires table");
             polars.push(self.foil_table(
                 &key,
-                (file, *end),
+                files,
                 foil.cd_offset,
                 foil.re_scaling,
                 &foil.keys,
@@ -183,15 +183,13 @@ impl Parser<'_> {
     fn foil_table(
         &self,
         key: &str,
-        (file, end): (&At<String>, usize),
+        files: &Files,
         cd_offset: Option<At<f64>>,
         re_scaling: Option<At<ReScaling>>,
         keys: &[(&str, &Item)],
         inputs: &mut Vec<InputFile>,
     ) -> Result<PolarTable, InputError> {
-        let (mut t, mut input) =
-            self.polar_table(&format!("{key}.table"), &file.value, file.at, cd_offset, keys)?;
-        input.span = file.at..end;
+        let (mut t, read) = self.polar_table(&format!("{key}.table"), files, cd_offset, keys)?;
         if let Some(s) = &re_scaling {
             if t.re.len() > 1 {
                 return Err(self.err(
@@ -199,14 +197,14 @@ impl Parser<'_> {
                     &format!("{key}.re_scaling"),
                     format!(
                         "applies to a table of one Reynolds number; {} holds {} and is interpolated in Re (remove re_scaling)",
-                        file.value,
+                        files[0].0.value,
                         t.re.len()
                     ),
                 ));
             }
             t.re_scaling = Some(s.value);
         }
-        inputs.push(input);
+        inputs.extend(read);
         Ok(t)
     }
 
@@ -231,17 +229,16 @@ impl Parser<'_> {
         Ok((path, bytes, sha256))
     }
 
-    /// Reads the polar table `file` (as the sweep file writes it at key `key`, offset
-    /// `at`), with `cd_offset` (value, offset) added to its drag and the reader's keys
-    /// `keys`.
+    /// Reads the polar table of `files` (as the sweep file writes them at key `key`),
+    /// with `cd_offset` (value, offset) added to its drag and the reader's keys `keys`:
+    /// one file, or several of one Reynolds number each, one table interpolated in Re.
     fn polar_table(
         &self,
         key: &str,
-        file: &str,
-        at: usize,
+        files: &Files,
         cd_offset: Option<At<f64>>,
         keys: &[(&str, &Item)],
-    ) -> Result<(PolarTable, InputFile), InputError> {
+    ) -> Result<(PolarTable, Vec<InputFile>), InputError> {
         let offset = match cd_offset {
             Some(At { value: v, at: off }) if !(CD_OFFSET_BOUNDS.0..=CD_OFFSET_BOUNDS.1).contains(&v) => {
                 return Err(self.err(
@@ -258,9 +255,51 @@ impl Parser<'_> {
         };
         let prefix = key.trim_end_matches(".table");
         let options = self.read_options(prefix, keys, offset)?;
-        let (path, bytes, sha256) = self.read_input(file, at, key, "polar table")?;
-        let text = text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
-        let table = crate::sweep::table::parse_table(&path, &text, &options)?;
-        Ok((table, InputFile { key: key.into(), given: file.into(), path, sha256, span: at..at }))
+        let mut inputs = Vec::with_capacity(files.len());
+        let mut texts = Vec::with_capacity(files.len());
+        for (file, end) in files {
+            let (path, bytes, sha256) = self.read_input(&file.value, file.at, key, "polar table")?;
+            let text =
+                text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
+            texts.push((path.clone(), text));
+            inputs.push(InputFile {
+                key: key.into(),
+                given: file.value.clone(),
+                path,
+                sha256,
+                span: file.at..*end,
+            });
+        }
+        if let [(path, text)] = texts.as_slice() {
+            return Ok((crate::sweep::table::parse_table(path, text, &options)?, inputs));
+        }
+        let mut all: Option<PolarCurves> = None;
+        for (path, text) in &texts {
+            let c = read_curves(path, text, &options)?;
+            if c.sets.len() != 1 || c.sets[0].re.is_none() {
+                let line = c.sets.get(1).or(c.sets.first()).map_or(1, |s| s.line);
+                return Err(InputError {
+                    position: Some((line, 1)),
+                    ..InputError::file(
+                        path,
+                        format!(
+                            "(read as {}) a file of a `table` list gives one table at one Reynolds number; this one gives {} table(s){}",
+                            c.format,
+                            c.sets.len(),
+                            if c.sets.len() == 1 { " without a Reynolds number" } else { "" }
+                        ),
+                    )
+                });
+            }
+            match &mut all {
+                None => all = Some(c),
+                Some(a) => a.sets.extend(c.sets),
+            }
+        }
+        let all = all.expect("a list of two files or more");
+        let table = all
+            .table(offset)
+            .map_err(|m| self.err(files[0].0.at, key, format!("the files of the list as one table: {m}")))?;
+        Ok((table, inputs))
     }
 }
