@@ -502,3 +502,17 @@ fn the_sweep_keys_of_the_reader() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn shipped_xflr5_exports_read_unchanged() {
+    // The NACA 4412 XFLR5 exports of sweeps/polars/naca4412 (CRLF, twelve numbers a row
+    // under a ten-name header), read as they are: Re from the header, cl and cd at 0 deg.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca4412");
+    let path = dir.join("naca4412_re100k_ncrit6.txt");
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains("\r\n") && text.starts_with("xflr5 v6.61"));
+    let t = parse_table(&path, &text, &ReadOptions::default()).unwrap();
+    assert_eq!((t.format, t.re.clone()), ("XFLR5", vec![1e5]));
+    let s = rotorsweep::cpu::polar::table_polar(&t, 0.0, 0.0, 1e5);
+    assert!((s.cl - 0.4546).abs() < 1e-12 && (s.cd - 0.01436).abs() < 1e-12, "{} {}", s.cl, s.cd);
+}
