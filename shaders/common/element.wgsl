@@ -162,75 +162,66 @@ fn element(d: Design, st: Station, theta: f32, phi: f32) -> ElementEval {
         cq_p = cl_p * sin_phi + cl * ds + cd_p * cos_phi + cd * dc;
         cq_a = cl_a * sin_phi + cd_a * cos_phi;
     }
-    // Swirl from the lift's circulation: a' = k/(1 + k), k = sigma cl / (8 r F cos phi).
-    var a_prime = 0.0;
-    var ap_p = 0.0;
-    var ap_a = 0.0;
-    var swirl_smooth = FAR;
-    if d.swirl && !d.small_angle {
-        swirl_smooth = 0.0;
-        let denom = 8.0 * r * loss * cos_phi;
-        // f32 twin of the CPU's 1e-300.
-        if denom > 1e-30 {
-            let k_raw = st.sigma * cl / denom;
-            // k >= -1/2, so 1 + k >= 1/2.
-            let k = max(k_raw, SWIRL_K_MIN);
-            let denom_p = 8.0 * r * (loss_p * cos_phi + loss * dc);
-            let k_raw_p = (st.sigma * cl_p - k_raw * denom_p) / denom;
-            let k_raw_a = st.sigma * cl_a / denom;
-            let q = 1.0 / ((1.0 + k) * (1.0 + k));
-            a_prime = k / (1.0 + k);
-            if k_raw >= SWIRL_K_MIN {
-                ap_p = k_raw_p * q;
-                ap_a = k_raw_a * q;
-            }
-            swirl_smooth = over(abs(k_raw - SWIRL_K_MIN), k_raw_p - k_raw_a);
-        }
-    }
-    let ut = r * (1.0 - a_prime);
-    let ut_p = -r * ap_p;
-    let ut_a = -r * ap_a;
+    // Swirl does not enter the element (its loss is added to the power: `swirl_loss`).
     var lambda = r * phi;
     var lambda_p = r;
-    var lambda_a = 0.0;
     var u2 = r * r;
     var u2_p = 0.0;
-    var u2_a = 0.0;
     if !d.small_angle {
         // cos(phi) >= cos(F32_PHI_EDGE) > 0 here; the floor only documents it.
         let c = max(cos_phi, 1e-6);
         let inv_cos = 1.0 / c;
-        lambda = ut * sin_phi * inv_cos;
-        u2 = ut * ut * inv_cos * inv_cos;
-        lambda_p = (ut_p * sin_phi + ut * ds - lambda * dc) * inv_cos;
-        lambda_a = ut_a * sin_phi * inv_cos;
-        u2_p = 2.0 * (ut * ut_p * inv_cos - u2 * dc) * inv_cos;
-        u2_a = 2.0 * ut * ut_a * inv_cos * inv_cos;
+        lambda = r * sin_phi * inv_cos;
+        u2 = r * r * inv_cos * inv_cos;
+        lambda_p = (r * ds - lambda * dc) * inv_cos;
+        u2_p = -2.0 * u2 * dc * inv_cos;
     }
     // r > 0 at every midpoint station.
     let k_blade = st.sigma / (8.0 * r);
     let blade = k_blade * u2 * cn;
     let blade_p = k_blade * (u2_p * cn + u2 * cn_p);
-    let blade_a = k_blade * (u2_a * cn + u2 * cn_a);
+    let blade_a = k_blade * (u2 * cn_a);
     let mom = momentum_loading(lambda - d.lambda_c, d.lambda_c);
     let residual = blade - loss * mom.loading;
     let residual_p = blade_p - loss_p * mom.loading - loss * mom.slope * lambda_p;
-    let residual_a = blade_a - loss * mom.slope * lambda_a;
-    let lambda_phi = lambda_p - lambda_a;
+    // At constant phi, lambda does not move: the momentum term has no alpha partial.
+    let residual_a = blade_a;
+    let lambda_phi = lambda_p;
     // Kinks along phi (the CPU's `Kinks::smooth`): the polar's (half its distance in
-    // angle: its stall angles move with the Mach number), the momentum branches, the
-    // swirl guard.
+    // angle: its stall angles move with the Mach number), the momentum branches.
     let lambda_i = lambda - d.lambda_c;
     var momentum_smooth = FAR;
     if d.lambda_c != 0.0 {
         momentum_smooth = over(min(abs(lambda_i + 0.5 * d.lambda_c), abs(lambda_i)), lambda_phi);
     }
     let smooth_polar = min(min(0.5 * sec.smooth_alpha, over(sec.smooth_mach, mach_p)), over(sec.smooth_re, re_p));
-    let smooth_phi = min(smooth_polar, min(momentum_smooth, swirl_smooth));
+    let smooth_phi = min(smooth_polar, momentum_smooth);
     let el = Element(phi, lambda, u2, alpha, cl, cd, loss, cn, cq, sec.stalled, mom.vortex_ring);
-    let el_slopes = ElementSlopes(lambda_phi, u2_p - u2_a, cl_p - cl_a, cd_p - cd_a, loss_p, cn_p - cn_a, cq_p - cq_a);
+    let el_slopes = ElementSlopes(lambda_phi, u2_p, cl_p - cl_a, cd_p - cd_a, loss_p, cn_p - cn_a, cq_p - cq_a);
     let slopes = Slopes(residual_p - residual_a, residual_a, blade_p - blade_a, blade_a, el_slopes, smooth_phi);
     return ElementEval(residual, el, slopes);
+}
+
+// The swirl ratio a' = k/(1 + k), k = sigma cl / (8 r F cos phi) held at SWIRL_K_MIN (twin
+// of `swirl_ratio`); 0 without swirl and in the textbook mode.
+fn swirl_ratio(d: Design, st: Station, el: Element) -> f32 {
+    if !d.swirl || d.small_angle {
+        return 0.0;
+    }
+    let denom = 8.0 * st.r * el.loss * cos(el.phi);
+    // f32 twin of the CPU's 1e-300.
+    if denom > 1e-30 {
+        // k >= -1/2, so 1 + k >= 1/2.
+        let k = max(st.sigma * el.cl / denom, SWIRL_K_MIN);
+        return k / (1.0 + k);
+    }
+    return 0.0;
+}
+
+// dCP/dr of the wake's rotation, 4 F |lambda| a'^2 r^3 (twin of `swirl_loss`).
+fn swirl_loss(d: Design, st: Station, el: Element) -> f32 {
+    let a = swirl_ratio(d, st, el);
+    return 4.0 * el.loss * abs(el.lambda) * a * a * st.r * st.r * st.r;
 }
 
 // The element at phi + dx, to first order in dx (twin of `Element::advanced`).

@@ -10,7 +10,7 @@
 //! The derivatives are hand-written forward mode. Every quantity `X` carries two
 //! partials: `X_p` along `phi` at constant angle of attack (through `sin phi`, `cos phi`,
 //! the Prandtl factor and the local Mach number) and `X_a` along the angle of attack at
-//! constant `phi` (through the polar, and with swirl through `a'`). Since
+//! constant `phi` (through the polar). Since
 //! `alpha = theta - phi`, `dR/dphi = R_p - R_a` (the Newton slope) and `dR/dtheta = R_a`
 //! (what the trim's implicit differentiation needs), and the same for `B`.
 
@@ -20,8 +20,8 @@ use crate::model::blade::FoilBlend;
 use crate::model::design::Design;
 use std::f64::consts::PI;
 
-/// Lower bound of `k'` in the swirl relation `a' = k'/(1 + k')`: keeps `a' >= -1` in
-/// strongly windmilling annuli (deep descent), where the relation has a pole.
+/// Lower bound of `k'` in the swirl relation `a' = k'/(1 + k')` of [`swirl_ratio`]: keeps
+/// `a' >= -1` in strongly windmilling annuli (deep descent), where the relation has a pole.
 pub const SWIRL_K_MIN: f64 = -0.5;
 /// Prandtl exponent `f` beyond which the loss factor is exactly 1.0 in f64: there
 /// `(2/pi) e^-f < 2^-54`, so `1 - (2/pi) e^-f` rounds to 1 and `exp` need not be called.
@@ -201,9 +201,6 @@ pub struct Kinks {
     pub lambda: f64,
     /// `d lambda / d phi`.
     pub lambda_phi: f64,
-    /// Distance along `phi` to the swirl guard `k' >= SWIRL_K_MIN`; infinite without
-    /// swirl.
-    pub swirl: f64,
 }
 
 impl Kinks {
@@ -215,7 +212,6 @@ impl Kinks {
             .min(self.mach / self.mach_phi.abs())
             .min(self.re / self.re_phi.abs())
             .min(self.lambda / self.lambda_phi.abs())
-            .min(self.swirl)
     }
 }
 
@@ -313,7 +309,7 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
 pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {
     let r = st.r;
     let (phi, sin_phi, cos_phi) = (at.phi, at.sin, at.cos);
-    if !SLOPES && phi == 0.0 && d.lambda_c == 0.0 && !d.swirl {
+    if !SLOPES && phi == 0.0 && d.lambda_c == 0.0 {
         return hover_zero_induction(d, st, theta, at, out);
     }
     // d sin / d phi and d cos / d phi (small-angle: sin phi = phi, cos phi = 1).
@@ -351,52 +347,27 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
             cl_a * sin_phi + cd_a * cos_phi,
         )
     };
-    // Swirl from the lift's circulation (docs/physics.md, "Swirl"): a' = k/(1 + k),
-    // k = sigma cl / (8 r F cos phi), so da' = dk / (1 + k)^2 and
-    // dk = (sigma dcl - k ddenom) / denom. `swirl_smooth`: the distance to the guard
-    // `k >= SWIRL_K_MIN` along phi.
-    let (a_prime, ap_p, ap_a, swirl_smooth) = if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * cos_phi;
-        if denom > 1e-300 {
-            let k_raw = st.sigma * cl / denom;
-            let k = k_raw.max(SWIRL_K_MIN);
-            let denom_p = 8.0 * r * (loss_p * cos_phi + loss * dc);
-            let k_raw_p = (st.sigma * cl_p - k_raw * denom_p) / denom;
-            let k_raw_a = st.sigma * cl_a / denom;
-            let (k_p, k_a) = if k_raw < SWIRL_K_MIN { (0.0, 0.0) } else { (k_raw_p, k_raw_a) };
-            let q = 1.0 / ((1.0 + k) * (1.0 + k));
-            // Only read when a solve asks (`Kinks::smooth`): one division per point.
-            let guard = (k_raw - SWIRL_K_MIN).abs() / (k_raw_p - k_raw_a).abs();
-            (k / (1.0 + k), k_p * q, k_a * q, guard)
-        } else {
-            (0.0, 0.0, 0.0, 0.0)
-        }
-    } else {
-        (0.0, 0.0, 0.0, f64::INFINITY)
-    };
-    let ut = r * (1.0 - a_prime);
-    let (ut_p, ut_a) = (-r * ap_p, -r * ap_a);
-    // lambda = ut tan phi, u^2 = ut^2 / cos^2 phi (small-angle: r phi and r^2).
-    let (lambda, lambda_p, lambda_a, u2, u2_p, u2_a) = if d.small_angle {
-        (r * phi, r, 0.0, r * r, 0.0, 0.0)
+    // lambda = r tan phi, u^2 = r^2 / cos^2 phi (small-angle: r phi and r^2); swirl does
+    // not enter the element (docs/physics.md, "Swirl": its loss is added to the power).
+    let (lambda, lambda_p, u2, u2_p) = if d.small_angle {
+        (r * phi, r, r * r, 0.0)
     } else {
         // The values as the element has always computed them (the solve's bracket search
         // reproduces its earlier roots bit for bit); the slopes with the reciprocal.
-        let lambda = ut * sin_phi / cos_phi;
-        let u2 = ut * ut / (cos_phi * cos_phi);
+        let lambda = r * sin_phi / cos_phi;
+        let u2 = r * r / (cos_phi * cos_phi);
         let inv_cos = 1.0 / cos_phi;
-        let lambda_p = (ut_p * sin_phi + ut * ds - lambda * dc) * inv_cos;
-        let u2_p = 2.0 * (ut * ut_p * inv_cos - u2 * dc) * inv_cos;
-        (lambda, lambda_p, ut_a * sin_phi * inv_cos, u2, u2_p, 2.0 * ut * ut_a * (inv_cos * inv_cos))
+        (lambda, (r * ds - lambda * dc) * inv_cos, u2, -2.0 * u2 * dc * inv_cos)
     };
     let k_blade = st.sigma / (8.0 * r);
     let blade = st.sigma * u2 * cn / (8.0 * r);
     let blade_p = k_blade * (u2_p * cn + u2 * cn_p);
-    let blade_a = k_blade * (u2_a * cn + u2 * cn_a);
+    let blade_a = k_blade * (u2 * cn_a);
     let mom = momentum_loading(lambda - d.lambda_c, d.lambda_c);
     let residual = blade - loss * mom.loading;
     let residual_p = blade_p - loss_p * mom.loading - loss * mom.slope * lambda_p;
-    let residual_a = blade_a - loss * mom.slope * lambda_a;
+    // At constant phi, lambda does not move: the momentum term has no alpha partial.
+    let residual_a = blade_a;
     let el = Element {
         phi,
         lambda,
@@ -415,7 +386,7 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
         // The partials above are then dead code: the compiler drops them.
         return;
     }
-    let lambda_phi = lambda_p - lambda_a;
+    let lambda_phi = lambda_p;
     let lambda_i = lambda - d.lambda_c;
     let kinks = Kinks {
         alpha: sec.smooth_alpha,
@@ -429,7 +400,6 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
             f64::INFINITY
         },
         lambda_phi,
-        swirl: swirl_smooth,
     };
     out.slopes = Slopes {
         residual_phi: residual_p - residual_a,
@@ -438,7 +408,7 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
         blade_theta: blade_a,
         el: ElementSlopes {
             lambda: lambda_phi,
-            u2: u2_p - u2_a,
+            u2: u2_p,
             cl: cl_p - cl_a,
             cd: cd_p - cd_a,
             loss: loss_p,
@@ -449,8 +419,32 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
     };
 }
 
-/// [`evaluate`] without slopes at `phi = 0` in hover without swirl (with it, `a'` does
-/// not vanish there): `sin phi = 0`, `cos phi = 1`, `F = 1`, `lambda = 0`, `u^2 = r^2`
+/// The swirl ratio `a'` at element `el` of station `st` (docs/physics.md, "Swirl"): the
+/// tangential induction of the blades' bound circulation, `a' = k'/(1 + k')` with
+/// `k' = sigma cl / (8 r F cos phi)` (held at `SWIRL_K_MIN`); 0 without swirl and in the
+/// textbook mode. WGSL twin: `swirl_ratio`.
+pub fn swirl_ratio(d: &Design, st: &Station, el: &Element) -> f64 {
+    if !d.swirl || d.small_angle {
+        return 0.0;
+    }
+    let denom = 8.0 * st.r * el.loss * el.phi.cos();
+    if denom > 1e-300 {
+        let k = (st.sigma * el.cl / denom).max(SWIRL_K_MIN);
+        k / (1.0 + k)
+    } else {
+        0.0
+    }
+}
+
+/// `dCP/dr` of the wake's rotation at element `el` of station `st`: the kinetic energy of
+/// the far wake's swirl `2 a' Omega r` carried by the annulus' mass flow,
+/// `4 F |lambda| a'^2 r^3` (0 without swirl). WGSL twin: `swirl_loss`.
+pub fn swirl_loss(d: &Design, st: &Station, el: &Element) -> f64 {
+    let a = swirl_ratio(d, st, el);
+    4.0 * el.loss * el.lambda.abs() * a * a * st.r * st.r * st.r
+}
+
+/// [`evaluate`] without slopes at `phi = 0` in hover: `sin phi = 0`, `cos phi = 1`, `F = 1`, `lambda = 0`, `u^2 = r^2`
 /// and no momentum loading, so the residual
 /// is the blade-element loading `sigma r^2 cl / (8 r)` alone: the values of the general
 /// path, without its arithmetic (every annulus solve in hover starts here).

@@ -3,6 +3,7 @@
 //! `rotor_loads` in `shaders/hover.wgsl`.
 
 use crate::cpu::annulus::{solve_annulus_from, Angle, AnnulusSolution, Station};
+use crate::cpu::element::swirl_loss;
 use crate::cpu::polar::wrap_angle;
 use crate::model::design::Design;
 
@@ -194,6 +195,12 @@ fn integrate(
         out.ct += dct;
         out.cq += 0.5 * st.sigma * el.u2 * el.cq * st.r * st.dr;
         out.cp_induced += el.lambda * dct;
+        if d.swirl {
+            // The wake's rotation: an induced loss on top of the element's torque.
+            let swirl = swirl_loss(d, st, &el) * st.dr;
+            out.cq += swirl;
+            out.cp_induced += swirl;
+        }
         out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
         out.lambda_i_mean += (el.lambda - d.lambda_c) * 2.0 * st.r * st.dr;
         if el.stalled {

@@ -6,6 +6,7 @@
 //! the post-reduction stage runs on the CPU (`post::spanwise`).
 
 use crate::cpu::annulus::{Element, Station};
+use crate::cpu::element::{swirl_loss, swirl_ratio};
 use crate::cpu::rotor::{rotor_loads_each, stations, RotorLoads, WarmStart};
 use crate::cpu::trim::trim;
 use crate::model::design::Design;
@@ -38,8 +39,7 @@ pub fn chord_m(d: &Design, sigma: f64) -> f64 {
 fn station_row(d: &Design, design_index: u64, st: &Station, theta: f64, el: &Element) -> StationRow {
     let u = el.u2.sqrt();
     let chord = chord_m(d, st.sigma);
-    // UT = r (1 - a') and u^2 = UT^2 / cos^2 phi (UT >= 0: a' < 1).
-    let a_prime = if d.swirl && !d.small_angle { 1.0 - u * el.phi.cos().abs() / st.r } else { 0.0 };
+    let a_prime = swirl_ratio(d, st, el);
     StationRow {
         design_index,
         r: st.r,
@@ -54,9 +54,10 @@ fn station_row(d: &Design, design_index: u64, st: &Station, theta: f64, el: &Ele
         loss_factor: el.loss,
         inflow_ratio: el.lambda,
         swirl_ratio: a_prime * st.r,
-        // The terms of `cpu::rotor`'s integral, before the width dr.
+        // The terms of `cpu::rotor`'s integral, before the width dr (with the wake's
+        // rotation where swirl is on).
         dct_dr: 0.5 * st.sigma * el.u2 * el.cn,
-        dcp_dr: 0.5 * st.sigma * el.u2 * el.cq * st.r,
+        dcp_dr: 0.5 * st.sigma * el.u2 * el.cq * st.r + swirl_loss(d, st, el),
         mach: d.tip_mach() * u,
         re: section_reynolds(d, u, chord),
     }

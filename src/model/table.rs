@@ -464,9 +464,11 @@ impl PolarTable {
     /// One line for stderr when the table was extended.
     pub fn extension_notice(&self) -> Option<String> {
         self.extended.then(|| {
+            let files: Vec<String> = self.extended_files.iter().map(|f| f.display().to_string()).collect();
+            let (what, verb) = if files.len() > 1 { ("polar tables", "do") } else { ("polar table", "does") };
             format!(
-                "notice: polar table {} does not cover -180..180 deg; extended to the full circle by a {EXTENSION_BLEND_DEG} deg blend to the flat plate",
-                self.extended_files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
+                "notice: {what} {} {verb} not cover -180..180 deg; extended to the full circle by a {EXTENSION_BLEND_DEG} deg blend to the flat plate",
+                files.join(", ")
             )
         })
     }

@@ -51,7 +51,8 @@ pub fn load(path: &Path) -> Result<Sweep, InputError> {
 }
 
 /// What a user should know about how the sweep's tables were read (a polar table
-/// extended to the full circle, stations outside a blade table's rows), one line each:
+/// extended to the full circle, stations outside a blade table's rows, a blade table's
+/// pitch at 0.75 R when the collective is given), one line each:
 /// the command line prints them.
 pub fn notices(sweep: &Sweep) -> Vec<String> {
     let mut out: Vec<String> = sweep.table.iter().filter_map(|t| t.extension_notice()).collect();
@@ -61,6 +62,14 @@ pub fn notices(sweep: &Sweep) -> Vec<String> {
             None => sweep.base[Param::RootCutout.index()],
         };
         out.extend(b.range_notice(root, sweep.options.radial_stations));
+        if sweep.options.control == crate::model::options::Control::FixedCollective {
+            out.push(format!(
+                "notice: blade table {}: collective_deg is the pitch at 0.75 R, where the table's twist is {:.4} deg; the blade as built is collective_deg = {:.4}",
+                b.file.display(),
+                b.twist_at(0.75).to_degrees(),
+                b.twist_at(0.75).to_degrees()
+            ));
+        }
     }
     out
 }

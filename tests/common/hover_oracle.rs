@@ -51,23 +51,8 @@ pub fn element(d: &Design, st: &Station, theta: f64, phi: f64) -> (f64, Element)
     } else {
         (sec.cl * cos_phi - sec.cd * sin_phi, sec.cl * sin_phi + sec.cd * cos_phi)
     };
-    let a_prime = if d.swirl && !d.small_angle {
-        let denom = 8.0 * r * loss * cos_phi;
-        if denom > 1e-300 {
-            let k = (st.sigma * sec.cl / denom).max(SWIRL_K_MIN);
-            k / (1.0 + k)
-        } else {
-            0.0
-        }
-    } else {
-        0.0
-    };
-    let ut = r * (1.0 - a_prime);
-    let (lambda, u2) = if d.small_angle {
-        (r * phi, r * r)
-    } else {
-        (ut * sin_phi / cos_phi, ut * ut / (cos_phi * cos_phi))
-    };
+    let (lambda, u2) =
+        if d.small_angle { (r * phi, r * r) } else { (r * sin_phi / cos_phi, r * r / (cos_phi * cos_phi)) };
     let blade = st.sigma * u2 * cn / (8.0 * r);
     let m = momentum_loading(lambda - d.lambda_c, d.lambda_c);
     let residual = blade - loss * m.loading;
@@ -219,6 +204,19 @@ pub fn rotor_loads(d: &Design, stations: &[Station], theta_75: f64) -> RotorLoad
         let dct = 0.5 * st.sigma * el.u2 * el.cn * st.dr;
         out.ct += dct;
         out.cq += 0.5 * st.sigma * el.u2 * el.cq * st.r * st.dr;
+        if d.swirl && !d.small_angle {
+            // The wake's rotation: 4 F |lambda| a'^2 r^3 dr, a' = k / (1 + k).
+            let denom = 8.0 * st.r * el.loss * el.phi.cos();
+            let a = if denom > 1e-300 {
+                let k = (st.sigma * el.cl / denom).max(SWIRL_K_MIN);
+                k / (1.0 + k)
+            } else {
+                0.0
+            };
+            let swirl = 4.0 * el.loss * el.lambda.abs() * a * a * st.r.powi(3) * st.dr;
+            out.cq += swirl;
+            out.cp_induced += swirl;
+        }
         out.cp_induced += el.lambda * dct;
         out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
         out.lambda_i_mean += (el.lambda - d.lambda_c) * 2.0 * st.r * st.dr;

@@ -274,8 +274,12 @@ impl Parser<'_> {
             return Ok((crate::sweep::table::parse_table(path, text, &options)?, inputs));
         }
         let mut all: Option<PolarCurves> = None;
+        let mut extended = Vec::new();
         for (path, text) in &texts {
             let c = read_curves(path, text, &options)?;
+            if c.sets.iter().flat_map(|s| s.lift.iter().chain(&s.drag)).any(|c| !c.is_full_circle()) {
+                extended.push(path.clone());
+            }
             if c.sets.len() != 1 || c.sets[0].re.is_none() {
                 let line = c.sets.get(1).or(c.sets.first()).map_or(1, |s| s.line);
                 return Err(InputError {
@@ -297,9 +301,10 @@ impl Parser<'_> {
             }
         }
         let all = all.expect("a list of two files or more");
-        let table = all
+        let mut table = all
             .table(offset)
             .map_err(|m| self.err(files[0].0.at, key, format!("the files of the list as one table: {m}")))?;
+        table.extended_files = extended;
         Ok((table, inputs))
     }
 }
