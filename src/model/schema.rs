@@ -259,8 +259,8 @@ output_schema! {
         ct_over_sigma: value, "-", Modes::ALL, "Blade loading CT / sigma_e";
         figure_of_merit: optional, "-", Modes::HOVER.or(Modes::MISSION), "CT^1.5 / sqrt(2) / CP; hover (climb speed 0) with CT, CP > 0 only, else empty (always empty in forward mode)";
         kappa: optional, "-", Modes::ALL, "Induced power factor: integral lambda_i dCT / (CT lambda_i,ideal), the ideal from momentum theory (hover: CT^1.5/sqrt 2; forward: Glauert CT^2 / (2 sqrt(mu^2 + lambda^2)) at the same disk angle); CT > 0 only";
-        cp_induced: value, "-", Modes::ALL, "Induced plus climb power coefficient, integral lambda dCT (forward: integral (lambda_i + lambda_c) dCT)";
-        cp_profile: value, "-", Modes::ALL, "Profile power coefficient CP - cp_induced (includes the swirl loss when swirl is on; forward: CP - cp_induced - cp_parasite, the profile drag power integral 1/2 sigma u^3 cd)";
+        cp_induced: value, "-", Modes::ALL, "Induced plus climb power coefficient, integral lambda dCT, plus the swirl loss where swirl is on (forward: integral (lambda_i + lambda_c) dCT)";
+        cp_profile: value, "-", Modes::ALL, "Profile power coefficient CP - cp_induced (forward: CP - cp_induced - cp_parasite, the profile drag power integral 1/2 sigma u^3 cd)";
         thrust_n: value, "N", Modes::ALL, "Rotor thrust";
         power_kw: value, "kW", Modes::ALL, "Shaft power";
         torque_nm: value, "N m", Modes::ALL, "Shaft torque";

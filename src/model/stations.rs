@@ -48,7 +48,7 @@ station_columns! {
     inflow_ratio, "-", "Inflow ratio lambda = (V_c + v_i) / (Omega R) through the disk (forward: azimuth mean, through the tip-path plane)";
     swirl_ratio, "-", "Swirl (tangential induced velocity) over the tip speed a' r, with a' the tangential induction factor (0 without swirl; forward: 0)";
     dct_dr, "-", "Thrust gradient dCT/dr = 1/2 sigma u^2 cn (forward: azimuth mean)";
-    dcp_dr, "-", "Power gradient dCP/dr = 1/2 sigma u^2 cq r (forward: azimuth mean)";
+    dcp_dr, "-", "Power gradient dCP/dr = 1/2 sigma u^2 cq r, plus the swirl loss 4 F |lambda| a'^2 r^3 where swirl is on (forward: azimuth mean)";
     mach, "-", "Section Mach number of the resultant velocity, M_tip u (forward: azimuth mean)";
     re, "-", "Section Reynolds number rho W c / mu, W the resultant velocity and mu from Sutherland's law at the air's temperature (forward: azimuth mean)";
 }
