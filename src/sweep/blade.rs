@@ -20,12 +20,13 @@ const TWIST: [&str; 2] = ["twist_deg", "twist"];
 /// Name of the airfoil column.
 const AIRFOIL: &str = "airfoil";
 
-/// Reads the blade table `text` of file `path`. `foils` are the names of the sweep's
-/// `[airfoil.NAME]` tables, in order: the airfoil column must name only these, and is
-/// required when there are any (and refused when there are none).
-pub fn parse_blade(path: &Path, text: &str, foils: &[String]) -> Result<BladeTable, InputError> {
-    let err =
-        |line: usize, msg: String| InputError { position: Some((line, 1)), ..InputError::file(path, msg) };
+/// An error of file `path` at `line`.
+fn at_line(path: &Path, line: usize, msg: String) -> InputError {
+    InputError { position: Some((line, 1)), ..InputError::file(path, msg) }
+}
+
+/// The non-empty CSV records of `text` (a BOM and `#` lines skipped), each with its line.
+fn records(path: &Path, text: &str) -> Result<Vec<(usize, StringRecord)>, InputError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut rdr = ReaderBuilder::new()
         .has_headers(false)
@@ -33,14 +34,23 @@ pub fn parse_blade(path: &Path, text: &str, foils: &[String]) -> Result<BladeTab
         .comment(Some(b'#'))
         .trim(Trim::All)
         .from_reader(text.as_bytes());
-    let mut records: Vec<(usize, StringRecord)> = Vec::new();
+    let mut out = Vec::new();
     for rec in rdr.records() {
-        let rec =
-            rec.map_err(|e| err(e.position().map_or(1, |p| p.line() as usize), format!("not CSV: {e}")))?;
+        let line = |p: Option<&::csv::Position>| p.map_or(1, |p| p.line() as usize);
+        let rec = rec.map_err(|e| at_line(path, line(e.position()), format!("not CSV: {e}")))?;
         if !rec.iter().all(str::is_empty) {
-            records.push((rec.position().map_or(1, |p| p.line() as usize), rec));
+            out.push((line(rec.position()), rec));
         }
     }
+    Ok(out)
+}
+
+/// Reads the blade table `text` of file `path`. `foils` are the names of the sweep's
+/// `[airfoil.NAME]` tables, in order: the airfoil column must name only these, and is
+/// required when there are any (and refused when there are none).
+pub fn parse_blade(path: &Path, text: &str, foils: &[String]) -> Result<BladeTable, InputError> {
+    let err = |line: usize, msg: String| at_line(path, line, msg);
+    let records = records(path, text)?;
     let Some((head_line, head)) = records.first() else {
         return Err(InputError::file(
             path,
