@@ -247,3 +247,37 @@ fn designs_beyond_the_gpu_limits_are_refused() {
     let e = one(&mut ev, &sweep, 0).expect_err("too many radial stations");
     assert!(e.to_string().contains(&format!("at most {MAX_FORWARD_STATIONS} radial stations")), "{e}");
 }
+
+#[test]
+fn blade_table_forward_designs_match_the_cpu() {
+    // A nonlinear blade (chord and twist per row) with two airfoils blended between
+    // 0.5 R and 0.7 R, in forward flight: the kernel's blade geometry and airfoil blend.
+    let Some(ctx) = gpu_context("GPU forward comparisons") else { return };
+    let mut ev = GpuEvaluator::new(ctx);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars");
+    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-forward-blade-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let blade = dir.join("blade.csv");
+    std::fs::write(
+        &blade,
+        "r_R,c_R,twist_deg,airfoil\n0.15,0.08,9.0,thick\n0.5,0.07,3.0,thick\n0.7,0.065,-1.0,thin\n0.9,0.06,-4.5,thin\n1.0,0.045,-6.5,thin\n",
+    )
+    .unwrap();
+    let text = format!(
+        "mode = \"forward\"\n[blade]\ntable = {:?}\n[rotor]\nradius_m = 8.18\nblades = 4\ntwist_deg = [-4.0, 0.0]\nsolidity = [0.07, 0.09]\ntip_speed_mps = 221.0\n\
+         [airfoil.thick]\ntable = {:?}\n[airfoil.thin]\ntable = {:?}\n\
+         [operating]\nweight_n = 68000.0\nflat_plate_area_m2 = 2.2\nadvance_ratio = [0.15, 0.3]\n[numerics]\nradial_stations = 20\nazimuth_stations = 24\n",
+        blade.display().to_string(),
+        root.join("naca0015_xfoil_re200k_ncrit5.csv").display().to_string(),
+        root.join("naca0012v2.txt").display().to_string(),
+    );
+    let sweep =
+        rotorsweep::sweep::parse::parse_str(&dir.join("s.toml"), &text).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(sweep.table.as_ref().unwrap().foils, 2);
+    let mut report = Report::default();
+    for i in 0..sweep.len() {
+        compare_design(&mut report, &mut ev, &format!("blade design {i}"), &sweep, i);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    report.check(sweep.len() as usize);
+}
