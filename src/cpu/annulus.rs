@@ -24,7 +24,11 @@
 //! lightly loaded annulus off by a per cent); a correction within `DX_LINEAR`
 //! whose error estimate `K dx^2` is below `tol1 / 4` is taken without evaluating its
 //! point (the element stepped to it to first order); else the point after a correction
-//! within `DX_FINAL` is evaluated without slopes and confirmed by its own correction.
+//! within `DX_FINAL` (`DX_CHORD` where the solve need not hold the root's own slopes:
+//! the fixed-collective rotor pass) is evaluated without slopes, and its chord
+//! correction `dx_c` by the slope before it is taken where it is within `tol1` or its
+//! error estimate `|R''/R'| |dx| |dx_c|` (the curvature from the two points) is below
+//! `tol1 / 4`; else the search goes on from it, with slopes.
 
 use crate::cpu::brackets::solve_by_brackets;
 use crate::cpu::element::{evaluate, Evaluation};
@@ -41,8 +45,14 @@ pub const MAX_NEWTON_EVALS: u32 = 100;
 /// Newton correction within which the corrected point is taken as the root: its error is
 /// about `K dx^2` (`K = |R'' / (2 R')|`, of order 1 to 10 here), below `PHI_TOL`. That
 /// point is evaluated without slopes, and its correction from the last slope confirms it
-/// (else the search goes on from it, with slopes).
+/// or, small enough, is taken (the module doc; else the search goes on from it, with
+/// slopes).
 pub const DX_FINAL: f64 = 1e-7;
+/// [`DX_FINAL`] of a solve that need not hold the root's own slopes (`slopes` false in
+/// [`solve_annulus_from`]): the chord correction's error estimate `|R''/R'| |dx| |dx_c|`,
+/// about `2 K^2 dx^3`, is within `tol1 / 4` up to a few 1e-6 (the trim keeps
+/// `DX_FINAL`: its `dCT/dtheta` wants the slopes near the root).
+pub const DX_CHORD: f64 = 1e-5;
 /// Newton correction that is taken without evaluating its point when its error estimate
 /// `K dx^2` is below `tol1 / 4` and the residual is smooth over twice the step
 /// ([`Kinks::smooth`](crate::cpu::element::Kinks::smooth)): the element there is the
@@ -154,7 +164,8 @@ pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
 /// Solves the annulus at pitch `theta`, by Newton from `start` (else the closed-form
 /// estimate) where one root is certain, else by brackets (see the module doc). With
 /// `slopes`, the solution has the root's slopes along the pitch (`dphi_dtheta`,
-/// `dblade_dtheta`) wherever it is found (Newton always has them).
+/// `dblade_dtheta`) wherever it is found (of a point within [`DX_FINAL`] of it); without,
+/// Newton's are those of a point within [`DX_CHORD`], and a root that Brent finds has none.
 pub fn solve_annulus_from(
     d: &Design,
     st: &Station,
@@ -184,7 +195,14 @@ pub fn solve_annulus_from(
     // flow all along, so the blade-element loading falls with phi as the lift does, and
     // the momentum loading rises faster than the loss factor falls away from phi = 0.
     // One root, if any.
-    let bracket = Bracket { s, lo: (phi_c, c.residual), far: phi_z, far_opposite: false, counts: (1, 0) };
+    let bracket = Bracket {
+        s,
+        lo: (phi_c, c.residual),
+        far: phi_z,
+        far_opposite: false,
+        counts: (1, 0),
+        root_slopes: slopes,
+    };
     let inside = |x: f64| s * (x - phi_c) > 0.0 && s * (phi_z - x) > 0.0;
     let x = match start.filter(|w| inside(w.phi)) {
         Some(w) => w,
@@ -211,14 +229,16 @@ pub fn solve_annulus_from(
 
 /// A bracket that Newton searches: from `lo` (angle and residual, of sign `s`) to `far`,
 /// whose residual is of the opposite sign where `far_opposite`, else unknown until
-/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far. It holds at most
-/// one root.
+/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far; `root_slopes`:
+/// the solution's slopes are those of a point within [`DX_FINAL`] of the root (else
+/// [`DX_CHORD`]). It holds at most one root.
 pub(crate) struct Bracket {
     pub s: f64,
     pub lo: (f64, f64),
     pub far: f64,
     pub far_opposite: bool,
     pub counts: (u32, u32),
+    pub root_slopes: bool,
 }
 
 /// Newton inside `br` from `start`: a step leaving the bracket, or failing to halve
@@ -249,6 +269,7 @@ pub(crate) fn newton(
     let (mut sloped, mut newton_point) = (true, true);
     let (mut n, mut n_sloped) = br.counts;
     let mut ev = Evaluation::default();
+    let dx_final = if br.root_slopes { DX_FINAL } else { DX_CHORD };
     while n < MAX_NEWTON_EVALS {
         n += 1;
         if sloped {
@@ -285,9 +306,19 @@ pub(crate) fn newton(
                 return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
             }
         }
+        if !sloped {
+            let h = y - x.phi;
+            if 2.0 * (h.abs() + dx.abs()) <= slopes.kinks.smooth() {
+                let curvature = 2.0 * (f_y - f - slopes.residual_phi * h) / (h * h);
+                if (curvature / slopes.residual_phi).abs() * h.abs() * dx.abs() <= 0.25 * tol1(x.phi) {
+                    (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
+                    return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
+                }
+            }
+        }
         (y, f_y) = (x.phi, f);
         // A final point that its correction does not confirm is followed by one with slopes.
-        let last = sloped && dx.abs() <= DX_FINAL;
+        let last = sloped && dx.abs() <= dx_final;
         let next = x.phi + dx;
         if b.is_some_and(|b| (b - a).abs() <= 2.0 * tol1(x.phi)) {
             return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));

@@ -32,10 +32,11 @@ type Point = (f64, f64, Evaluation);
 /// chosen the root where several may lie, but by Newton wherever its bracket holds one
 /// root. With `slopes`, a root that Brent finds is evaluated once more for them.
 ///
-/// Inside the natural bracket, the closed-form estimate `g` comes first. Where it is in
-/// attached flow and its residual still has the sign of zero induction's, the root lies
-/// beyond it, in attached flow all the way to zero lift: one root, Newton from `start`
-/// (where it lies beyond `g`) or from `g`. Otherwise the search goes on as it always
+/// Inside the natural bracket, the closed-form estimate `g` comes first (evaluated
+/// without slopes where `start` lies beyond it). Where it is in attached flow and its
+/// residual still has the sign of zero induction's, the root lies beyond it, in attached
+/// flow all the way to zero lift: one root, Newton from `start` (where it lies beyond
+/// `g`) or from `g`. Otherwise the search goes on as it always
 /// did, from the estimate's step of `GUESS_STEP`; a tight bracket (that step) in
 /// attached flow holds one root, for Newton from the secant point of its ends; a wide one
 /// may hold several, for Brent.
@@ -52,27 +53,41 @@ pub fn solve_by_brackets(
     let inside = |x: f64, lo: f64, hi: f64| s * (x - lo) > 0.0 && s * (hi - x) > 0.0;
     let lambda_g = closed_form(d, st, theta);
     let g = Angle::of_inflow(d, lambda_g, st.r);
-    let mut n = 1;
+    let (mut n, mut n_sloped) = (1, 0);
     let mut ev_g = Evaluation::default();
     if s * (phi_z - phi_c) > 0.0 && inside(g.phi, phi_c, phi_z) {
-        evaluate::<true>(d, st, theta, g, &mut ev_g);
-        n += 1;
         // The fast path needs phi_z at zero lift (not clamped to the edge).
         let zero_lift = phi_z == theta - d.polar.alpha0;
+        // A start beyond the estimate needs only the estimate's values (its slopes serve
+        // the Newton step from it).
+        let start = start.filter(|w| zero_lift && inside(w.phi, g.phi, phi_z));
+        if start.is_some() {
+            evaluate::<false>(d, st, theta, g, &mut ev_g);
+        } else {
+            evaluate::<true>(d, st, theta, g, &mut ev_g);
+            n_sloped += 1;
+        }
+        n += 1;
         if zero_lift && ev_g.residual != 0.0 && ev_g.residual.signum() == s && !ev_g.el.stalled {
-            let x = match start.filter(|w| inside(w.phi, g.phi, phi_z)) {
+            let x = match start {
                 Some(w) => w,
                 None => {
                     let next = g.phi - ev_g.residual / ev_g.slopes.residual_phi;
                     g.toward(d, if inside(next, g.phi, phi_z) { next } else { 0.5 * (g.phi + phi_z) })
                 }
             };
-            let bracket =
-                Bracket { s, lo: (g.phi, ev_g.residual), far: phi_z, far_opposite: false, counts: (n, 1) };
+            let bracket = Bracket {
+                s,
+                lo: (g.phi, ev_g.residual),
+                far: phi_z,
+                far_opposite: false,
+                counts: (n, n_sloped),
+                root_slopes: slopes,
+            };
             match newton(d, st, theta, &bracket, x) {
                 Ok(sol) => return sol,
                 // No sign change up to zero lift: the search goes on (and walks).
-                Err((taken, _)) => n = taken,
+                Err(taken) => (n, n_sloped) = taken,
             }
         }
     }
@@ -88,7 +103,14 @@ pub fn solve_by_brackets(
             // hold two close roots after all, the root stays a function of the pitch.
             let (lo, far) = if p.1.signum() == s { (p, q) } else { (q, p) };
             let x = lo.2.angle.toward(d, lo.0 - lo.1 * (far.0 - lo.0) / (far.1 - lo.1));
-            let bracket = Bracket { s, lo: (lo.0, lo.1), far: far.0, far_opposite: true, counts: (n, 1) };
+            let bracket = Bracket {
+                s,
+                lo: (lo.0, lo.1),
+                far: far.0,
+                far_opposite: true,
+                counts: (n, n_sloped),
+                root_slopes: slopes,
+            };
             // The far end is known to have the opposite sign: Newton never gives up here.
             return newton(d, st, theta, &bracket, x).unwrap_or_default();
         }
@@ -99,13 +121,13 @@ pub fn solve_by_brackets(
         Search::Root(ev, converged) => (ev, converged),
     };
     if !slopes {
-        return AnnulusSolution::at(&ev, converged, (n, 0));
+        return AnnulusSolution::at(&ev, converged, (n, n_sloped));
     }
     let el = ev.el;
     evaluate::<true>(d, st, theta, ev.angle, &mut ev);
     // The root's own element, as the search found it (the same values).
     ev.el = el;
-    AnnulusSolution::at(&ev, converged, (n + 1, 1))
+    AnnulusSolution::at(&ev, converged, (n + 1, n_sloped + 1))
 }
 
 /// What the bracket search found.

@@ -29,7 +29,8 @@ pub struct RotorLoads {
     /// Some annulus used the empirical vortex-ring curve.
     pub vortex_ring: bool,
     /// `dCT/dtheta_75`: every annulus' `dCT/dr = 4 r B` differentiated along its root
-    /// (`AnnulusSolution::dblade_dtheta`) times `dtheta/dtheta_75`.
+    /// (`AnnulusSolution::dblade_dtheta`) times `dtheta/dtheta_75`; exact to the solves'
+    /// tolerance only from [`rotor_loads_warm`] (the trim's passes).
     pub dct_dtheta: f64,
     /// Residual evaluations of all annulus solves.
     pub evaluations: u32,
@@ -77,10 +78,11 @@ pub fn stations(d: &Design, out: &mut [Station]) -> usize {
 
 /// Solves every annulus at collective `theta_75` [rad] and integrates. Each annulus
 /// starts from the roots of the stations inboard of it, extrapolated ([`Trail`]), or
-/// from its closed-form estimate.
+/// from its closed-form estimate. Without the roots' own slopes (`slopes` false in
+/// [`solve_annulus_from`]): `dct_dtheta` is approximate.
 pub fn rotor_loads(d: &Design, stations: &[Station], theta_75: f64) -> RotorLoads {
     let mut trail = Trail::default();
-    integrate(d, stations, theta_75, |_, st, theta| trail.solve(d, st, theta, None, true))
+    integrate(d, stations, theta_75, |_, st, theta| trail.solve(d, st, theta, None, false))
 }
 
 /// [`rotor_loads`], handing every annulus' station, local pitch and solution to `each`
@@ -93,7 +95,7 @@ pub fn rotor_loads_each(
 ) -> RotorLoads {
     let mut trail = Trail::default();
     integrate(d, stations, theta_75, |_, st, theta| {
-        let sol = trail.solve(d, st, theta, None, true);
+        let sol = trail.solve(d, st, theta, None, false);
         each(st, theta, &sol);
         sol
     })

@@ -42,8 +42,11 @@ pub const MAX_REFINE_PASSES: u32 = 100;
 pub const JUMP_RATIO: f64 = 10.0;
 /// Step down from a point above the target where CT does not rise [rad] (1 deg).
 pub const DOWN_STEP: f64 = std::f64::consts::PI / 180.0;
-/// Golden-section iterations of the maximum-thrust search.
-pub const GOLDEN_ITER: u32 = 60;
+/// Golden-section iterations of the maximum-thrust search: 0.618^34 ~ 8e-8 of the
+/// interval (at most two upward steps, 0.1 rad), about the 1e-8 rad to which CT's
+/// rounding fixes a maximum (`sqrt(eps CT / CT'')`); further iterations only compare
+/// values equal to rounding.
+pub const GOLDEN_ITER: u32 = 34;
 
 /// The trimmed state.
 #[derive(Clone, Copy, Debug)]

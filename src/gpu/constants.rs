@@ -73,9 +73,10 @@ pub const F32_CT_REL_TOL: f64 = 1e-4;
 /// 1e-9 is below f32 resolution; 1e-5 rad (6e-4 deg) holds the collective well inside the
 /// 0.01 deg the GPU path is held to where CT(theta) is flat.
 pub const F32_THETA_STEP_TOL: f64 = 1e-5;
-/// Golden-section iterations of the GPU's maximum-thrust search (CPU `GOLDEN_ITER` 60):
-/// 0.618^40 ~ 4e-9 of the interval is already below f32 resolution of theta.
-pub const F32_GOLDEN_ITER: u32 = 40;
+/// Golden-section iterations of the GPU's maximum-thrust search (CPU `GOLDEN_ITER` 34):
+/// 0.618^24 ~ 1e-5 of the interval (at most 0.1 rad), 1e-6 rad, is already below the
+/// 1e-4 rad to which f32 CT's rounding fixes a maximum.
+pub const F32_GOLDEN_ITER: u32 = 24;
 
 /// Every generated `f32` constant of the hover model with its WGSL name: the CPU's value
 /// under the CPU's name, or an `F32_*` value above where f32 needs another.
