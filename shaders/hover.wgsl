@@ -41,10 +41,11 @@ fn trail_predict(p: array<f32, 5>, len: u32) -> f32 {
 
 // Solves every annulus at collective `theta_75` [rad] and integrates (twin of
 // `rotor_loads`, and with `warm_from` set, of `rotor_loads_warm`: the annuli start from
-// their roots at the collective `warm_from`, extrapolated, and leave theirs). Each
+// their roots at the collective `warm_from`, extrapolated, and leave theirs; `loose`: the
+// trim's first pass, `rotor_loads_warm_to` with `Accuracy::Loose`). Each
 // annulus otherwise starts from the roots of the stations inboard, extrapolated (the
 // CPU's `Trail`). The stations are recomputed (`station_at`) rather than stored.
-fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> RotorLoads {
+fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: bool) -> RotorLoads {
     // -3e38 stands for the CPU's -inf (every wrapped alpha is > -pi).
     var out = RotorLoads(0.0, 0.0, 0.0, -3.0e38, 0.0, 0.0, true, false, 0.0);
     let r0 = d.root_cutout;
@@ -63,7 +64,7 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> Roto
             start = trail_predict(trail, trail_len);
             has_start = true;
         }
-        let sol = solve_annulus(d, st, theta, start, has_start);
+        let sol = solve_annulus(d, st, theta, start, has_start, loose);
         let el = sol.element;
         if sol.converged {
             warm[i] = vec2<f32>(el.phi, sol.dphi_dtheta);
@@ -96,7 +97,7 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool) -> Roto
 
 // Most rotor passes of one trim: the search, the golden section with its extra points,
 // the refinement.
-const MAX_TRIM_PASSES: u32 = TRIM_MAX_BRACKET_STEPS + F32_GOLDEN_ITER + MAX_REFINE_PASSES + 8u;
+const MAX_TRIM_PASSES: u32 = TRIM_MAX_BRACKET_STEPS + F32_GOLDEN_ITER + MAX_REFINE_PASSES + 9u;
 
 // The trimmed state.
 struct TrimOutcome {
@@ -264,6 +265,9 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
     var theta = initial_estimate(d, ct_target);
     var warm_from = theta;
     var use_warm = false;
+    // The first pass only steers (the CPU's `trim`): loose, unless at a bound of the range,
+    // and taken again exactly where its CT lies within F32_LOOSE_CT_REL of the target.
+    var loose = theta > THETA_MIN && theta < THETA_MAX;
     var p: TrimPoint;
     var prev: TrimPoint;
     var has_prev = false;
@@ -271,10 +275,16 @@ fn trim(d: Design, ct_target: f32) -> TrimOutcome {
     var rf: Refine;
     var gs: Golden;
     for (var k = 0u; k < MAX_TRIM_PASSES; k++) {
-        let loads = rotor_loads(d, theta, warm_from, use_warm);
+        let loads = rotor_loads(d, theta, warm_from, use_warm, loose);
         warm_from = theta;
         use_warm = true;
         let q = TrimPoint(theta, loads.ct - ct_target, loads);
+        if loose {
+            loose = false;
+            if abs(q.f) <= F32_LOOSE_CT_REL * max(ct_target, CT_TOL_FLOOR) {
+                continue;
+            }
+        }
         switch phase {
             case TR_SEARCH: {
                 p = q;
@@ -417,7 +427,7 @@ fn evaluate_hover(d: Design) -> SharedRecord {
         loads = t.loads;
     } else {
         theta_75 = d.collective;
-        loads = rotor_loads(d, theta_75, theta_75, false);
+        loads = rotor_loads(d, theta_75, theta_75, false, false);
     }
     if !loads.converged {
         bits |= STATUS_NOT_CONVERGED;

@@ -194,8 +194,10 @@ struct NewtonStep {
     next: f32,
 }
 
-// One Newton iteration at `x` (evaluation `ev`) inside `nt` on side `s`.
-fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32) -> NewtonStep {
+// One Newton iteration at `x` (evaluation `ev`) inside `nt` on side `s`; `loose`: the
+// CPU's `Accuracy::Loose` (a correction within F32_DX_LOOSE whose error estimate is below
+// F32_LOOSE_TOL is taken unseen).
+fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32, loose: bool) -> NewtonStep {
     let f = ev.residual;
     (*nt).evals += 1u;
     if f == 0.0 {
@@ -220,10 +222,16 @@ fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32) 
         // Converged: the last correction applied to the element (to first order).
         return NewtonStep(true, true, ElementEval(f, advanced(ev.el, slopes.el, dx), slopes), false, x + dx);
     }
-    if (*nt).newton_point && abs(dx) <= F32_DX_LINEAR && 2.0 * abs(dx) <= slopes.smooth_phi {
+    var dx_unseen = F32_DX_LINEAR;
+    var tol_unseen = 0.25 * tol1(x);
+    if loose {
+        dx_unseen = F32_DX_LOOSE;
+        tol_unseen = F32_LOOSE_TOL;
+    }
+    if (*nt).newton_point && abs(dx) <= dx_unseen && 2.0 * abs(dx) <= slopes.smooth_phi {
         let h = (*nt).y - x;
         let curvature = 2.0 * ((*nt).f_y - f - slopes.residual_phi * h) / max(h * h, 1e-30);
-        if abs(curvature / (2.0 * slopes.residual_phi)) * dx * dx <= 0.25 * tol1(x) {
+        if abs(curvature / (2.0 * slopes.residual_phi)) * dx * dx <= tol_unseen {
             let root = ElementEval(f, advanced(ev.el, slopes.el, dx), slopes);
             return NewtonStep(true, true, root, false, x + dx);
         }
@@ -271,13 +279,14 @@ fn newton_start(start: f32, has_start: bool, lo: f32, hi: f32, s: f32, fallback:
 }
 
 // Solves the annulus at pitch `theta`, from the warm start `start` where `has_start`
-// (twin of `solve_annulus_from`; the GPU's evaluations always have slopes). Phases:
+// (twin of `solve_annulus_from`; the GPU's evaluations always have slopes; `loose`: the
+// CPU's `Accuracy::Loose`, else `Accuracy::Slopes`). Phases:
 // zero induction decides between Newton on the natural bracket (attached there, and not
 // across phi = 0 with a loss factor: one root) and the bracket search; that starts at the
 // estimate (the fast path: Newton beyond it, where it is attached with the sign of zero
 // induction's residual), its step of GUESS_STEP (a tight bracket in attached flow: Newton;
 // else Brent), phi_z and the walk.
-fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool) -> AnnulusSolution {
+fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool, loose: bool) -> AnnulusSolution {
     let phi_c = zero_induction_phi(d, st.r);
     let phi_z = limit(d, theta - d.polar.alpha0);
     var phase = PH_ZERO_INDUCTION;
@@ -398,7 +407,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 }
             }
             case PH_NEWTON: {
-                let t = newton_step(&nt, x, ev, s);
+                let t = newton_step(&nt, x, ev, s, loose);
                 if t.done {
                     return solution_at(t.root, t.converged);
                 }

@@ -28,7 +28,9 @@
 //! the fixed-collective rotor pass) is evaluated without slopes, and its chord
 //! correction `dx_c` by the slope before it is taken where it is within `tol1` or its
 //! error estimate `|R''/R'| |dx| |dx_c|` (the curvature from the two points) is below
-//! `tol1 / 4`; else the search goes on from it, with slopes.
+//! `tol1 / 4`; else the search goes on from it, with slopes. A loose solve (the trim's
+//! first pass, `Accuracy::Loose`) takes a correction within `DX_LOOSE` unseen where
+//! `K dx^2` is below `LOOSE_TOL`.
 
 use crate::cpu::brackets::solve_by_brackets;
 use crate::cpu::element::{evaluate, Evaluation};
@@ -48,11 +50,32 @@ pub const MAX_NEWTON_EVALS: u32 = 100;
 /// or, small enough, is taken (the module doc; else the search goes on from it, with
 /// slopes).
 pub const DX_FINAL: f64 = 1e-7;
-/// [`DX_FINAL`] of a solve that need not hold the root's own slopes (`slopes` false in
-/// [`solve_annulus_from`]): the chord correction's error estimate `|R''/R'| |dx| |dx_c|`,
+/// [`DX_FINAL`] of a solve that need not hold the root's own slopes
+/// ([`Accuracy::Values`]): the chord correction's error estimate `|R''/R'| |dx| |dx_c|`,
 /// about `2 K^2 dx^3`, is within `tol1 / 4` up to a few 1e-6 (the trim keeps
 /// `DX_FINAL`: its `dCT/dtheta` wants the slopes near the root).
 pub const DX_CHORD: f64 = 1e-5;
+/// Newton correction taken unseen in a loose solve ([`Accuracy::Loose`]) where its
+/// error estimate `K dx^2` is below [`LOOSE_TOL`] (and the residual is smooth over twice
+/// the step): the root's slopes are then those of a point within it.
+pub const DX_LOOSE: f64 = 1e-5;
+/// Error estimate up to which a loose solve takes a correction unseen [rad]: the root to
+/// about 1e-10 rad, the loads to about 1e-9 relative.
+pub const LOOSE_TOL: f64 = 1e-10;
+
+/// What an annulus solve holds besides its root.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accuracy {
+    /// The root to `PHI_TOL` with its own slopes along the pitch (of a point within
+    /// [`DX_FINAL`] of it): the trim's passes, whose Newton steps use them.
+    Slopes,
+    /// The root to `PHI_TOL`; Newton's slopes of a point within [`DX_CHORD`], none for a
+    /// root that Brent finds: the fixed-collective pass.
+    Values,
+    /// As `Slopes`, but a Newton correction within [`DX_LOOSE`] whose error estimate is
+    /// below [`LOOSE_TOL`] is taken unseen: the trim's first pass, which only steers.
+    Loose,
+}
 /// Newton correction that is taken without evaluating its point when its error estimate
 /// `K dx^2` is below `tol1 / 4` and the residual is smooth over twice the step
 /// ([`Kinks::smooth`](crate::cpu::element::Kinks::smooth)): the element there is the
@@ -158,20 +181,19 @@ fn tol1(x: f64) -> f64 {
 
 /// Solves the annulus at pitch `theta` from the closed-form estimate.
 pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
-    solve_annulus_from(d, st, theta, None, true)
+    solve_annulus_from(d, st, theta, None, Accuracy::Slopes)
 }
 
 /// Solves the annulus at pitch `theta`, by Newton from `start` (else the closed-form
-/// estimate) where one root is certain, else by brackets (see the module doc). With
-/// `slopes`, the solution has the root's slopes along the pitch (`dphi_dtheta`,
-/// `dblade_dtheta`) wherever it is found (of a point within [`DX_FINAL`] of it); without,
-/// Newton's are those of a point within [`DX_CHORD`], and a root that Brent finds has none.
+/// estimate) where one root is certain, else by brackets (see the module doc), holding
+/// the root's slopes along the pitch (`dphi_dtheta`, `dblade_dtheta`) as `accuracy`
+/// says.
 pub fn solve_annulus_from(
     d: &Design,
     st: &Station,
     theta: f64,
     start: Option<Angle>,
-    slopes: bool,
+    accuracy: Accuracy,
 ) -> AnnulusSolution {
     let phi_c = zero_induction_phi(d, st.r);
     let mut c = Evaluation::default();
@@ -188,21 +210,15 @@ pub fn solve_annulus_from(
     // Where the zero-lift angle lies beyond the edge, phi_z is clamped: not zero lift.
     let clamped = phi_z != theta - d.polar.alpha0;
     if s * (phi_z - phi_c) <= 0.0 || c.el.stalled || across_zero || clamped {
-        return solve_by_brackets(d, st, theta, &c, slopes, start);
+        return solve_by_brackets(d, st, theta, &c, accuracy, start);
     }
     // From zero induction to zero lift the angle of attack only moves toward zero lift
     // (the stall angles move with the Mach number, 1/cos phi, far more slowly): attached
     // flow all along, so the blade-element loading falls with phi as the lift does, and
     // the momentum loading rises faster than the loss factor falls away from phi = 0.
     // One root, if any.
-    let bracket = Bracket {
-        s,
-        lo: (phi_c, c.residual),
-        far: phi_z,
-        far_opposite: false,
-        counts: (1, 0),
-        root_slopes: slopes,
-    };
+    let bracket =
+        Bracket { s, lo: (phi_c, c.residual), far: phi_z, far_opposite: false, counts: (1, 0), accuracy };
     let inside = |x: f64| s * (x - phi_c) > 0.0 && s * (phi_z - x) > 0.0;
     let x = match start.filter(|w| inside(w.phi)) {
         Some(w) => w,
@@ -219,7 +235,7 @@ pub fn solve_annulus_from(
         Ok(sol) => sol,
         Err((n, n_sloped)) => {
             // No sign change up to zero lift: the bracket search walks on.
-            let mut sol = solve_by_brackets(d, st, theta, &c, slopes, None);
+            let mut sol = solve_by_brackets(d, st, theta, &c, accuracy, None);
             (sol.evaluations, sol.sloped_evaluations) =
                 (sol.evaluations + n - 1, sol.sloped_evaluations + n_sloped);
             sol
@@ -229,16 +245,15 @@ pub fn solve_annulus_from(
 
 /// A bracket that Newton searches: from `lo` (angle and residual, of sign `s`) to `far`,
 /// whose residual is of the opposite sign where `far_opposite`, else unknown until
-/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far; `root_slopes`:
-/// the solution's slopes are those of a point within [`DX_FINAL`] of the root (else
-/// [`DX_CHORD`]). It holds at most one root.
+/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far; `accuracy` of
+/// the solve. It holds at most one root.
 pub(crate) struct Bracket {
     pub s: f64,
     pub lo: (f64, f64),
     pub far: f64,
     pub far_opposite: bool,
     pub counts: (u32, u32),
-    pub root_slopes: bool,
+    pub accuracy: Accuracy,
 }
 
 /// Newton inside `br` from `start`: a step leaving the bracket, or failing to halve
@@ -269,7 +284,8 @@ pub(crate) fn newton(
     let (mut sloped, mut newton_point) = (true, true);
     let (mut n, mut n_sloped) = br.counts;
     let mut ev = Evaluation::default();
-    let dx_final = if br.root_slopes { DX_FINAL } else { DX_CHORD };
+    let dx_final = if br.accuracy == Accuracy::Values { DX_CHORD } else { DX_FINAL };
+    let loose = br.accuracy == Accuracy::Loose;
     while n < MAX_NEWTON_EVALS {
         n += 1;
         if sloped {
@@ -298,10 +314,12 @@ pub(crate) fn newton(
             (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
             return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
         }
-        if sloped && newton_point && dx.abs() <= DX_LINEAR && 2.0 * dx.abs() <= slopes.kinks.smooth() {
+        let (dx_unseen, tol_unseen) =
+            if loose { (DX_LOOSE, LOOSE_TOL) } else { (DX_LINEAR, 0.25 * tol1(x.phi)) };
+        if sloped && newton_point && dx.abs() <= dx_unseen && 2.0 * dx.abs() <= slopes.kinks.smooth() {
             let h = y - x.phi;
             let curvature = 2.0 * (f_y - f - slopes.residual_phi * h) / (h * h);
-            if (curvature / (2.0 * slopes.residual_phi)).abs() * dx * dx <= 0.25 * tol1(x.phi) {
+            if (curvature / (2.0 * slopes.residual_phi)).abs() * dx * dx <= tol_unseen {
                 (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
                 return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
             }

@@ -11,7 +11,7 @@
 //! `PHI_TOL`.
 
 use crate::cpu::annulus::{
-    closed_form, limit, newton, AnnulusSolution, Bracket, MAX_BRACKET_STEPS, PHI_EDGE, PHI_TOL,
+    closed_form, limit, newton, Accuracy, AnnulusSolution, Bracket, MAX_BRACKET_STEPS, PHI_EDGE, PHI_TOL,
 };
 use crate::cpu::brent::brent;
 use crate::cpu::element::{evaluate, Angle, Evaluation, Station};
@@ -30,7 +30,8 @@ type Point = (f64, f64, Evaluation);
 /// The bracket solve of the annulus at pitch `theta`, from `c` (the evaluation at the
 /// zero-induction angle, residual nonzero, counted), as the bracket search has always
 /// chosen the root where several may lie, but by Newton wherever its bracket holds one
-/// root. With `slopes`, a root that Brent finds is evaluated once more for them.
+/// root. Unless `accuracy` is [`Accuracy::Values`], a root that Brent finds is evaluated
+/// once more for its slopes.
 ///
 /// Inside the natural bracket, the closed-form estimate `g` comes first (evaluated
 /// without slopes where `start` lies beyond it). Where it is in attached flow and its
@@ -45,7 +46,7 @@ pub fn solve_by_brackets(
     st: &Station,
     theta: f64,
     c: &Evaluation,
-    slopes: bool,
+    accuracy: Accuracy,
     start: Option<Angle>,
 ) -> AnnulusSolution {
     let s = c.residual.signum();
@@ -82,7 +83,7 @@ pub fn solve_by_brackets(
                 far: phi_z,
                 far_opposite: false,
                 counts: (n, n_sloped),
-                root_slopes: slopes,
+                accuracy,
             };
             match newton(d, st, theta, &bracket, x) {
                 Ok(sol) => return sol,
@@ -109,7 +110,7 @@ pub fn solve_by_brackets(
                 far: far.0,
                 far_opposite: true,
                 counts: (n, n_sloped),
-                root_slopes: slopes,
+                accuracy,
             };
             // The far end is known to have the opposite sign: Newton never gives up here.
             return newton(d, st, theta, &bracket, x).unwrap_or_default();
@@ -120,7 +121,7 @@ pub fn solve_by_brackets(
         }
         Search::Root(ev, converged) => (ev, converged),
     };
-    if !slopes {
+    if accuracy == Accuracy::Values {
         return AnnulusSolution::at(&ev, converged, (n, n_sloped));
     }
     let el = ev.el;

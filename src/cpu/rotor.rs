@@ -2,7 +2,7 @@
 //! rule over equal annuli, with `dCT/dtheta_75` from the same pass. Twin of
 //! `rotor_loads` in `shaders/hover.wgsl`.
 
-use crate::cpu::annulus::{solve_annulus_from, Angle, AnnulusSolution, Station};
+use crate::cpu::annulus::{solve_annulus_from, Accuracy, Angle, AnnulusSolution, Station};
 use crate::cpu::polar::wrap_angle;
 use crate::model::design::Design;
 
@@ -78,11 +78,11 @@ pub fn stations(d: &Design, out: &mut [Station]) -> usize {
 
 /// Solves every annulus at collective `theta_75` [rad] and integrates. Each annulus
 /// starts from the roots of the stations inboard of it, extrapolated ([`Trail`]), or
-/// from its closed-form estimate. Without the roots' own slopes (`slopes` false in
-/// [`solve_annulus_from`]): `dct_dtheta` is approximate.
+/// from its closed-form estimate. Without the roots' own slopes ([`Accuracy::Values`]):
+/// `dct_dtheta` is approximate.
 pub fn rotor_loads(d: &Design, stations: &[Station], theta_75: f64) -> RotorLoads {
     let mut trail = Trail::default();
-    integrate(d, stations, theta_75, |_, st, theta| trail.solve(d, st, theta, None, false))
+    integrate(d, stations, theta_75, |_, st, theta| trail.solve(d, st, theta, None, Accuracy::Values))
 }
 
 /// [`rotor_loads`], handing every annulus' station, local pitch and solution to `each`
@@ -95,7 +95,7 @@ pub fn rotor_loads_each(
 ) -> RotorLoads {
     let mut trail = Trail::default();
     integrate(d, stations, theta_75, |_, st, theta| {
-        let sol = trail.solve(d, st, theta, None, false);
+        let sol = trail.solve(d, st, theta, None, Accuracy::Values);
         each(st, theta, &sol);
         sol
     })
@@ -111,9 +111,21 @@ pub fn rotor_loads_warm(
     theta_75: f64,
     warm: &mut [WarmStart],
 ) -> RotorLoads {
+    rotor_loads_warm_to(d, stations, theta_75, warm, Accuracy::Slopes)
+}
+
+/// [`rotor_loads_warm`] with the annulus solves' `accuracy` ([`Accuracy::Loose`]: the
+/// trim's first pass).
+pub fn rotor_loads_warm_to(
+    d: &Design,
+    stations: &[Station],
+    theta_75: f64,
+    warm: &mut [WarmStart],
+    accuracy: Accuracy,
+) -> RotorLoads {
     let mut trail = Trail::default();
     integrate(d, stations, theta_75, |i, st, theta| {
-        let sol = trail.solve(d, st, theta, warm[i].predict(theta), true);
+        let sol = trail.solve(d, st, theta, warm[i].predict(theta), accuracy);
         warm[i] =
             WarmStart { theta, phi: sol.element.phi, dphi_dtheta: sol.dphi_dtheta, valid: sol.converged };
         sol
@@ -152,20 +164,20 @@ impl Trail {
     }
 
     /// Solves the annulus from `warm`, else from the trail's prediction, and extends it
-    /// (`slopes`: see [`solve_annulus_from`]).
+    /// (`accuracy`: see [`solve_annulus_from`]).
     fn solve(
         &mut self,
         d: &Design,
         st: &Station,
         theta: f64,
         warm: Option<f64>,
-        slopes: bool,
+        accuracy: Accuracy,
     ) -> AnnulusSolution {
         let start = warm.or_else(|| self.predict()).map(|phi| match self.len {
             0 => Angle::new(d, phi),
             _ => self.last.toward(d, phi),
         });
-        let sol = solve_annulus_from(d, st, theta, start, slopes);
+        let sol = solve_annulus_from(d, st, theta, start, accuracy);
         if sol.converged {
             self.last = sol.angle;
             self.phi.copy_within(0..TRAIL - 1, 1);

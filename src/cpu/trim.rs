@@ -3,17 +3,18 @@
 //! CT rises with collective until stall. Newton on `theta_75` with `dCT/dtheta_75` from
 //! the same rotor pass (`RotorLoads::dct_dtheta`), every annulus warm-started from its
 //! root at the previous iterate (`cpu::rotor::rotor_loads_warm`). The search starts
-//! from the uniform-inflow closed form and steps toward the target (upward by at most
-//! `MAX_UP_STEP`, never past `THETA_MAX`); once two iterates straddle the target,
-//! Newton stays inside their bracket and bisects where a step would leave it. When CT
-//! stops rising before the target is reached, a golden-section search finds the
-//! maximum thrust: a target above it is `thrust_unreachable`, reported at the
+//! from the uniform-inflow closed form, whose pass only steers and is solved loosely
+//! (`Accuracy::Loose`, CT to about 1e-9: see `LOOSE_CT_REL`), and steps toward the
+//! target (upward by at most `MAX_UP_STEP`, never past `THETA_MAX`); once two iterates
+//! straddle the target, Newton stays inside their bracket and bisects where a step would
+//! leave it. When CT stops rising before the target is reached, a golden-section search
+//! finds the maximum thrust: a target above it is `thrust_unreachable`, reported at the
 //! collective of maximum thrust.
 
-use crate::cpu::annulus::Station;
+use crate::cpu::annulus::{Accuracy, Station};
 use crate::cpu::inflow::ideal_induced_inflow;
 use crate::cpu::polar::lift_slope_at;
-use crate::cpu::rotor::{rotor_loads_warm, RotorLoads, WarmStart};
+use crate::cpu::rotor::{rotor_loads_warm_to, RotorLoads, WarmStart};
 use crate::model::design::Design;
 
 /// Highest collective the trim searches [rad] (60 deg).
@@ -42,6 +43,10 @@ pub const MAX_REFINE_PASSES: u32 = 100;
 pub const JUMP_RATIO: f64 = 10.0;
 /// Step down from a point above the target where CT does not rise [rad] (1 deg).
 pub const DOWN_STEP: f64 = std::f64::consts::PI / 180.0;
+/// The first pass is solved loosely ([`Accuracy::Loose`]: CT to about 1e-9 relative),
+/// unless CT there lies within this of the target (relative, with `CT_TOL_FLOOR`): then it
+/// might end the trim, and the pass is taken again, exactly.
+pub const LOOSE_CT_REL: f64 = 1e-6;
 /// Golden-section iterations of the maximum-thrust search: 0.618^34 ~ 8e-8 of the
 /// interval (at most two upward steps, 0.1 rad), about the 1e-8 rad to which CT's
 /// rounding fixes a maximum (`sqrt(eps CT / CT'')`); further iterations only compare
@@ -100,7 +105,11 @@ struct Passes<'a, 'd> {
 
 impl Passes<'_, '_> {
     fn eval(&mut self, theta: f64) -> Point {
-        let loads = rotor_loads_warm(self.d, self.stations, theta, self.warm);
+        self.eval_to(theta, Accuracy::Slopes)
+    }
+
+    fn eval_to(&mut self, theta: f64, accuracy: Accuracy) -> Point {
+        let loads = rotor_loads_warm_to(self.d, self.stations, theta, self.warm, accuracy);
         self.count += 1;
         self.evaluations += loads.evaluations;
         Point { theta, f: loads.ct - self.ct_target, loads }
@@ -138,7 +147,15 @@ impl Passes<'_, '_> {
 pub fn trim(d: &Design, stations: &[Station], warm: &mut [WarmStart], ct_target: f64) -> TrimOutcome {
     warm.iter_mut().for_each(|w| *w = WarmStart::default());
     let mut passes = Passes { d, stations, warm, ct_target, count: 0, evaluations: 0 };
-    let mut p = passes.eval(initial_estimate(d, ct_target));
+    // The first pass only steers (its CT, slope and roots), except where it lies so near
+    // the target that it might end the trim, or at a bound of the range (where it may be
+    // the answer): there it is exact.
+    let theta = initial_estimate(d, ct_target);
+    let inside = theta > THETA_MIN && theta < THETA_MAX;
+    let mut p = passes.eval_to(theta, if inside { Accuracy::Loose } else { Accuracy::Slopes });
+    if inside && p.f.abs() <= LOOSE_CT_REL * ct_target.max(CT_TOL_FLOOR) {
+        p = passes.eval(theta);
+    }
     let mut prev: Option<Point> = None;
     for _ in 0..=MAX_BRACKET_STEPS {
         if p.f == 0.0 || passes.met(&p) {

@@ -73,6 +73,12 @@ pub const F32_CT_REL_TOL: f64 = 1e-4;
 /// 1e-9 is below f32 resolution; 1e-5 rad (6e-4 deg) holds the collective well inside the
 /// 0.01 deg the GPU path is held to where CT(theta) is flat.
 pub const F32_THETA_STEP_TOL: f64 = 1e-5;
+/// f32 `DX_LOOSE` (CPU 1e-5): `F32_DX_LINEAR`, whose slopes the trim's Newton step takes.
+pub const F32_DX_LOOSE: f64 = F32_DX_LINEAR;
+/// f32 `LOOSE_TOL` (CPU 1e-10): 1e-6 rad, beside the 1e-7 of `tol1 / 4`.
+pub const F32_LOOSE_TOL: f64 = 1e-6;
+/// f32 `LOOSE_CT_REL` (CPU 1e-6): ten times `F32_CT_REL_TOL`.
+pub const F32_LOOSE_CT_REL: f64 = 1e-3;
 /// Golden-section iterations of the GPU's maximum-thrust search (CPU `GOLDEN_ITER` 34):
 /// 0.618^24 ~ 1e-5 of the interval (at most 0.1 rad), 1e-6 rad, is already below the
 /// 1e-4 rad to which f32 CT's rounding fixes a maximum.
@@ -106,6 +112,9 @@ fn hover_f32_constants() -> Vec<(&'static str, f64)> {
         ("F32_PRANDTL_F_ONE", F32_PRANDTL_F_ONE),
         ("F32_PHI_EDGE", F32_PHI_EDGE),
         ("F32_DX_LINEAR", F32_DX_LINEAR),
+        ("F32_DX_LOOSE", F32_DX_LOOSE),
+        ("F32_LOOSE_TOL", F32_LOOSE_TOL),
+        ("F32_LOOSE_CT_REL", F32_LOOSE_CT_REL),
         ("F32_PHI_TOL", F32_PHI_TOL),
         ("F32_THETA_TOL", F32_THETA_TOL),
         ("F32_CT_REL_TOL", F32_CT_REL_TOL),
