@@ -63,6 +63,17 @@ pub const DX_LOOSE: f64 = 1e-5;
 /// about 1e-10 rad, the loads to about 1e-9 relative.
 pub const LOOSE_TOL: f64 = 1e-10;
 
+/// Newton correction that is taken without evaluating its point when its error estimate
+/// `K dx^2` is below `tol1 / 4` and the residual is smooth over twice the step
+/// ([`Kinks::smooth`](crate::cpu::element::Kinks::smooth)): the element there is the
+/// first-order step of the element from the last point (its error, `O(dx^2)`, is far
+/// below what the integrals resolve).
+pub const DX_LINEAR: f64 = 1e-7;
+/// Bound on the outward steps of the bracket search's walk.
+pub const MAX_BRACKET_STEPS: u32 = 60;
+/// Closest approach of `phi` to +-pi/2 (edge-on flow) in full-angle mode.
+pub const PHI_EDGE: f64 = FRAC_PI_2 - 1e-9;
+
 /// What an annulus solve holds besides its root.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Accuracy {
@@ -76,16 +87,6 @@ pub enum Accuracy {
     /// below [`LOOSE_TOL`] is taken unseen: the trim's first pass, which only steers.
     Loose,
 }
-/// Newton correction that is taken without evaluating its point when its error estimate
-/// `K dx^2` is below `tol1 / 4` and the residual is smooth over twice the step
-/// ([`Kinks::smooth`](crate::cpu::element::Kinks::smooth)): the element there is the
-/// first-order step of the element from the last point (its error, `O(dx^2)`, is far
-/// below what the integrals resolve).
-pub const DX_LINEAR: f64 = 1e-7;
-/// Bound on the outward steps of the bracket search's walk.
-pub const MAX_BRACKET_STEPS: u32 = 60;
-/// Closest approach of `phi` to +-pi/2 (edge-on flow) in full-angle mode.
-pub const PHI_EDGE: f64 = FRAC_PI_2 - 1e-9;
 
 /// A solved annulus.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
