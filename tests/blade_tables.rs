@@ -211,6 +211,9 @@ fn blade_and_airfoil_keys_are_checked() {
     let e =
         err(format!("[blade]\ntable = \"named.csv\"\n{base}[airfoil.a]\ntable = \"p.csv\"\ncolour = 1\n"));
     assert!(e.contains("airfoil.a.colour") && e.contains("table, format"), "{e}");
+    std::fs::write(dir.join("tip.csv"), blade_csv(2, 0.97, |_| 0.05, |_| 0.0, None)).unwrap();
+    let e = err(format!("[blade]\ntable = \"tip.csv\"\n{base}"));
+    assert!(e.contains("key `blade.table`") && e.contains("give [rotor] root_cutout"), "{e}");
     // Without a solidity a blade table's own chord holds; the root cut-out is its first row.
     let s = sweep_in(&dir, &format!("[blade]\ntable = \"plain.csv\"\n{base}"));
     let d = s.design(0);

@@ -162,6 +162,18 @@ impl Parser<'_> {
                     .ok_or_else(|| InputError::file(&path, "the blade table is not UTF-8 text"))?;
                 let b = parse_blade(&path, &text, &names)?;
                 if !raw.has(Param::RootCutout) {
+                    let range = Param::RootCutout.range();
+                    if range.check(b.r[0]).is_err() {
+                        return Err(self.err(
+                            file.at,
+                            key,
+                            format!(
+                                "the blade table's first r/R {} is no root cut-out (it must be {}): give [rotor] root_cutout",
+                                b.r[0],
+                                range.phrase()
+                            ),
+                        ));
+                    }
                     base[Param::RootCutout.index()] = b.r[0];
                 }
                 inputs.push(InputFile {
