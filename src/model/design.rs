@@ -108,7 +108,7 @@ impl Design<'static> {
 
 impl Design<'_> {
     /// Builds the design from its parameter values and the sweep's options, with the
-    /// parametric polar (see [`Design::with_table`]).
+    /// parametric polar (see [`Design::with_tables`]).
     pub fn new(p: &ParamValues, o: &Options) -> Design<'static> {
         let get = |k: Param| p[k.index()];
         let (density_kgm3, sound_speed_mps, viscosity_pa_s) = match o.atmosphere {
