@@ -217,7 +217,7 @@ fn same_grid(a: &PolarTable, b: &PolarTable, tol: f64, what: &str) {
     close(&a.stall_hi, &b.stall_hi, "stall_hi");
     let n = |t: &PolarTable| [t.nominal.lift_slope, t.nominal.alpha0, t.nominal.cl_max, t.nominal.cl_min];
     close(&n(a), &n(b), "nominal");
-    assert_eq!(a.extended, b.extended, "{what}");
+    assert_eq!(a.extended(), b.extended(), "{what}");
 }
 
 /// (CT, CP) of a small hover sweep (twist x collective) on the table `file` in `dir`.

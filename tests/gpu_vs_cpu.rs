@@ -290,6 +290,21 @@ impl Report {
         }
     }
 
+    /// Every design of `sweep` on both paths, compared; returns the CPU's and the GPU's
+    /// results.
+    fn compare_sweep(
+        &mut self,
+        cpu_ev: &mut CpuEvaluator,
+        gpu_ev: &mut GpuEvaluator,
+        sweep: &Sweep,
+    ) -> (Vec<DesignResult>, Vec<DesignResult>) {
+        let range = 0..sweep.len();
+        let (cpu, _) = run(cpu_ev, sweep, range.clone());
+        let (gpu, _) = run(gpu_ev, sweep, range.clone());
+        self.compare(&sweep.name, sweep, range, &cpu, &gpu);
+        (cpu, gpu)
+    }
+
     fn check(&self) {
         eprintln!(
             "{} designs, {} values compared; exceptions: {} stall-boundary, {} max-thrust-boundary, {} multi-root; {} mismatches",
@@ -567,10 +582,7 @@ fn random_tabulated_designs_match_the_cpu() {
     for seed in 100..110 {
         let table = if seed % 2 == 0 { &naca } else { &mach_table };
         let sweep = random_sweep(seed, Some(table), "");
-        let range = 0..sweep.len();
-        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
-        let (gpu, _) = run(&mut ev, &sweep, range.clone());
-        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+        report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
     }
     std::fs::remove_dir_all(&dir).ok();
     report.check();
@@ -611,10 +623,7 @@ fn random_reynolds_designs_match_the_cpu() {
             random_sweep(seed, Some(&re_table), "")
         };
         assert!(sweep.table.as_ref().unwrap().depends_on_re());
-        let range = 0..sweep.len();
-        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
-        let (gpu, _) = run(&mut ev, &sweep, range.clone());
-        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+        let (cpu, gpu) = report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
         for (c, g) in cpu.iter().zip(&gpu) {
             assert!((g.re_75 - c.re_75).abs() <= 1e-5 * c.re_75, "re_75 {} vs {}", g.re_75, c.re_75);
         }
@@ -682,10 +691,7 @@ fn random_blade_table_designs_match_the_cpu() {
         };
         let sweep = random_blade_sweep(seed, &dir, &foils);
         assert_eq!(sweep.table.as_ref().unwrap().foils, foils.len());
-        let range = 0..sweep.len();
-        let (cpu, _) = run(&mut cpu_ev, &sweep, range.clone());
-        let (gpu, _) = run(&mut ev, &sweep, range.clone());
-        report.compare(&sweep.name, &sweep, range, &cpu, &gpu);
+        report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
     }
     std::fs::remove_dir_all(&dir).ok();
     report.check();

@@ -170,8 +170,26 @@ struct RowLoads {
     dcd: f32,
     dcl_dmach: f32,
     dcd_dmach: f32,
+    dcl_dre: f32,
+    dcd_dre: f32,
     lo: f32,
     hi: f32,
+}
+
+// `a + w (b - a)`, every value and slope (twin of `RowLoads::mix`).
+fn mix_rows(a: RowLoads, b: RowLoads, w: f32) -> RowLoads {
+    return RowLoads(
+        a.cl + w * (b.cl - a.cl),
+        a.cd + w * (b.cd - a.cd),
+        a.dcl + w * (b.dcl - a.dcl),
+        a.dcd + w * (b.dcd - a.dcd),
+        a.dcl_dmach + w * (b.dcl_dmach - a.dcl_dmach),
+        a.dcd_dmach + w * (b.dcd_dmach - a.dcd_dmach),
+        a.dcl_dre + w * (b.dcl_dre - a.dcl_dre),
+        a.dcd_dre + w * (b.dcd_dre - a.dcd_dre),
+        a.lo + w * (b.lo - a.lo),
+        a.hi + w * (b.hi - a.hi),
+    );
 }
 
 fn row_loads(q: u32, ai: Interval, mj: u32, u: f32, du: f32) -> RowLoads {
@@ -208,44 +226,27 @@ fn row_loads(q: u32, ai: Interval, mj: u32, u: f32, du: f32) -> RowLoads {
         dcd_j + u * (dcd_k - dcd_j),
         du * (cl_k - cl_j),
         du * (cd_k - cd_j),
+        0.0,
+        0.0,
         tab(o_lo + j) + u * (tab(o_lo + k) - tab(o_lo + j)),
         tab(o_hi + j) + u * (tab(o_hi + k) - tab(o_hi + j)),
     );
 }
 
-// The loads of airfoil `foil` (interpolated in ln Re) with its stall angles lo, hi (twin
-// of `foil_loads`); the smooth distances and the stall flag are the caller's.
-struct FoilLoads {
-    l: SectionLoads,
-    lo: f32,
-    hi: f32,
-}
-
-fn foil_loads(foil: u32, ai: Interval, j: u32, u: f32, du: f32, ri: ReInterval) -> FoilLoads {
+// The loads of airfoil `foil`, interpolated in ln Re, with its stall angles (twin of
+// `foil_loads`).
+fn foil_loads(foil: u32, ai: Interval, j: u32, u: f32, du: f32, ri: ReInterval) -> RowLoads {
     let h = polar_table.head;
     let row0 = foil * h.n_re;
     let a = row_loads(row0 + ri.q, ai, j, u, du);
     if h.n_re < 2u {
-        return FoilLoads(SectionLoads(a.cl, a.cd, a.dcl, a.dcd, a.dcl_dmach, a.dcd_dmach, 0.0, 0.0, 0.0, 0.0, FAR, false),
-            a.lo, a.hi);
+        return a;
     }
     let b = row_loads(row0 + ri.q + 1u, ai, j, u, du);
-    let v = ri.v;
-    let l = SectionLoads(
-        a.cl + v * (b.cl - a.cl),
-        a.cd + v * (b.cd - a.cd),
-        a.dcl + v * (b.dcl - a.dcl),
-        a.dcd + v * (b.dcd - a.dcd),
-        a.dcl_dmach + v * (b.dcl_dmach - a.dcl_dmach),
-        a.dcd_dmach + v * (b.dcd_dmach - a.dcd_dmach),
-        0.0,
-        0.0,
-        ri.dv * (b.cl - a.cl),
-        ri.dv * (b.cd - a.cd),
-        ri.node_distance,
-        false,
-    );
-    return FoilLoads(l, a.lo + v * (b.lo - a.lo), a.hi + v * (b.hi - a.hi));
+    var m = mix_rows(a, b, ri.v);
+    m.dcl_dre = ri.dv * (b.cl - a.cl);
+    m.dcd_dre = ri.dv * (b.cd - a.cd);
+    return m;
 }
 
 // Tabulated section loads: linear in alpha (wrapped to (-pi, pi]), in Mach (clamped at
@@ -276,35 +277,16 @@ fn section_polar(d: Design, foil: Foil, alpha_in: f32, mach: f32, re: f32) -> Se
     // Piecewise linear: the slopes jump at every node.
     let smooth_alpha = min(abs(alpha - tab(nm + i)), abs(tab(nm + i + 1u) - alpha));
     let ri = re_interval(re);
-    let fa = foil_loads(min(foil.a, h.n_foils - 1u), ai, j, mi.f, du, ri);
-    var l = fa.l;
-    var lo = fa.lo;
-    var hi = fa.hi;
+    var rows = foil_loads(min(foil.a, h.n_foils - 1u), ai, j, mi.f, du, ri);
     if foil.w != 0.0 {
-        let fb = foil_loads(min(foil.b, h.n_foils - 1u), ai, j, mi.f, du, ri);
-        let w = foil.w;
-        let a = fa.l;
-        let b = fb.l;
-        l = SectionLoads(
-            a.cl + w * (b.cl - a.cl),
-            a.cd + w * (b.cd - a.cd),
-            a.dcl + w * (b.dcl - a.dcl),
-            a.dcd + w * (b.dcd - a.dcd),
-            a.dcl_dmach + w * (b.dcl_dmach - a.dcl_dmach),
-            a.dcd_dmach + w * (b.dcd_dmach - a.dcd_dmach),
-            0.0,
-            0.0,
-            a.dcl_dre + w * (b.dcl_dre - a.dcl_dre),
-            a.dcd_dre + w * (b.dcd_dre - a.dcd_dre),
-            a.smooth_re,
-            false,
-        );
-        lo = fa.lo + w * (fb.lo - fa.lo);
-        hi = fa.hi + w * (fb.hi - fa.hi);
+        rows = mix_rows(rows, foil_loads(min(foil.b, h.n_foils - 1u), ai, j, mi.f, du, ri), foil.w);
     }
-    l.smooth_alpha = smooth_alpha;
-    l.smooth_mach = smooth_mach;
-    l.stalled = alpha > hi || alpha < lo;
+    var smooth_re = FAR;
+    if h.n_re > 1u {
+        smooth_re = ri.node_distance;
+    }
+    var l = SectionLoads(rows.cl, rows.cd, rows.dcl, rows.dcd, rows.dcl_dmach, rows.dcd_dmach, smooth_alpha,
+        smooth_mach, rows.dcl_dre, rows.dcd_dre, smooth_re, alpha > rows.hi || alpha < rows.lo);
     if h.re_scaled != 0u {
         // (re_ref / Re)^exponent, held below RE_SCALING_FLOOR (twin of `ReScaling::factor`).
         let r = max(re, RE_SCALING_FLOOR);

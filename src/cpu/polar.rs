@@ -350,8 +350,9 @@ fn re_node_distance(t: &PolarTable, q: usize, re: f64) -> f64 {
     (re - t.re[q]).abs().min((t.re[q + 1] - re).abs())
 }
 
-/// The loads of one Re row of a table (at angle interval `i`, fraction `f`, Mach row `j`,
-/// fraction `u`, slope `du`), with its stall angles.
+/// The loads of one row of a table (at angle interval `i`, fraction `f`, Mach row `j`,
+/// fraction `u`, slope `du`), or of a blend of rows (in Re, between airfoils), with its
+/// stall angles.
 struct RowLoads {
     cl: f64,
     cd: f64,
@@ -359,8 +360,29 @@ struct RowLoads {
     dcd: f64,
     dcl_dmach: f64,
     dcd_dmach: f64,
+    dcl_dre: f64,
+    dcd_dre: f64,
     lo: f64,
     hi: f64,
+}
+
+impl RowLoads {
+    /// `self + w (b - self)`, every value and slope.
+    fn mix(&self, b: &RowLoads, w: f64) -> RowLoads {
+        let mix = |x: f64, y: f64| x + w * (y - x);
+        RowLoads {
+            cl: mix(self.cl, b.cl),
+            cd: mix(self.cd, b.cd),
+            dcl: mix(self.dcl, b.dcl),
+            dcd: mix(self.dcd, b.dcd),
+            dcl_dmach: mix(self.dcl_dmach, b.dcl_dmach),
+            dcd_dmach: mix(self.dcd_dmach, b.dcd_dmach),
+            dcl_dre: mix(self.dcl_dre, b.dcl_dre),
+            dcd_dre: mix(self.dcd_dre, b.dcd_dre),
+            lo: mix(self.lo, b.lo),
+            hi: mix(self.hi, b.hi),
+        }
+    }
 }
 
 fn row_loads(t: &PolarTable, q: usize, (i, f): (usize, f64), (j, u, du): (usize, f64, f64)) -> RowLoads {
@@ -386,6 +408,8 @@ fn row_loads(t: &PolarTable, q: usize, (i, f): (usize, f64), (j, u, du): (usize,
         dcd: slope(&t.cd, j) + u * (slope(&t.cd, k) - slope(&t.cd, j)),
         dcl_dmach: du * (cl_k - cl_j),
         dcd_dmach: du * (cd_k - cd_j),
+        dcl_dre: 0.0,
+        dcd_dre: 0.0,
         lo: t.stall_lo[j] + u * (t.stall_lo[k] - t.stall_lo[j]),
         hi: t.stall_hi[j] + u * (t.stall_hi[k] - t.stall_hi[j]),
     }
@@ -397,8 +421,8 @@ fn row_loads(t: &PolarTable, q: usize, (i, f): (usize, f64), (j, u, du): (usize,
 pub fn table_point(t: &PolarTable, alpha: f64, mach: f64, re: f64) -> (f64, f64) {
     let ai = alpha_interval(t, alpha);
     let mi = mach_interval_slope(t, mach);
-    let (s, _, _) = foil_loads(t, 0, ai, mi, re_interval(t, re));
-    (s.cl, s.cd)
+    let l = foil_loads(t, 0, ai, mi, re_interval(t, re));
+    (l.cl, l.cd)
 }
 
 /// Tabulated section loads of the table's first airfoil (see [`table_polar_blend`]).
@@ -422,31 +446,21 @@ pub fn table_polar_blend(t: &PolarTable, foil: FoilBlend, alpha: f64, mach: f64,
     let smooth_mach = mach_node_distance(t, j, mach);
     let re_i = re_interval(t, re);
     let a = foil_loads(t, foil.a, ai, mi, re_i);
-    let (mut s, lo, hi) = if foil.w == 0.0 {
-        a
-    } else {
-        let b = foil_loads(t, foil.b, ai, mi, re_i);
-        let w = foil.w;
-        let mix = |x: f64, y: f64| x + w * (y - x);
-        let s = SectionLoads {
-            cl: mix(a.0.cl, b.0.cl),
-            cd: mix(a.0.cd, b.0.cd),
-            dcl: mix(a.0.dcl, b.0.dcl),
-            dcd: mix(a.0.dcd, b.0.dcd),
-            dcl_dmach: mix(a.0.dcl_dmach, b.0.dcl_dmach),
-            dcd_dmach: mix(a.0.dcd_dmach, b.0.dcd_dmach),
-            dcl_dre: mix(a.0.dcl_dre, b.0.dcl_dre),
-            dcd_dre: mix(a.0.dcd_dre, b.0.dcd_dre),
-            ..a.0
-        };
-        (s, mix(a.1, b.1), mix(a.2, b.2))
+    let l = if foil.w == 0.0 { a } else { a.mix(&foil_loads(t, foil.b, ai, mi, re_i), foil.w) };
+    let mut s = SectionLoads {
+        cl: l.cl,
+        cd: l.cd,
+        dcl: l.dcl,
+        dcd: l.dcd,
+        dcl_dmach: l.dcl_dmach,
+        dcd_dmach: l.dcd_dmach,
+        smooth_alpha,
+        smooth_mach,
+        dcl_dre: l.dcl_dre,
+        dcd_dre: l.dcd_dre,
+        smooth_re: if t.re.len() >= 2 { re_node_distance(t, re_i.0, re) } else { f64::INFINITY },
+        stalled: alpha > l.hi || alpha < l.lo,
     };
-    s.smooth_alpha = smooth_alpha;
-    s.smooth_mach = smooth_mach;
-    if t.re.len() >= 2 {
-        s.smooth_re = re_node_distance(t, re_i.0, re);
-    }
-    s.stalled = alpha > hi || alpha < lo;
     if let Some(sc) = t.re_scaling {
         let (k, dk) = sc.factor(re);
         s.dcd_dre = dk * s.cd;
@@ -460,48 +474,21 @@ pub fn table_polar_blend(t: &PolarTable, foil: FoilBlend, alpha: f64, mach: f64,
 }
 
 /// The loads of airfoil `foil` of a table (angle interval `ai`, Mach interval `mi`, Re
-/// interval `re_i`: `(q, v, dv)`), interpolated in `ln Re`, with its stall angles
-/// (lo, hi); the smooth distances and the stall flag are the caller's.
+/// interval `re_i`: `(q, v, dv)`), interpolated in `ln Re`, with its stall angles.
 fn foil_loads(
     t: &PolarTable,
     foil: u32,
     ai: (usize, f64),
     mi: (usize, f64, f64),
     (q, v, dv): (usize, f64, f64),
-) -> (SectionLoads, f64, f64) {
+) -> RowLoads {
     let row0 = foil as usize * t.re_rows();
     let a = row_loads(t, row0 + q, ai, mi);
-    let base = SectionLoads {
-        cl: a.cl,
-        cd: a.cd,
-        dcl: a.dcl,
-        dcd: a.dcd,
-        dcl_dmach: a.dcl_dmach,
-        dcd_dmach: a.dcd_dmach,
-        smooth_alpha: 0.0,
-        smooth_mach: 0.0,
-        dcl_dre: 0.0,
-        dcd_dre: 0.0,
-        smooth_re: f64::INFINITY,
-        stalled: false,
-    };
     if t.re.len() < 2 {
-        return (base, a.lo, a.hi);
+        return a;
     }
     let b = row_loads(t, row0 + q + 1, ai, mi);
-    let mix = |x: f64, y: f64| x + v * (y - x);
-    let s = SectionLoads {
-        cl: mix(a.cl, b.cl),
-        cd: mix(a.cd, b.cd),
-        dcl: mix(a.dcl, b.dcl),
-        dcd: mix(a.dcd, b.dcd),
-        dcl_dmach: mix(a.dcl_dmach, b.dcl_dmach),
-        dcd_dmach: mix(a.dcd_dmach, b.dcd_dmach),
-        dcl_dre: dv * (b.cl - a.cl),
-        dcd_dre: dv * (b.cd - a.cd),
-        ..base
-    };
-    (s, mix(a.lo, b.lo), mix(a.hi, b.hi))
+    RowLoads { dcl_dre: dv * (b.cl - a.cl), dcd_dre: dv * (b.cd - a.cd), ..a.mix(&b, v) }
 }
 
 #[cfg(test)]

@@ -209,12 +209,10 @@ fn integrate(
         out.ct += dct;
         out.cq += 0.5 * st.sigma * el.u2 * el.cq * st.r * st.dr;
         out.cp_induced += el.lambda * dct;
-        if d.swirl {
-            // The wake's rotation: an induced loss on top of the element's torque.
-            let swirl = swirl_loss(d, st, &el) * st.dr;
-            out.cq += swirl;
-            out.cp_induced += swirl;
-        }
+        // The wake's rotation (0 without swirl): an induced loss on top of the element's torque.
+        let swirl = swirl_loss(d, st, &el) * st.dr;
+        out.cq += swirl;
+        out.cp_induced += swirl;
         out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
         out.lambda_i_mean += (el.lambda - d.lambda_c) * 2.0 * st.r * st.dr;
         if el.stalled {

@@ -169,8 +169,6 @@ pub struct PolarTable {
     pub stall_lo: Vec<f64>,
     /// Positive stall angle [rad], same layout.
     pub stall_hi: Vec<f64>,
-    /// Some curve was extended to the full circle.
-    pub extended: bool,
     /// Nominal values for the starting guesses (of the first Re row).
     pub nominal: Nominal,
     /// The Reynolds numbers of the Re rows, strictly increasing: several (the table is
@@ -183,7 +181,7 @@ pub struct PolarTable {
     /// one polar of `[airfoil] table`), outermost in the layout of `cl`, `cd` and the
     /// stall angles: row `foil * re_rows() + q`.
     pub foils: usize,
-    /// The files whose curves were extended to the full circle (`extended`).
+    /// The files whose curves were extended to the full circle.
     pub extended_files: Vec<PathBuf>,
 }
 
@@ -303,7 +301,6 @@ impl PolarTable {
             cd,
             stall_lo: Vec::new(),
             stall_hi: Vec::new(),
-            extended,
             nominal: Nominal { lift_slope: 0.0, alpha0: 0.0, cl_max: 0.0, cl_min: 0.0 },
             re,
             re_scaling: None,
@@ -406,7 +403,6 @@ impl PolarTable {
             cd,
             stall_lo: Vec::new(),
             stall_hi: Vec::new(),
-            extended: tables.iter().any(|t| t.extended),
             nominal: first.nominal,
             re,
             re_scaling: first.re_scaling,
@@ -461,9 +457,14 @@ impl PolarTable {
         (alpha0, lo, hi)
     }
 
+    /// Whether some curve was extended to the full circle.
+    pub fn extended(&self) -> bool {
+        !self.extended_files.is_empty()
+    }
+
     /// One line for stderr when the table was extended.
     pub fn extension_notice(&self) -> Option<String> {
-        self.extended.then(|| {
+        self.extended().then(|| {
             let files: Vec<String> = self.extended_files.iter().map(|f| f.display().to_string()).collect();
             let (what, verb) = if files.len() > 1 { ("polar tables", "do") } else { ("polar table", "does") };
             format!(
@@ -608,7 +609,7 @@ mod tests {
         assert!((t.stall_hi[0] - 12f64.to_radians()).abs() < 1e-12);
         assert!((t.stall_lo[0] - (-12f64).to_radians()).abs() < 1e-12);
         assert!((t.nominal.cl_max - 1.3).abs() < 1e-12);
-        assert!(t.extended);
+        assert!(t.extended());
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The reader of `[blade] table = "blade.csv"`: CSV read with the `csv` crate, a BOM
+//! The reader of `[blade] table = "blade.csv"`: CSV (`sweep::files::csv_records`), a BOM
 //! and `#` comment lines allowed, fields trimmed. The first non-comment line is the
 //! header, naming (case-insensitive, in any order, other columns ignored):
 //! `r_R` (or `r/R`) the radius over the rotor radius, `c_R` (or `c/R`) the chord over
@@ -8,7 +8,7 @@
 
 use crate::error::InputError;
 use crate::model::blade::{BladeTable, MAX_BLADE_ROWS};
-use ::csv::{ReaderBuilder, StringRecord, Trim};
+use crate::sweep::files::csv_records;
 use std::path::Path;
 
 /// Names of the radius column.
@@ -25,32 +25,13 @@ fn at_line(path: &Path, line: usize, msg: String) -> InputError {
     InputError { position: Some((line, 1)), ..InputError::file(path, msg) }
 }
 
-/// The non-empty CSV records of `text` (a BOM and `#` lines skipped), each with its line.
-fn records(path: &Path, text: &str) -> Result<Vec<(usize, StringRecord)>, InputError> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut rdr = ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .comment(Some(b'#'))
-        .trim(Trim::All)
-        .from_reader(text.as_bytes());
-    let mut out = Vec::new();
-    for rec in rdr.records() {
-        let line = |p: Option<&::csv::Position>| p.map_or(1, |p| p.line() as usize);
-        let rec = rec.map_err(|e| at_line(path, line(e.position()), format!("not CSV: {e}")))?;
-        if !rec.iter().all(str::is_empty) {
-            out.push((line(rec.position()), rec));
-        }
-    }
-    Ok(out)
-}
-
 /// Reads the blade table `text` of file `path`. `foils` are the names of the sweep's
 /// `[airfoil.NAME]` tables, in order: the airfoil column must name only these, and is
 /// required when there are any (and refused when there are none).
 pub fn parse_blade(path: &Path, text: &str, foils: &[String]) -> Result<BladeTable, InputError> {
     let err = |line: usize, msg: String| at_line(path, line, msg);
-    let records = records(path, text)?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let records = csv_records(text).map_err(|(line, m)| err(line, m))?;
     let Some((head_line, head)) = records.first() else {
         return Err(InputError::file(
             path,

@@ -1,6 +1,8 @@
-//! Reading the files a sweep names (the sweep file, its polar tables): what they are
-//! (a folder, a FIFO, missing), how large, and their text, told in one line.
+//! Reading the files a sweep names (the sweep file, its polar and blade tables): what
+//! they are (a folder, a FIFO, missing), how large, their text, told in one line, and the
+//! records of the CSV ones.
 
+use ::csv::{ReaderBuilder, StringRecord, Trim};
 use sha2::{Digest, Sha256};
 use std::io::Read;
 use std::path::Path;
@@ -75,6 +77,27 @@ pub fn reread(path: &Path, sha256: &str, what: &str) -> anyhow::Result<Vec<u8>> 
 /// SHA-256 of `bytes`, hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// The non-empty CSV records of `text` (read with the `csv` crate: `#` lines are comments,
+/// fields trimmed, rows of any length), each with its 1-based line; an error gives its
+/// line and what is wrong.
+pub fn csv_records(text: &str) -> Result<Vec<(usize, StringRecord)>, (usize, String)> {
+    let mut rdr = ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .comment(Some(b'#'))
+        .trim(Trim::All)
+        .from_reader(text.as_bytes());
+    let line = |p: Option<&::csv::Position>| p.map_or(1, |p| p.line() as usize);
+    let mut out = Vec::new();
+    for rec in rdr.records() {
+        let rec = rec.map_err(|e| (line(e.position()), format!("not CSV: {e}")))?;
+        if !rec.iter().all(str::is_empty) {
+            out.push((line(rec.position()), rec));
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

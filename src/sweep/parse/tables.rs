@@ -13,7 +13,7 @@ use crate::sweep::blade::parse_blade;
 use crate::sweep::files::{read_limited, sha256_hex, text, MAX_TABLE_BYTES};
 use crate::sweep::table::{read_curves, AngleUnit, ReadOptions, TableFormat};
 use crate::sweep::InputFile;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 /// Bounds of `[airfoil] cd_offset`.
@@ -154,18 +154,16 @@ impl Parser<'_> {
             base[Param::ClMin.index()] = t.nominal.cl_min;
         }
         let blade = match &raw.blade {
-            Some((file, end)) => {
+            Some(given) => {
                 let names: Vec<String> = raw.foils.iter().map(|f| f.name.clone()).collect();
                 let key = "blade.table";
-                let (path, bytes, sha256) = self.read_input(&file.value, file.at, key, "blade table")?;
-                let text = text(bytes)
-                    .ok_or_else(|| InputError::file(&path, "the blade table is not UTF-8 text"))?;
-                let b = parse_blade(&path, &text, &names)?;
+                let (input, text) = self.read_input(given, key, "blade table")?;
+                let b = parse_blade(&input.path, &text, &names)?;
                 if !raw.has(Param::RootCutout) {
                     let range = Param::RootCutout.range();
                     if range.check(b.r[0]).is_err() {
                         return Err(self.err(
-                            file.at,
+                            given.0.at,
                             key,
                             format!(
                                 "the blade table's first r/R {} is no root cut-out (it must be {}): give [rotor] root_cutout",
@@ -176,13 +174,7 @@ impl Parser<'_> {
                     }
                     base[Param::RootCutout.index()] = b.r[0];
                 }
-                inputs.push(InputFile {
-                    key: key.into(),
-                    given: file.value.clone(),
-                    path,
-                    sha256,
-                    span: file.at..*end,
-                });
+                inputs.push(input);
                 Some(Arc::new(b))
             }
             None => None,
@@ -220,25 +212,28 @@ impl Parser<'_> {
         Ok(t)
     }
 
-    /// Where the file `file` (as the sweep file writes it, at offset `at`, key `key`) is,
-    /// and its bytes and SHA-256 (`what` names it in errors).
+    /// Reads the file `file` (as the sweep file writes it, with the end of its string, at
+    /// key `key`; beside the sweep file or its shard folder's copy): the account of it for
+    /// the output folder and its text (`what` names it in errors).
     fn read_input(
         &self,
-        file: &str,
-        at: usize,
+        (file, end): &(At<String>, usize),
         key: &str,
         what: &str,
-    ) -> Result<(PathBuf, Vec<u8>, String), InputError> {
+    ) -> Result<(InputFile, String), InputError> {
+        let (given, at) = (&file.value, file.at);
         let path = match self.tables {
-            Some(copies) => copies.get(file).cloned().ok_or_else(|| {
-                self.err(at, key, format!("no copy of the {what} {file} beside this sweep file"))
+            Some(copies) => copies.get(given).cloned().ok_or_else(|| {
+                self.err(at, key, format!("no copy of the {what} {given} beside this sweep file"))
             })?,
-            None => self.path.parent().unwrap_or(Path::new("")).join(file),
+            None => self.path.parent().unwrap_or(Path::new("")).join(given),
         };
         let bytes = read_limited(&path, MAX_TABLE_BYTES, false)
             .map_err(|why| self.err(at, key, format!("cannot read the {what} {}: {why}", path.display())))?;
         let sha256 = sha256_hex(&bytes);
-        Ok((path, bytes, sha256))
+        let text =
+            text(bytes).ok_or_else(|| InputError::file(&path, format!("the {what} is not UTF-8 text")))?;
+        Ok((InputFile { key: key.into(), given: given.clone(), path, sha256, span: at..*end }, text))
     }
 
     /// Reads the polar table of `files` (as the sweep file writes them at key `key`),
@@ -269,18 +264,10 @@ impl Parser<'_> {
         let options = self.read_options(prefix, keys, offset)?;
         let mut inputs = Vec::with_capacity(files.len());
         let mut texts = Vec::with_capacity(files.len());
-        for (file, end) in files {
-            let (path, bytes, sha256) = self.read_input(&file.value, file.at, key, "polar table")?;
-            let text =
-                text(bytes).ok_or_else(|| InputError::file(&path, "the polar table is not UTF-8 text"))?;
-            texts.push((path.clone(), text));
-            inputs.push(InputFile {
-                key: key.into(),
-                given: file.value.clone(),
-                path,
-                sha256,
-                span: file.at..*end,
-            });
+        for file in files {
+            let (input, text) = self.read_input(file, key, "polar table")?;
+            texts.push((input.path.clone(), text));
+            inputs.push(input);
         }
         if let [(path, text)] = texts.as_slice() {
             return Ok((crate::sweep::table::parse_table(path, text, &options)?, inputs));

@@ -9,7 +9,8 @@
 use super::reader::{Reader, Row, Rows};
 use crate::error::InputError;
 use crate::model::table::ReynoldsCurves;
-use ::csv::{ReaderBuilder, StringRecord, Trim};
+use crate::sweep::files::csv_records;
+use ::csv::StringRecord;
 
 /// Names of the angle column.
 const ALPHA: [&str; 2] = ["alpha_deg", "alpha"];
@@ -36,25 +37,8 @@ pub(super) fn records(
     lines: &[&str],
     from: usize,
 ) -> Result<Vec<(usize, StringRecord)>, InputError> {
-    let text = lines[from..].join("\n");
-    let mut rdr = ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .comment(Some(b'#'))
-        .trim(Trim::All)
-        .from_reader(text.as_bytes());
-    let mut out = Vec::new();
-    for rec in rdr.records() {
-        let rec = rec.map_err(|e| {
-            let line = from + e.position().map_or(1, |p| p.line() as usize);
-            r.err(line, format!("not CSV: {e}"))
-        })?;
-        if rec.iter().all(str::is_empty) {
-            continue;
-        }
-        out.push((from + rec.position().map_or(1, |p| p.line() as usize), rec));
-    }
-    Ok(out)
+    let recs = csv_records(&lines[from..].join("\n")).map_err(|(line, m)| r.err(from + line, m))?;
+    Ok(recs.into_iter().map(|(line, rec)| (from + line, rec)).collect())
 }
 
 /// Reads a CSV table.

@@ -26,7 +26,7 @@ fn csv_exact_at_nodes_and_linear_between() {
     }
     let s = table_polar(&t, 2.5f64.to_radians(), 0.0, 0.0);
     assert!((s.cl - 0.25).abs() < 1e-12 && (s.cd - 0.0125).abs() < 1e-12, "{s:?}");
-    assert!(t.extended);
+    assert!(t.extended());
 }
 
 #[test]
@@ -34,7 +34,7 @@ fn csv_with_mach_interpolates_linearly_in_mach_and_clamps() {
     let text = "mach,alpha_deg,cl,cd\n0.2,-180,0,0.02\n0.2,180,0,0.02\n0.6,-180,0,0.04\n0.6,0,0.4,0.03\n0.6,180,0,0.04\n";
     let t = parse(text).unwrap();
     assert_eq!(t.mach, vec![0.2, 0.6]);
-    assert!(!t.extended);
+    assert!(!t.extended());
     let at = |m: f64| table_polar(&t, 0.0, m, 0.0);
     assert!((at(0.4).cl - 0.2).abs() < 1e-12 && (at(0.4).cd - 0.025).abs() < 1e-12);
     assert!((at(0.0).cl - 0.0).abs() < 1e-12 && (at(0.9).cl - 0.4).abs() < 1e-12);
@@ -47,7 +47,7 @@ fn xfoil_csv_reads_as_published() {
     let t = parse(&text).unwrap();
     let s = table_polar(&t, 7f64.to_radians(), 0.1, 0.0);
     assert!(s.cl > 0.6 && s.cl < 1.0 && !s.stalled, "{s:?}");
-    assert!(t.extended && t.stall_hi[0].to_degrees() > 10.0);
+    assert!(t.extended() && t.stall_hi[0].to_degrees() > 10.0);
 }
 
 #[test]
@@ -56,7 +56,7 @@ fn text_format_reads_the_ccblade_file() {
         .unwrap();
     let t = parse(&text).unwrap();
     assert_eq!(t.format, "CCBlade");
-    assert!(!t.extended);
+    assert!(!t.extended());
     // Nodes of the file: 180 0.0 0.001 and -174.92857142857144 0.25007462966349114 0.005166086475097268.
     let s = table_polar(&t, std::f64::consts::PI, 0.0, 0.0);
     assert!((s.cl - 0.0).abs() < 1e-12 && (s.cd - 0.001).abs() < 1e-12);
