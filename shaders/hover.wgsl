@@ -26,8 +26,8 @@ struct RotorLoads {
 // trim keeps; |phi| > 10 marks none (phi is within +-pi/2). One invocation's own.
 var<private> warm: array<vec2<f32>, MAX_STATIONS>;
 
-// The next root from the trail's last `len` roots `p` (newest first; twin of
-// `Trail::predict`).
+// The next value from the trail's last `len` values `p` (newest first; twin of the
+// short extrapolation of `Trail::predict`).
 fn trail_predict(p: array<f32, 5>, len: u32) -> f32 {
     if len == 2u {
         return 2.0 * p[0] - p[1];
@@ -50,25 +50,45 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
     var out = RotorLoads(0.0, 0.0, 0.0, -3.0e38, 0.0, 0.0, true, false, 0.0);
     let r0 = d.root_cutout;
     let n = min(d.radial_stations, MAX_STATIONS);
+    // The trail holds the roots, or where the annuli start warm their departures from
+    // the warm starts (the CPU's `Trail`). In f32 the departures carry the roots' rounding,
+    // which the extrapolation amplifies: the warm start alone is taken instead where it
+    // predicted the last root better (unlike the CPU, whose f64 trail always helps).
     var trail = array<f32, 5>(0.0, 0.0, 0.0, 0.0, 0.0);
     var trail_len = 0u;
+    var trail_warm = false;
+    var prefer_warm = false;
     for (var i = 0u; i < n; i++) {
         let st = station_at(d, i);
         let theta = theta_at(d, theta_75, st.r);
-        var start = 0.0;
-        var has_start = false;
-        if use_warm && abs(warm[i].x) < 10.0 {
-            start = warm[i].x + warm[i].y * (theta - theta_at(d, warm_from, st.r));
-            has_start = true;
-        } else if trail_len >= 2u {
-            start = trail_predict(trail, trail_len);
+        let has_warm = use_warm && abs(warm[i].x) < 10.0;
+        var base = 0.0;
+        if has_warm {
+            base = warm[i].x + warm[i].y * (theta - theta_at(d, warm_from, st.r));
+        }
+        if has_warm != trail_warm {
+            trail_len = 0u;
+            trail_warm = has_warm;
+        }
+        var start = base;
+        var has_start = has_warm;
+        var predicted = 0.0;
+        if trail_len >= 2u {
+            predicted = trail_predict(trail, trail_len);
+            if !(has_warm && prefer_warm) {
+                start = base + predicted;
+            }
             has_start = true;
         }
         let sol = solve_annulus(d, st, theta, start, has_start, loose);
         let el = sol.element;
         if sol.converged {
             warm[i] = vec2<f32>(el.phi, sol.dphi_dtheta);
-            trail = array<f32, 5>(el.phi, trail[0], trail[1], trail[2], trail[3]);
+            let value = el.phi - base;
+            if has_warm && trail_len >= 2u {
+                prefer_warm = abs(value) < abs(value - predicted);
+            }
+            trail = array<f32, 5>(value, trail[0], trail[1], trail[2], trail[3]);
             trail_len = min(trail_len + 1u, TRAIL);
         } else {
             warm[i] = vec2<f32>(100.0, 0.0);

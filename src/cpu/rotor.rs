@@ -134,39 +134,89 @@ pub fn rotor_loads_warm_to(
     })
 }
 
-/// Roots the trail extrapolates from.
-pub const TRAIL: usize = 5;
+/// Roots the trail keeps: its long extrapolation passes a polynomial through up to this
+/// many. The radial distribution of the roots is smooth enough mid-span that every
+/// further root sharpens the prediction; the rounding of the roots (`PHI_TOL`), which an
+/// extrapolation through `n` roots amplifies by at most `2^n - 1`, stays below 1e-9 rad.
+pub const TRAIL: usize = 12;
+/// Roots of the trail's short extrapolation (the GPU's whole trail: its f32 roots, to
+/// about 1e-7, would be amplified by the long one beyond its use).
+pub const TRAIL_SHORT: usize = 5;
 
-/// The roots of the last stations solved, outboard in turn (taken as starts, like warm
-/// starts, only where the bracket holds one root). The radial distribution of
-/// phi is smooth, so with equal annuli the polynomial through the last `TRAIL` roots
-/// (fewer near the root cut-out) predicts the next one, mid-span mostly within 1e-6 rad
-/// at 40 stations, closer than the closed form. Every start is taken from the last
-/// root's angle by [`Angle::toward`] (no `sin_cos`). A solve that did not converge
-/// breaks the trail.
+/// `TRAIL_WEIGHTS[n - 2][k] = (-1)^k C(n, k + 1)`: the next value of a sequence from its
+/// last `n` (newest first) where its `n`-th difference vanishes.
+const TRAIL_WEIGHTS: [[f64; TRAIL]; TRAIL - 1] = trail_weights();
+
+const fn trail_weights() -> [[f64; TRAIL]; TRAIL - 1] {
+    let mut w = [[0.0; TRAIL]; TRAIL - 1];
+    let mut n = 2;
+    while n <= TRAIL {
+        // C(n, k + 1) from C(n, k), exactly in integers.
+        let mut c = 1u64;
+        let mut k = 0;
+        while k < n {
+            c = c * (n - k) as u64 / (k + 1) as u64;
+            w[n - 2][k] = if k % 2 == 0 { c as f64 } else { -(c as f64) };
+            k += 1;
+        }
+        n += 1;
+    }
+    w
+}
+
+/// The roots of the last stations solved, outboard in turn, or, where the annuli start
+/// warm (the trim's passes), their departures from the warm starts. Both are smooth
+/// along the span, so with equal annuli a polynomial through the last values predicts
+/// the next. Roots: through up to [`TRAIL`] (the long extrapolation: on the built-in
+/// fixed-collective grid, with a full trail, half the roots within 1.4e-9 rad of it and
+/// three quarters within 6e-8) or [`TRAIL_SHORT`] (better where the distribution bends
+/// sharply: near the tip, at a blade table's rows), whichever predicted the last root
+/// better. Departures (of second order in the collective's step): through
+/// [`TRAIL_SHORT`]. A prediction is taken as a start, like a warm start, only where the
+/// bracket holds one root, from the last root's angle by [`Angle::toward`] (no
+/// `sin_cos`). A solve that did not converge breaks the trail.
 #[derive(Default)]
 struct Trail {
     last: Angle,
-    phi: [f64; TRAIL],
+    /// The roots, newest first from `head`: each is stored twice, at `i` and
+    /// `i + TRAIL`, so that the last `TRAIL` lie in one slice however the ring turns.
+    ring: [f64; 2 * TRAIL],
+    head: usize,
     len: usize,
+    /// The trail holds the roots' departures from their warm starts (else the roots).
+    warm: bool,
+    /// The short and the long prediction of the station being solved, if made.
+    predicted: Option<(f64, f64)>,
+    /// The short extrapolation predicted the last root better.
+    prefer_short: bool,
 }
 
 impl Trail {
-    /// The next root extrapolated from the last `len` (at least two), newest first:
-    /// `sum_k (-1)^k C(len, k + 1) phi_k` (the `len`-th difference vanishes).
-    fn predict(&self) -> Option<f64> {
-        let p = &self.phi;
-        match self.len {
-            0 | 1 => None,
-            2 => Some(2.0 * p[0] - p[1]),
-            3 => Some(3.0 * (p[0] - p[1]) + p[2]),
-            4 => Some(4.0 * (p[0] + p[2]) - 6.0 * p[1] - p[3]),
-            _ => Some(5.0 * (p[0] - p[3]) + 10.0 * (p[2] - p[1]) + p[4]),
-        }
+    /// The next value extrapolated from the last `n` (`2 <= n <= len`, `n <= N`).
+    fn extrapolate<const N: usize>(&self, n: usize) -> f64 {
+        let newest_first = &self.ring[self.head..self.head + N];
+        TRAIL_WEIGHTS[n - 2][..N].iter().zip(newest_first).map(|(w, p)| w * p).sum()
     }
 
-    /// Solves the annulus from `warm`, else from the trail's prediction, and extends it
-    /// (`accuracy`: see [`solve_annulus_from`]).
+    /// The next value (from at least two): of departures, the short extrapolation (the
+    /// long one does no better on them); of roots, the one that did better at the last
+    /// station.
+    fn predict(&mut self) -> Option<f64> {
+        if self.len < 2 {
+            return None;
+        }
+        let short = self.extrapolate::<TRAIL_SHORT>(self.len.min(TRAIL_SHORT));
+        if self.warm || self.len <= TRAIL_SHORT {
+            return Some(short);
+        }
+        let long = self.extrapolate::<TRAIL>(self.len);
+        self.predicted = Some((short, long));
+        Some(if self.prefer_short { short } else { long })
+    }
+
+    /// Solves the annulus from the trail's prediction (added to `warm`, the warm start,
+    /// if there is one), else from `warm`, and extends the trail (`accuracy`: see
+    /// [`solve_annulus_from`]). A change between warm and cold starts begins it anew.
     fn solve(
         &mut self,
         d: &Design,
@@ -175,15 +225,24 @@ impl Trail {
         warm: Option<f64>,
         accuracy: Accuracy,
     ) -> AnnulusSolution {
-        let start = warm.or_else(|| self.predict()).map(|phi| match self.len {
+        self.predicted = None;
+        if warm.is_some() != self.warm {
+            (self.len, self.warm) = (0, warm.is_some());
+        }
+        let base = warm.unwrap_or(0.0);
+        let start = self.predict().map(|v| base + v).or(warm).map(|phi| match self.len {
             0 => Angle::new(d, phi),
             _ => self.last.toward(d, phi),
         });
         let sol = solve_annulus_from(d, st, theta, start, accuracy);
         if sol.converged {
+            let value = sol.angle.phi - base;
+            if let Some((short, long)) = self.predicted {
+                self.prefer_short = (value - short).abs() < (value - long).abs();
+            }
             self.last = sol.angle;
-            self.phi.copy_within(0..TRAIL - 1, 1);
-            self.phi[0] = sol.angle.phi;
+            self.head = if self.head == 0 { TRAIL - 1 } else { self.head - 1 };
+            (self.ring[self.head], self.ring[self.head + TRAIL]) = (value, value);
             self.len = (self.len + 1).min(TRAIL);
         } else {
             self.len = 0;
@@ -228,4 +287,59 @@ fn integrate(
     out.stall_fraction = (out.stall_fraction / (1.0 - r0)).min(1.0);
     out.lambda_i_mean /= 1.0 - r0 * r0;
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A trail holding `values` (oldest first).
+    fn trail_of(values: &[f64], warm: bool) -> Trail {
+        let mut t = Trail { warm, ..Trail::default() };
+        for &v in values {
+            t.head = if t.head == 0 { TRAIL - 1 } else { t.head - 1 };
+            (t.ring[t.head], t.ring[t.head + TRAIL]) = (v, v);
+            t.len = (t.len + 1).min(TRAIL);
+        }
+        t
+    }
+
+    /// Through `n` values the extrapolation continues every polynomial of degree below
+    /// `n` (to rounding), at every turn of the ring, and no polynomial of degree `n`.
+    #[test]
+    fn extrapolation_continues_polynomials() {
+        let poly = |deg: usize, x: f64| {
+            (0..=deg).map(|k| (0.3 + 0.1 * k as f64) * (0.05 * x).powi(k as i32)).sum::<f64>()
+        };
+        for shift in 0..TRAIL {
+            for n in 2..=TRAIL {
+                let xs: Vec<f64> = (0..shift + n).map(|i| i as f64).collect();
+                let next = poly(n - 1, (shift + n) as f64);
+                // Rounding, amplified by at most the weights' sum 2^n - 1.
+                let tol = 4.0 * f64::EPSILON * (1u64 << n) as f64 * next.abs();
+                let t = trail_of(&xs.iter().map(|&x| poly(n - 1, x)).collect::<Vec<_>>(), false);
+                let got = t.extrapolate::<TRAIL>(n);
+                assert!((got - next).abs() < tol, "n {n} shift {shift}: {got} vs {next}");
+                let higher = trail_of(&xs.iter().map(|&x| poly(n, x)).collect::<Vec<_>>(), false);
+                assert!((higher.extrapolate::<TRAIL>(n) - poly(n, (shift + n) as f64)).abs() > 10.0 * tol);
+            }
+        }
+    }
+
+    /// Roots: the long extrapolation until the short one does better; departures from
+    /// warm starts: the short one.
+    #[test]
+    fn predictions_take_the_better_extrapolation() {
+        let sixth_power: Vec<f64> = (0..TRAIL).map(|i| 0.1 + 1e-7 * (i as f64).powi(6)).collect();
+        let mut roots = trail_of(&sixth_power, false);
+        let long = roots.extrapolate::<TRAIL>(TRAIL);
+        let short = roots.extrapolate::<TRAIL_SHORT>(TRAIL_SHORT);
+        assert_eq!(roots.predict(), Some(long));
+        roots.prefer_short = true;
+        assert_eq!(roots.predict(), Some(short));
+        assert_eq!(roots.predicted, Some((short, long)));
+        let mut departures = trail_of(&sixth_power, true);
+        assert_eq!(departures.predict(), Some(short));
+        assert_eq!(trail_of(&[0.1], false).predict(), None);
+    }
 }
