@@ -53,7 +53,8 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
     // The trail holds the roots, or where the annuli start warm their departures from
     // the warm starts (the CPU's `Trail`). In f32 the departures carry the roots' rounding,
     // which the extrapolation amplifies: the warm start alone is taken instead where it
-    // predicted the last root better (unlike the CPU, whose f64 trail always helps).
+    // predicted the last root better (the CPU, whose f64 departures carry a billionth of
+    // that rounding, has no such test).
     var trail = array<f32, 5>(0.0, 0.0, 0.0, 0.0, 0.0);
     var trail_len = 0u;
     var trail_warm = false;
