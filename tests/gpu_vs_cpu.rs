@@ -56,7 +56,7 @@ use rotorsweep::reduce::{Reducer, Reducers};
 use rotorsweep::sweep::parse::parse_str;
 use rotorsweep::sweep::{Chart, Constraint, HeatmapSpec, Reduce, Sweep};
 use std::ops::Range;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 const STALL_EPS: f64 = 1e-4;
 const REACH_EPS: f64 = 1e-3;
@@ -548,6 +548,34 @@ fn device_reductions_equal_host(ev: &mut GpuEvaluator, sweep: &Sweep, gpu: &[Des
     }
 }
 
+/// The tables of the tabulated comparisons: the Mach table and the Reynolds table
+/// written as CSV files into a fresh folder (removed on drop, a failing test's too), and
+/// the shipped NACA 0012 file.
+struct TableFiles {
+    dir: PathBuf,
+    mach: PathBuf,
+    re: PathBuf,
+    naca: PathBuf,
+}
+
+impl TableFiles {
+    fn new(tag: &str) -> TableFiles {
+        let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (mach, re) = (dir.join("mach_table.csv"), dir.join("re_table.csv"));
+        std::fs::write(&mach, mach_table_csv()).unwrap();
+        std::fs::write(&re, reynolds_table_csv()).unwrap();
+        let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+        TableFiles { dir, mach, re, naca }
+    }
+}
+
+impl Drop for TableFiles {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.dir).ok();
+    }
+}
+
 /// A Mach-dependent CSV polar over -20..20 deg only (so extended to the full circle):
 /// lift slope and stall falling with Mach, drag rising.
 fn mach_table_csv() -> String {
@@ -571,20 +599,15 @@ fn mach_table_csv() -> String {
 #[test]
 fn random_tabulated_designs_match_the_cpu() {
     let Some(ctx) = gpu_context("GPU comparisons") else { return };
-    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-tables-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let mach_table = dir.join("mach_table.csv");
-    std::fs::write(&mach_table, mach_table_csv()).unwrap();
-    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let files = TableFiles::new("tables");
     let mut ev = GpuEvaluator::new(ctx);
     let mut cpu_ev = CpuEvaluator::default();
     let mut report = Report::default();
     for seed in 100..110 {
-        let table = if seed % 2 == 0 { &naca } else { &mach_table };
+        let table = if seed % 2 == 0 { &files.naca } else { &files.mach };
         let sweep = random_sweep(seed, Some(table), "");
         report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
     }
-    std::fs::remove_dir_all(&dir).ok();
     report.check();
 }
 
@@ -606,11 +629,7 @@ fn reynolds_table_csv() -> String {
 #[test]
 fn random_reynolds_designs_match_the_cpu() {
     let Some(ctx) = gpu_context("GPU comparisons") else { return };
-    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-re-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let re_table = dir.join("re_table.csv");
-    std::fs::write(&re_table, reynolds_table_csv()).unwrap();
-    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let files = TableFiles::new("re");
     let mut ev = GpuEvaluator::new(ctx);
     let mut cpu_ev = CpuEvaluator::default();
     let mut report = Report::default();
@@ -618,9 +637,9 @@ fn random_reynolds_designs_match_the_cpu() {
     // now on tables that depend on the Reynolds number.
     for seed in 100..106 {
         let sweep = if seed % 3 == 2 {
-            random_sweep(seed, Some(&naca), "re_scaling = { re_ref = 2e6, exponent = 0.2 }")
+            random_sweep(seed, Some(&files.naca), "re_scaling = { re_ref = 2e6, exponent = 0.2 }")
         } else {
-            random_sweep(seed, Some(&re_table), "")
+            random_sweep(seed, Some(&files.re), "")
         };
         assert!(sweep.table.as_ref().unwrap().depends_on_re());
         let (cpu, gpu) = report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
@@ -628,7 +647,6 @@ fn random_reynolds_designs_match_the_cpu() {
             assert!((g.re_75 - c.re_75).abs() <= 1e-5 * c.re_75, "re_75 {} vs {}", g.re_75, c.re_75);
         }
     }
-    std::fs::remove_dir_all(&dir).ok();
     report.check();
 }
 
@@ -674,26 +692,21 @@ fn random_blade_sweep(seed: u64, dir: &Path, foils: &[(&str, &Path)]) -> Sweep {
 #[test]
 fn random_blade_table_designs_match_the_cpu() {
     let Some(ctx) = gpu_context("GPU comparisons") else { return };
-    let dir = std::env::temp_dir().join(format!("rotorsweep-gpu-blade-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let (mach, re) = (dir.join("mach.csv"), dir.join("re.csv"));
-    std::fs::write(&mach, mach_table_csv()).unwrap();
-    std::fs::write(&re, reynolds_table_csv()).unwrap();
-    let naca = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/polars/naca0012v2.txt");
+    let files = TableFiles::new("blade");
+    let (mach, re, naca) = (&files.mach, &files.re, &files.naca);
     let mut ev = GpuEvaluator::new(ctx);
     let mut cpu_ev = CpuEvaluator::default();
     let mut report = Report::default();
     for seed in 200..204 {
         let foils: Vec<(&str, &Path)> = if seed % 2 == 0 {
-            vec![("root", &re), ("mid", &mach), ("tip", &naca)]
+            vec![("root", re), ("mid", mach), ("tip", naca)]
         } else {
-            vec![("root", &naca), ("tip", &re)]
+            vec![("root", naca), ("tip", re)]
         };
-        let sweep = random_blade_sweep(seed, &dir, &foils);
+        let sweep = random_blade_sweep(seed, &files.dir, &foils);
         assert_eq!(sweep.table.as_ref().unwrap().foils, foils.len());
         report.compare_sweep(&mut cpu_ev, &mut ev, &sweep);
     }
-    std::fs::remove_dir_all(&dir).ok();
     report.check();
 }
 
