@@ -60,7 +60,12 @@ fn closed_form_phi(d: Design, st: Station, theta: f32) -> f32 {
             // atan(phi) is in (-pi/2, pi/2): no reduction needed before sin.
             sin_phi = sin(atan(phi));
         }
-        loss = max(prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi)), 0.05);
+        let next = max(prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi)), 0.05);
+        if next == loss {
+            // The next iteration would repeat this one exactly (inboard, where F is 1).
+            break;
+        }
+        loss = next;
     }
     if d.small_angle {
         return lambda / r;

@@ -145,16 +145,25 @@ pub(crate) fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
     let r = st.r;
     let a = lift_slope_at(&d.polar, d.tip_mach() * r);
     let pitch = theta - d.polar.alpha0;
-    let mut loss = 1.0;
-    let mut lambda = d.lambda_c;
-    for _ in 0..2 {
+    let inflow = |loss: f64| {
         let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
         let rad = b * b + st.sigma * a * pitch * r / (8.0 * loss);
-        lambda = if rad > 0.0 { rad.sqrt() - b } else { d.lambda_c };
-        let sin_phi = if d.small_angle { lambda / r } else { lambda / (r * r + lambda * lambda).sqrt() };
-        loss = (prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs())).max(0.05);
+        if rad > 0.0 {
+            rad.sqrt() - b
+        } else {
+            d.lambda_c
+        }
+    };
+    let lambda = inflow(1.0);
+    let sin_phi = if d.small_angle { lambda / r } else { lambda / (r * r + lambda * lambda).sqrt() };
+    let loss = (prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs())).max(0.05);
+    // Where the estimate's loss factor is 1 (inboard), the second iteration would repeat
+    // the first exactly.
+    if loss == 1.0 {
+        lambda
+    } else {
+        inflow(loss)
     }
-    lambda
 }
 
 /// `phi` clamped to +-PHI_EDGE in full-angle mode.
