@@ -87,9 +87,9 @@ fn multi_root_differences(d: &Design, theta_75: f64) -> bool {
     for (s, w) in st.iter().zip(&scratch_warm) {
         let theta = d.theta_at(theta_75, s.r);
         let old = hover_oracle::solve_annulus(d, s, theta).element;
-        if (old.phi - w.phi).abs() > 1e-9 {
+        if (old.phi - w.root.phi).abs() > 1e-9 {
             any = true;
-            let (f_new, el) = element(d, s, theta, w.phi);
+            let (f_new, el) = element(d, s, theta, w.root.phi);
             let scale = el.u2 * s.sigma / s.r;
             if sign_changes(d, s, theta) < 2 || f_new.abs() > 1e-8 * scale {
                 return false;

@@ -45,8 +45,9 @@ pub struct RotorLoads {
 pub struct WarmStart {
     /// Local pitch theta(r) of the solve [rad].
     pub theta: f64,
-    /// The root phi [rad].
-    pub phi: f64,
+    /// The root phi [rad], with its sine and cosine: the next pass's start is a small
+    /// step from it ([`Angle::toward`]).
+    pub root: Angle,
     /// `dphi/dtheta` there.
     pub dphi_dtheta: f64,
     /// A converged solve left it (else there is no warm start).
@@ -56,7 +57,7 @@ pub struct WarmStart {
 impl WarmStart {
     /// The root extrapolated to pitch `theta` to first order, if there is one.
     pub fn predict(&self, theta: f64) -> Option<f64> {
-        self.valid.then_some(self.phi + self.dphi_dtheta * (theta - self.theta))
+        self.valid.then_some(self.root.phi + self.dphi_dtheta * (theta - self.theta))
     }
 }
 
@@ -127,9 +128,8 @@ pub fn rotor_loads_warm_to(
 ) -> RotorLoads {
     let mut trail = Trail::default();
     integrate(d, stations, theta_75, |i, st, theta| {
-        let sol = trail.solve(d, st, theta, warm[i].predict(theta), accuracy);
-        warm[i] =
-            WarmStart { theta, phi: sol.element.phi, dphi_dtheta: sol.dphi_dtheta, valid: sol.converged };
+        let sol = trail.solve(d, st, theta, warm[i].predict(theta).map(|p| (p, warm[i].root)), accuracy);
+        warm[i] = WarmStart { theta, root: sol.angle, dphi_dtheta: sol.dphi_dtheta, valid: sol.converged };
         sol
     })
 }
@@ -173,8 +173,10 @@ const fn trail_weights() -> [[f64; TRAIL]; TRAIL - 1] {
 /// sharply: near the tip, at a blade table's rows), whichever predicted the last root
 /// better. Departures (of second order in the collective's step): through
 /// [`TRAIL_SHORT`]. A prediction is taken as a start, like a warm start, only where the
-/// bracket holds one root, from the last root's angle by [`Angle::toward`] (no
-/// `sin_cos`). A solve that did not converge breaks the trail.
+/// bracket holds one root; its sine and cosine come by [`Angle::toward`] (no `sin_cos`)
+/// from the nearest angle known: the last root's in a cold pass, the warm start's own
+/// root (the same station's, one collective before) in a warm one. A solve that did not
+/// converge breaks the trail.
 #[derive(Default)]
 struct Trail {
     last: Angle,
@@ -214,26 +216,31 @@ impl Trail {
         Some(if self.prefer_short { short } else { long })
     }
 
-    /// Solves the annulus from the trail's prediction (added to `warm`, the warm start,
-    /// if there is one), else from `warm`, and extends the trail (`accuracy`: see
-    /// [`solve_annulus_from`]). A change between warm and cold starts begins it anew.
+    /// Solves the annulus from the trail's prediction (added to the warm start, if there
+    /// is one), else from the warm start, and extends the trail (`accuracy`: see
+    /// [`solve_annulus_from`]). `warm`: the warm start (the last pass's root extrapolated
+    /// to this pitch) with that root, from which its angle is a small step. A change
+    /// between warm and cold starts begins the trail anew.
     fn solve(
         &mut self,
         d: &Design,
         st: &Station,
         theta: f64,
-        warm: Option<f64>,
+        warm: Option<(f64, Angle)>,
         accuracy: Accuracy,
     ) -> AnnulusSolution {
         self.predicted = None;
         if warm.is_some() != self.warm {
             (self.len, self.warm) = (0, warm.is_some());
         }
-        let base = warm.unwrap_or(0.0);
-        let start = self.predict().map(|v| base + v).or(warm).map(|phi| match self.len {
-            0 => Angle::new(d, phi),
-            _ => self.last.toward(d, phi),
-        });
+        let start = match (self.predict(), warm) {
+            (Some(departure), Some((base, root))) => Some(root.toward(d, base + departure)),
+            (None, Some((base, root))) => Some(root.toward(d, base)),
+            // A cold prediction comes from at least two roots: `last` is the newest.
+            (Some(phi), None) => Some(self.last.toward(d, phi)),
+            (None, None) => None,
+        };
+        let base = warm.map_or(0.0, |(base, _)| base);
         let sol = solve_annulus_from(d, st, theta, start, accuracy);
         if sol.converged {
             let value = sol.angle.phi - base;
