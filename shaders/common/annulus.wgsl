@@ -37,35 +37,34 @@ fn zero_induction_phi(d: Design, r: f32) -> f32 {
     return atan2(d.lambda_c, r);
 }
 
+// The closed form's inflow ratio at loss factor `loss` (>= 0.05: the divisions are safe),
+// lift slope `a` and pitch from zero lift `pitch`.
+fn closed_form_inflow(d: Design, st: Station, a: f32, pitch: f32, loss: f32) -> f32 {
+    let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
+    let rad = b * b + st.sigma * a * pitch * st.r / (8.0 * loss);
+    if rad > 0.0 {
+        return sqrt(rad) - b;
+    }
+    return d.lambda_c;
+}
+
 // Starting inflow angle from the small-angle closed form (Leishman eq. 3.131) with the
 // loss factor of that estimate.
 fn closed_form_phi(d: Design, st: Station, theta: f32) -> f32 {
     let r = st.r;
     let a = lift_slope_at(d.polar, tip_mach(d) * r);
     let pitch = theta - d.polar.alpha0;
-    var loss = 1.0;
-    var lambda = d.lambda_c;
-    for (var it = 0u; it < 2u; it++) {
-        // loss >= 0.05: the divisions are safe.
-        let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
-        let rad = b * b + st.sigma * a * pitch * r / (8.0 * loss);
-        if rad > 0.0 {
-            lambda = sqrt(rad) - b;
-        } else {
-            lambda = d.lambda_c;
-        }
-        let phi = lambda / r;
-        var sin_phi = phi;
-        if !d.small_angle {
-            // atan(phi) is in (-pi/2, pi/2): no reduction needed before sin.
-            sin_phi = sin(atan(phi));
-        }
-        let next = max(prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi)), 0.05);
-        if next == loss {
-            // The next iteration would repeat this one exactly (inboard, where F is 1).
-            break;
-        }
-        loss = next;
+    var lambda = closed_form_inflow(d, st, a, pitch, 1.0);
+    var sin_phi = lambda / r;
+    if !d.small_angle {
+        // atan(phi) is in (-pi/2, pi/2): no reduction needed before sin.
+        sin_phi = sin(atan(lambda / r));
+    }
+    let loss = max(prandtl(st.tip_k, abs(sin_phi)) * prandtl(st.hub_k, abs(sin_phi)), 0.05);
+    // Where the estimate's loss factor is 1 (inboard), the second iteration would repeat
+    // the first exactly.
+    if loss != 1.0 {
+        lambda = closed_form_inflow(d, st, a, pitch, loss);
     }
     if d.small_angle {
         return lambda / r;
