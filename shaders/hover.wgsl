@@ -90,7 +90,7 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
                 prefer_warm = abs(value) < abs(value - predicted);
             }
             trail = array<f32, 5>(value, trail[0], trail[1], trail[2], trail[3]);
-            trail_len = min(trail_len + 1u, TRAIL);
+            trail_len = min(trail_len + 1u, TRAIL_SHORT);
         } else {
             warm[i] = vec2<f32>(100.0, 0.0);
             trail_len = 0u;

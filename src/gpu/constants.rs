@@ -132,7 +132,7 @@ fn hover_u32_constants() -> Vec<(&'static str, u32)> {
         ("MAX_BRACKET_STEPS", annulus::MAX_BRACKET_STEPS),
         ("TRIM_MAX_BRACKET_STEPS", trim::MAX_BRACKET_STEPS),
         ("MAX_REFINE_PASSES", trim::MAX_REFINE_PASSES),
-        ("TRAIL", rotor::TRAIL_SHORT as u32),
+        ("TRAIL_SHORT", rotor::TRAIL_SHORT as u32),
         ("F32_GOLDEN_ITER", F32_GOLDEN_ITER),
     ]
 }
