@@ -37,6 +37,11 @@
 //!   `1 - a'` cancels in f32 as `k'` grows like `1 / cos phi`, the same formula on both
 //!   sides). With Prandtl's factor (where `F >= 0.1`), and the **annulus momentum** with
 //!   it: `2e-3`, the driver's `acos` error over `F`. Both without losses: `4e-6` / `1e-5`.
+//! - **Closed-form estimate** (`closed_form_phi`, the annulus solves' start and the point
+//!   the bracket search chooses from) `1e-6` without losses, relative to the angle or to
+//!   the scale of the root's terms where they cancel, less the driver's `atan2` error at
+//!   the host's inflow ratio (lavapipe's, 2e-5 relative on these samples); with losses
+//!   `2e-3`, the driver's `acos` in the loss factor, as in the element.
 //! - **Forward inflow**: Glauert's root `2e-6` relative to `sqrt(kappa |ct| / 2)` (its
 //!   Newton stops at a relative step of 2e-7), Drees' `kx` `2e-6`, its slope `1e-5`, `ky`
 //!   exactly.
@@ -50,10 +55,11 @@
 //! skip loudly, unless `ROTORSWEEP_REQUIRE_GPU=1`, which makes that a failure.
 
 use rand::{Rng, SeedableRng};
+use rotorsweep::cpu::annulus::closed_form;
 use rotorsweep::cpu::element::{evaluate, prandtl, prandtl_slope, Angle, Evaluation, Station};
 use rotorsweep::cpu::forward::inflow::{annulus_momentum, drees, drees_kx, glauert_inflow, KAPPA_F};
 use rotorsweep::cpu::inflow::{ideal_induced_inflow, induced_ratio, momentum_loading, vrs_curve};
-use rotorsweep::cpu::polar::{polar, STALL_BLEND};
+use rotorsweep::cpu::polar::{lift_slope_at, polar, STALL_BLEND};
 use rotorsweep::gpu::context::{enumerate_adapters, pick};
 use rotorsweep::gpu::shader::{compose, Kernel, PolarSource};
 use rotorsweep::gpu::AdapterPolicy;
@@ -289,6 +295,21 @@ fn random_design(r: &mut impl Rng) -> Design<'static> {
     }
 }
 
+/// A station of design `d` at a random radius (f32-representable), with its tip and hub
+/// loss factors where `losses`, else none.
+fn random_station(r: &mut impl Rng, d: &Design, losses: bool) -> Station {
+    let rr = f(r.random_range(0.1..0.99));
+    let half_n = 0.5 * d.blades;
+    Station {
+        r: rr,
+        dr: f(0.04),
+        sigma: f(d.sigma_at(rr)),
+        tip_k: if losses { f(half_n * (1.0 - rr) / rr) } else { 0.0 },
+        hub_k: if losses { f(half_n * (rr - d.root_cutout) / d.root_cutout) } else { 0.0 },
+        ..Station::default()
+    }
+}
+
 /// The six vec4 of a design that `twin_design` in the WGSL decodes.
 fn design_words(d: &Design) -> [[f32; 4]; 6] {
     let p = &d.polar;
@@ -471,18 +492,9 @@ fn element_twin() {
     let mut input = Vec::new();
     for i in 0..SAMPLES {
         let d = random_design(r);
-        let rr = f(r.random_range(0.1..0.99));
-        let half_n = 0.5 * d.blades;
         // Every other sample without losses: F = 1 exactly, no acos in the element.
         let losses = i % 2 == 1;
-        let st = Station {
-            r: rr,
-            dr: f(0.04),
-            sigma: f(d.sigma_at(rr)),
-            tip_k: if losses { f(half_n * (1.0 - rr) / rr) } else { 0.0 },
-            hub_k: if losses { f(half_n * (rr - d.root_cutout) / d.root_cutout) } else { 0.0 },
-            ..Station::default()
-        };
+        let st = random_station(r, &d, losses);
         let theta = f(r.random_range(-0.2..0.55));
         let phi = f(match r.random_range(0..10) {
             _ if d.small_angle => r.random_range(-0.3..0.5),
@@ -573,6 +585,79 @@ fn element_twin() {
     let (off, on) = stats.split_at(names.len());
     report("element", off);
     report("element+losses", on);
+}
+
+/// The closed-form estimate (the start of the annulus solves, and the point from which
+/// the bracket search chooses among several roots) on random designs and stations, with
+/// and without losses, at pitches of both signs. Samples whose radicand lies within 1e-3
+/// of its own terms' scale of 0 are left out: there the estimate jumps to `lambda_c`, and
+/// f32 rounding may put a sample on the other side. Errors are relative to the angle, or
+/// to the scale of the root's terms (over `r`) where they cancel.
+#[test]
+fn closed_form_twin() {
+    let Some(gpu) = twins() else { return };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let r = &mut rng;
+    let mut cases = Vec::new();
+    let mut input = Vec::new();
+    for i in 0..SAMPLES {
+        let d = random_design(r);
+        let losses = i % 2 == 1;
+        let st = random_station(r, &d, losses);
+        let theta = f(r.random_range(-0.2..0.55));
+        input.extend(design_words(&d));
+        input.push(v4(st.r, st.dr, st.sigma, st.tip_k));
+        input.push(v4(st.hub_k, theta, closed_form(&d, &st, theta), 0.0));
+        cases.push((d, st, theta, losses));
+    }
+    let out = gpu.run("twin_closed_form", &input, SAMPLES, 1);
+    let mut stats = [Stat::new("phi", 1e-6), Stat::new("phi+losses", ELEMENT_LOSS_TOL)];
+    let (mut near_switch, mut no_root) = (0, 0);
+    for (i, (d, st, theta, losses)) in cases.iter().enumerate() {
+        let lambda = closed_form(d, st, *theta);
+        let phi = Angle::of_inflow(d, lambda, st.r).phi;
+        // The driver's own atan2 error at the host's inflow ratio (lavapipe's is far
+        // above f32 rounding), which is the driver's, not the twin's; the inflow ratio is
+        // sent rounded to f32, whose rounding the Rust slope dphi/dlambda = cos^2 phi / r
+        // explains.
+        let rounding = (lambda - f(lambda)).abs() / st.r;
+        let driver = if d.small_angle { 0.0 } else { (f64::from(out[i][1]) - phi).abs() + rounding };
+        // The radicand of each iteration (the loss factor of the second from the first's
+        // inflow angle), against the scale of its terms.
+        let a = lift_slope_at(&d.polar, d.tip_mach() * st.r);
+        let pitch = theta - d.polar.alpha0;
+        let radicand = |loss: f64| {
+            let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
+            let c = st.sigma * a * pitch * st.r / (8.0 * loss);
+            (b * b + c, b * b + c.abs())
+        };
+        let (rad, scale) = radicand(1.0);
+        let first =
+            if rad > 0.0 { rad.sqrt() - (st.sigma * a / 16.0 - 0.5 * d.lambda_c) } else { d.lambda_c };
+        let sin = Angle::of_inflow(d, first, st.r).sin.abs();
+        let loss = (prandtl(st.tip_k, sin) * prandtl(st.hub_k, sin)).max(0.05);
+        let (rad2, scale2) = radicand(loss);
+        if rad.abs() < 1e-3 * scale || rad2.abs() < 1e-3 * scale2 {
+            near_switch += 1;
+            continue;
+        }
+        no_root += usize::from(rad <= 0.0 || rad2 <= 0.0);
+        // Where F is small the driver's acos error dominates (as in the element twin).
+        if *losses && loss < 0.1 {
+            continue;
+        }
+        // The scale of the root's terms as an angle: `sqrt(rad)` and `b`, which cancel
+        // where the root is small, and the rounding of the radicand's own terms through the
+        // square root, `scale / (2 sqrt(rad))`, where they cancel inside it.
+        let b = (st.sigma * a / 16.0 - 0.5 * d.lambda_c).abs();
+        let terms = if rad > 0.0 { (rad.sqrt() + b + 0.5 * scale / rad.sqrt()) / st.r } else { 0.0 };
+        let at = || format!("theta {theta:e}, {st:?}, {d:?}");
+        stats[usize::from(*losses)].add_cond(out[i][0], phi, driver, terms.max(1e-3), at);
+    }
+    eprintln!(
+        "closed form: {no_root} samples without a root (lambda_c), {near_switch} near the switch left out"
+    );
+    report("closed form", &stats);
 }
 
 #[test]

@@ -42,6 +42,14 @@ fn twin_design(base: u32) -> Design {
         twin_bit(flags, TWIN_HUB_LOSS), twin_bit(flags, TWIN_SWIRL), twin_bit(flags, TWIN_SMALL_ANGLE), u32(v5.y));
 }
 
+// The station of a sample packed at `base` after its design words: (r, dr, sigma, tip_k),
+// (hub_k, ...), one airfoil.
+fn twin_station(base: u32) -> Station {
+    let a = twin_in[base + 6u];
+    let b = twin_in[base + 7u];
+    return Station(a.x, a.y, a.z, a.w, b.x, Foil(0u, 0u, 0.0));
+}
+
 fn twin_flag(b: bool) -> f32 {
     return select(0.0, 1.0, b);
 }
@@ -84,15 +92,26 @@ fn twin_polar_loads(@builtin(global_invocation_id) id: vec3<u32>) {
 fn twin_element(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.x;
     let d = twin_design(8u * i);
-    let a = twin_in[8u * i + 6u];
     let b = twin_in[8u * i + 7u];
-    let e = element(d, Station(a.x, a.y, a.z, a.w, b.x, Foil(0u, 0u, 0.0)), b.y, b.z);
+    let e = element(d, twin_station(8u * i), b.y, b.z);
     let s = e.slopes;
     twin_out[4u * i] = vec4<f32>(e.residual, e.el.lambda, e.el.u2, e.el.loss);
     twin_out[4u * i + 1u] = vec4<f32>(e.el.cl, e.el.cd, e.el.cn, e.el.cq);
     twin_out[4u * i + 2u] = vec4<f32>(s.residual_phi, s.residual_theta, s.blade_phi, s.blade_theta);
     twin_out[4u * i + 3u] =
         vec4<f32>(twin_flag(e.el.stalled) + 2.0 * twin_flag(e.el.vortex_ring), s.el.loss, s.el.cl, s.el.cq);
+}
+
+// Closed-form estimate: in the design words (6 vec4), (r, dr, sigma, tip_k),
+// (hub_k, theta, host lambda, -); out (closed_form_phi, the driver's atan2 at the host's
+// lambda, 0, 0).
+@compute @workgroup_size(1)
+fn twin_closed_form(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = id.x;
+    let d = twin_design(8u * i);
+    let b = twin_in[8u * i + 7u];
+    let st = twin_station(8u * i);
+    twin_out[i] = vec4<f32>(closed_form_phi(d, st, b.y), atan2(b.z, st.r), 0.0, 0.0);
 }
 
 // Axial momentum: in (x on the vortex-ring range, x anywhere, ct, lambda_c),

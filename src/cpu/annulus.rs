@@ -141,7 +141,7 @@ pub fn zero_induction_phi(d: &Design, r: f64) -> f64 {
 
 /// Starting inflow ratio from the small-angle closed form (Leishman eq. 3.131) with the
 /// loss factor of that estimate.
-pub(crate) fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
+pub fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
     let r = st.r;
     let a = lift_slope_at(&d.polar, d.tip_mach() * r);
     let pitch = theta - d.polar.alpha0;
