@@ -616,12 +616,10 @@ fn closed_form_twin() {
     for (i, (d, st, theta, losses)) in cases.iter().enumerate() {
         let lambda = closed_form(d, st, *theta);
         let phi = Angle::of_inflow(d, lambda, st.r).phi;
-        // The driver's own atan2 error at the host's inflow ratio (lavapipe's is far
-        // above f32 rounding), which is the driver's, not the twin's; the inflow ratio is
-        // sent rounded to f32, whose rounding the Rust slope dphi/dlambda = cos^2 phi / r
-        // explains.
-        let rounding = (lambda - f(lambda)).abs() / st.r;
-        let driver = if d.small_angle { 0.0 } else { (f64::from(out[i][1]) - phi).abs() + rounding };
+        // The driver's own atan2 error at the host's inflow ratio (sent as f32, so its
+        // rounding is in it too; lavapipe's atan2 is far above f32 rounding): the
+        // driver's, not the twin's.
+        let driver = if d.small_angle { 0.0 } else { (f64::from(out[i][1]) - phi).abs() };
         // The radicand of each iteration (the loss factor of the second from the first's
         // inflow angle), against the scale of its terms.
         let a = lift_slope_at(&d.polar, d.tip_mach() * st.r);
