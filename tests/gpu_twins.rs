@@ -310,6 +310,25 @@ fn random_station(r: &mut impl Rng, d: &Design, losses: bool) -> Station {
     }
 }
 
+/// Sample `i` of an annulus twin: a random design, a station of it (every other one
+/// without losses: F = 1 exactly, no `acos`), whether it has losses, and a pitch.
+fn annulus_sample(r: &mut impl Rng, i: usize) -> (Design<'static>, Station, f64, bool) {
+    let d = random_design(r);
+    let losses = i % 2 == 1;
+    let st = random_station(r, &d, losses);
+    let theta = f(r.random_range(-0.2..0.55));
+    (d, st, theta, losses)
+}
+
+/// The eight vec4 of an annulus sample that `twin_design` and `twin_station` decode, with
+/// the pitch and one more value (`extra`) beside the hub-loss factor.
+fn annulus_words(d: &Design, st: &Station, theta: f64, extra: f64) -> Vec<[f32; 4]> {
+    let mut words = design_words(d).to_vec();
+    words.push(v4(st.r, st.dr, st.sigma, st.tip_k));
+    words.push(v4(st.hub_k, theta, extra, 0.0));
+    words
+}
+
 /// The six vec4 of a design that `twin_design` in the WGSL decodes.
 fn design_words(d: &Design) -> [[f32; 4]; 6] {
     let p = &d.polar;
@@ -491,11 +510,7 @@ fn element_twin() {
     let mut cases = Vec::new();
     let mut input = Vec::new();
     for i in 0..SAMPLES {
-        let d = random_design(r);
-        // Every other sample without losses: F = 1 exactly, no acos in the element.
-        let losses = i % 2 == 1;
-        let st = random_station(r, &d, losses);
-        let theta = f(r.random_range(-0.2..0.55));
+        let (d, st, theta, losses) = annulus_sample(r, i);
         let phi = f(match r.random_range(0..10) {
             _ if d.small_angle => r.random_range(-0.3..0.5),
             0..=3 => r.random_range(-0.3..0.5),
@@ -505,9 +520,7 @@ fn element_twin() {
             // cancels in f32 as k' grows like 1 / cos phi: see the module doc).
             _ => r.random_range(-1.2..1.2),
         });
-        input.extend(design_words(&d));
-        input.push(v4(st.r, st.dr, st.sigma, st.tip_k));
-        input.push(v4(st.hub_k, theta, phi, 0.0));
+        input.extend(annulus_words(&d, &st, theta, phi));
         cases.push((d, st, theta, phi, losses));
     }
     let out = gpu.run("twin_element", &input, SAMPLES, 4);
@@ -601,13 +614,8 @@ fn closed_form_twin() {
     let mut cases = Vec::new();
     let mut input = Vec::new();
     for i in 0..SAMPLES {
-        let d = random_design(r);
-        let losses = i % 2 == 1;
-        let st = random_station(r, &d, losses);
-        let theta = f(r.random_range(-0.2..0.55));
-        input.extend(design_words(&d));
-        input.push(v4(st.r, st.dr, st.sigma, st.tip_k));
-        input.push(v4(st.hub_k, theta, closed_form(&d, &st, theta), 0.0));
+        let (d, st, theta, losses) = annulus_sample(r, i);
+        input.extend(annulus_words(&d, &st, theta, closed_form(&d, &st, theta)));
         cases.push((d, st, theta, losses));
     }
     let out = gpu.run("twin_closed_form", &input, SAMPLES, 1);
