@@ -55,7 +55,7 @@
 //! skip loudly, unless `ROTORSWEEP_REQUIRE_GPU=1`, which makes that a failure.
 
 use rand::{Rng, SeedableRng};
-use rotorsweep::cpu::annulus::closed_form;
+use rotorsweep::cpu::annulus::{closed_form, closed_form_inflow};
 use rotorsweep::cpu::element::{evaluate, prandtl, prandtl_slope, Angle, Evaluation, Station};
 use rotorsweep::cpu::forward::inflow::{annulus_momentum, drees, drees_kx, glauert_inflow, KAPPA_F};
 use rotorsweep::cpu::inflow::{ideal_induced_inflow, induced_ratio, momentum_loading, vrs_curve};
@@ -638,8 +638,7 @@ fn closed_form_twin() {
             (b * b + c, b * b + c.abs())
         };
         let (rad, scale) = radicand(1.0);
-        let first =
-            if rad > 0.0 { rad.sqrt() - (st.sigma * a / 16.0 - 0.5 * d.lambda_c) } else { d.lambda_c };
+        let first = closed_form_inflow(d, st, a, pitch, 1.0);
         let sin = Angle::of_inflow(d, first, st.r).sin.abs();
         let loss = (prandtl(st.tip_k, sin) * prandtl(st.hub_k, sin)).max(0.05);
         let (rad2, scale2) = radicand(loss);

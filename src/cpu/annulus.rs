@@ -145,16 +145,7 @@ pub fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
     let r = st.r;
     let a = lift_slope_at(&d.polar, d.tip_mach() * r);
     let pitch = theta - d.polar.alpha0;
-    let inflow = |loss: f64| {
-        let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
-        let rad = b * b + st.sigma * a * pitch * r / (8.0 * loss);
-        if rad > 0.0 {
-            rad.sqrt() - b
-        } else {
-            d.lambda_c
-        }
-    };
-    let lambda = inflow(1.0);
+    let lambda = closed_form_inflow(d, st, a, pitch, 1.0);
     let sin_phi = if d.small_angle { lambda / r } else { lambda / (r * r + lambda * lambda).sqrt() };
     let loss = (prandtl(st.tip_k, sin_phi.abs()) * prandtl(st.hub_k, sin_phi.abs())).max(0.05);
     // Where the estimate's loss factor is 1 (inboard), the second iteration would repeat
@@ -162,7 +153,20 @@ pub fn closed_form(d: &Design, st: &Station, theta: f64) -> f64 {
     if loss == 1.0 {
         lambda
     } else {
-        inflow(loss)
+        closed_form_inflow(d, st, a, pitch, loss)
+    }
+}
+
+/// The closed form's inflow ratio at loss factor `loss` (>= 0.05: the divisions are
+/// safe), lift slope `a` and pitch from zero lift `pitch`; `lambda_c` where the
+/// radicand is not positive.
+pub fn closed_form_inflow(d: &Design, st: &Station, a: f64, pitch: f64, loss: f64) -> f64 {
+    let b = st.sigma * a / (16.0 * loss) - 0.5 * d.lambda_c;
+    let rad = b * b + st.sigma * a * pitch * st.r / (8.0 * loss);
+    if rad > 0.0 {
+        rad.sqrt() - b
+    } else {
+        d.lambda_c
     }
 }
 
