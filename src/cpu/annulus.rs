@@ -102,11 +102,16 @@ pub struct AnnulusSolution {
     /// `dB/dtheta` of the blade-element loading along the root (`B_phi dphi/dtheta +
     /// B_theta`): `dCT/dr = 4 r B`.
     pub dblade_dtheta: f64,
-    /// Residual evaluations the solve took.
-    pub evaluations: u32,
+    /// Residual evaluations the solve took (at most a few hundred: [`MAX_NEWTON_EVALS`],
+    /// the walk's and Brent's bounds). `u16`, so that the solution fits 128 bytes, which
+    /// the compiler copies inline rather than by a call to `memcpy`.
+    pub evaluations: u16,
     /// Of those, the ones with slopes.
-    pub sloped_evaluations: u32,
+    pub sloped_evaluations: u16,
 }
+
+// Copied by value from every solve to the integral: kept within the size that is copied inline.
+const _: () = assert!(std::mem::size_of::<AnnulusSolution>() <= 128);
 
 impl AnnulusSolution {
     /// The solution at `ev`, with the slopes it holds (of its last point evaluated with
@@ -121,8 +126,8 @@ impl AnnulusSolution {
             converged,
             dphi_dtheta,
             dblade_dtheta: slopes.blade_phi * dphi_dtheta + slopes.blade_theta,
-            evaluations: counts.0,
-            sloped_evaluations: counts.1,
+            evaluations: counts.0 as u16,
+            sloped_evaluations: counts.1 as u16,
         }
     }
 }
@@ -251,7 +256,7 @@ pub fn solve_annulus_from(
             // No sign change up to zero lift: the bracket search walks on.
             let mut sol = solve_by_brackets(d, st, theta, &c, accuracy, None);
             (sol.evaluations, sol.sloped_evaluations) =
-                (sol.evaluations + n - 1, sol.sloped_evaluations + n_sloped);
+                (sol.evaluations + n as u16 - 1, sol.sloped_evaluations + n_sloped as u16);
             sol
         }
     }

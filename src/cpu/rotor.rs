@@ -287,8 +287,8 @@ fn integrate(
         out.converged &= sol.converged;
         out.vortex_ring |= el.vortex_ring;
         out.dct_dtheta += 4.0 * st.r * st.dr * sol.dblade_dtheta * d.theta_slope(st.r);
-        out.evaluations += sol.evaluations;
-        out.sloped_evaluations += sol.sloped_evaluations;
+        out.evaluations += u32::from(sol.evaluations);
+        out.sloped_evaluations += u32::from(sol.sloped_evaluations);
     }
     // The widths sum to 1 - r0 only to rounding: a fully stalled blade is 1, not above.
     out.stall_fraction = (out.stall_fraction / (1.0 - r0)).min(1.0);
