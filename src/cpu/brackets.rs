@@ -14,7 +14,7 @@ use crate::cpu::annulus::{
     closed_form, limit, newton, Accuracy, AnnulusSolution, Bracket, MAX_BRACKET_STEPS, PHI_EDGE, PHI_TOL,
 };
 use crate::cpu::brent::brent;
-use crate::cpu::element::{evaluate, Angle, Evaluation, Station};
+use crate::cpu::element::{evaluate, Angle, Element, Evaluation, Station};
 use crate::model::design::Design;
 
 /// Iteration bound of the Brent solve.
@@ -24,8 +24,23 @@ pub const MAX_BRENT_ITER: u32 = 100;
 /// closes a tight bracket.
 pub const GUESS_STEP: f64 = 0.05;
 
-/// A point of the search: the angle, the residual, the evaluation.
-type Point = (f64, f64, Evaluation);
+/// What the search keeps of an evaluation: the angle and the element, not the slopes,
+/// which it never reads (104 bytes, copied inline, where an [`Evaluation`]'s 256 would
+/// take a call to `memcpy` at every step of the walk and of Brent).
+#[derive(Clone, Copy, Debug, Default)]
+struct Found {
+    angle: Angle,
+    el: Element,
+}
+
+impl Found {
+    fn of(ev: &Evaluation) -> Found {
+        Found { angle: ev.angle, el: ev.el }
+    }
+}
+
+/// A point of the search: the angle, the residual, what it found there.
+type Point = (f64, f64, Found);
 
 /// The bracket solve of the annulus at pitch `theta`, from `c` (the evaluation at the
 /// zero-induction angle, residual nonzero, counted), as the bracket search has always
@@ -96,9 +111,9 @@ pub fn solve_by_brackets(
         n += 1;
         let mut ev = Evaluation::default();
         evaluate::<false>(d, st, theta, Angle::new(d, phi), &mut ev);
-        (ev.residual, ev)
+        (ev.residual, Found::of(&ev))
     };
-    let (mut ev, converged) = match search(d, theta, c, (g, &ev_g), &mut eval) {
+    let (found, converged) = match search(d, theta, c, (g, &ev_g), &mut eval) {
         Search::Tight(p, q) => {
             // From the secant point of its ends, never a warm start: should the bracket
             // hold two close roots after all, the root stays a function of the pitch.
@@ -119,8 +134,10 @@ pub fn solve_by_brackets(
             let root = brent(&mut eval, a.0, a.1, a.2, b.0, b.1, b.2, PHI_TOL, MAX_BRENT_ITER);
             (root.aux, root.converged)
         }
-        Search::Root(ev, converged) => (ev, converged),
+        Search::Root(found, converged) => (found, converged),
     };
+    // The slopes are those of no point (zero: `dphi_dtheta` 0) until evaluated below.
+    let mut ev = Evaluation { angle: found.angle, el: found.el, ..Evaluation::default() };
     if accuracy == Accuracy::Values {
         return AnnulusSolution::at(&ev, converged, (n, n_sloped));
     }
@@ -138,7 +155,7 @@ enum Search {
     /// A wide bracket for Brent.
     Bracket(Point, Point),
     /// A root on a point (or the point where the walk gave up, not converged).
-    Root(Evaluation, bool),
+    Root(Found, bool),
 }
 
 /// The bracket search from `c`: the estimate `g` (evaluated with slopes already where
@@ -149,11 +166,11 @@ fn search(
     theta: f64,
     c: &Evaluation,
     (g, ev_g): (Angle, &Evaluation),
-    eval: &mut impl FnMut(f64) -> (f64, Evaluation),
+    eval: &mut impl FnMut(f64) -> (f64, Found),
 ) -> Search {
     let (phi_c, f_c) = (c.angle.phi, c.residual);
     let s = f_c.signum();
-    let pc = (phi_c, f_c, *c);
+    let pc = (phi_c, f_c, Found::of(c));
     let phi_z = limit(d, theta - d.polar.alpha0);
     let opposite = |f: f64| f.signum() != s || f == 0.0;
     if s * (phi_z - phi_c) <= 0.0 {
@@ -166,9 +183,9 @@ fn search(
     if inside(guess) {
         let f_g = ev_g.residual;
         if f_g == 0.0 {
-            return Search::Root(*ev_g, true);
+            return Search::Root(Found::of(ev_g), true);
         }
-        let pg = (guess, f_g, *ev_g);
+        let pg = (guess, f_g, Found::of(ev_g));
         let step = GUESS_STEP * (guess - phi_c).abs();
         // A bracket one step wide, in attached flow, holds one root.
         let tight = |p: Point, q: Point| {
@@ -213,7 +230,7 @@ fn search(
 /// Outward bracket search from `phi_c` through `start`: secant extrapolation from the
 /// last two points with 50 % overshoot, at least a doubling step, so that the bracket
 /// closes in one or two steps.
-fn walk(d: &Design, c: Point, start: f64, eval: &mut impl FnMut(f64) -> (f64, Evaluation)) -> Search {
+fn walk(d: &Design, c: Point, start: f64, eval: &mut impl FnMut(f64) -> (f64, Found)) -> Search {
     let (phi_c, f_c, _) = c;
     let s = f_c.signum();
     let mut a = c;
