@@ -164,12 +164,16 @@ const fn trail_weights() -> [[f64; TRAIL]; TRAIL - 1] {
     w
 }
 
-/// The roots of the last stations solved, outboard in turn, or, where the annuli start
-/// warm (the trim's passes), their departures from the warm starts. Both are smooth
-/// along the span, so with equal annuli a polynomial through the last values predicts
-/// the next. Roots: through up to [`TRAIL`] (the long extrapolation: on the built-in
-/// fixed-collective grid, with a full trail, half the roots within 1.4e-9 rad of it and
-/// three quarters within 6e-8) or [`TRAIL_SHORT`] (better where the distribution bends
+/// The roots of the last stations solved, outboard in turn, as `phi r^2`, or, where the
+/// annuli start warm (the trim's passes), their departures from the warm starts. Both are
+/// smooth along the span, so with equal annuli a polynomial through the last values
+/// predicts the next. Roots as `phi r^2` rather than `phi`: the inflow angle of a
+/// uniform inflow falls as `1/r`, which a polynomial follows badly inboard, and this
+/// scaling takes 1.7 % fewer evaluations on the built-in fixed-collective grid (2.798
+/// per annulus against 2.848; docs/performance.md, stop 23). Roots: through up to
+/// [`TRAIL`] (the long extrapolation: on the built-in fixed-collective grid, with a full
+/// trail, half the roots within 1.4e-9 rad of it and three quarters within 6e-8, as
+/// measured of `phi` itself) or [`TRAIL_SHORT`] (better where the distribution bends
 /// sharply: near the tip, at a blade table's rows), whichever predicted the last root
 /// better. Departures (of second order in the collective's step): through
 /// [`TRAIL_SHORT`]. A prediction is taken as a start, like a warm start, only where the
@@ -180,8 +184,9 @@ const fn trail_weights() -> [[f64; TRAIL]; TRAIL - 1] {
 #[derive(Default)]
 struct Trail {
     last: Angle,
-    /// The roots, newest first from `head`: each is stored twice, at `i` and
-    /// `i + TRAIL`, so that the last `TRAIL` lie in one slice however the ring turns.
+    /// The values (`phi r^2`, or departures), newest first from `head`: each is stored
+    /// twice, at `i` and `i + TRAIL`, so that the last `TRAIL` lie in one slice however
+    /// the ring turns.
     ring: [f64; 2 * TRAIL],
     head: usize,
     len: usize,
@@ -236,14 +241,15 @@ impl Trail {
         let start = match (self.predict(), warm) {
             (Some(departure), Some((base, root))) => Some(root.toward(d, base + departure)),
             (None, Some((base, root))) => Some(root.toward(d, base)),
-            // A cold prediction comes from at least two roots: `last` is the newest.
-            (Some(phi), None) => Some(self.last.toward(d, phi)),
+            // A cold prediction (of `phi r^2`) comes from at least two roots: `last` is
+            // the newest.
+            (Some(u), None) => Some(self.last.toward(d, u / (st.r * st.r))),
             (None, None) => None,
         };
         let base = warm.map_or(0.0, |(base, _)| base);
         let sol = solve_annulus_from(d, st, theta, start, accuracy);
         if sol.converged {
-            let value = sol.angle.phi - base;
+            let value = if warm.is_some() { sol.angle.phi - base } else { sol.angle.phi * st.r * st.r };
             if let Some((short, long)) = self.predicted {
                 self.prefer_short = (value - short).abs() < (value - long).abs();
             }
