@@ -126,8 +126,8 @@ impl AnnulusSolution {
             converged,
             dphi_dtheta,
             dblade_dtheta: slopes.blade_phi * dphi_dtheta + slopes.blade_theta,
-            evaluations: counts.0 as u16,
-            sloped_evaluations: counts.1 as u16,
+            evaluations: u16::try_from(counts.0).expect("a solve's evaluations are bounded"),
+            sloped_evaluations: u16::try_from(counts.1).expect("a solve's evaluations are bounded"),
         }
     }
 }
