@@ -50,8 +50,8 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
     var out = RotorLoads(0.0, 0.0, 0.0, -3.0e38, 0.0, 0.0, true, false, 0.0);
     let r0 = d.root_cutout;
     let n = min(d.radial_stations, MAX_STATIONS);
-    // The trail holds the roots, or where the annuli start warm their departures from
-    // the warm starts (the CPU's `Trail`). In f32 the departures carry the roots' rounding,
+    // The trail holds the roots as `phi r^2`, or where the annuli start warm their
+    // departures from the warm starts (the CPU's `Trail`). In f32 the departures carry the roots' rounding,
     // which the extrapolation amplifies: the warm start alone is taken instead where it
     // predicted the last root better (the CPU, whose f64 departures carry a billionth of
     // that rounding, has no such test).
@@ -76,7 +76,9 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
         var predicted = 0.0;
         if trail_len >= 2u {
             predicted = trail_predict(trail, trail_len);
-            if !(has_warm && prefer_warm) {
+            if !has_warm {
+                start = predicted / (st.r * st.r);
+            } else if !prefer_warm {
                 start = base + predicted;
             }
             has_start = true;
@@ -85,7 +87,10 @@ fn rotor_loads(d: Design, theta_75: f32, warm_from: f32, use_warm: bool, loose: 
         let el = sol.element;
         if sol.converged {
             warm[i] = vec2<f32>(el.phi, sol.dphi_dtheta);
-            let value = el.phi - base;
+            var value = el.phi - base;
+            if !has_warm {
+                value = el.phi * st.r * st.r;
+            }
             if has_warm && trail_len >= 2u {
                 prefer_warm = abs(value) < abs(value - predicted);
             }
