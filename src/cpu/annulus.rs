@@ -14,7 +14,11 @@
 //! to zero lift, where the residual at the stall angle still has the sign of zero
 //! induction's. Everywhere else (the root in stall, no natural bracket, or no sign change
 //! up to `phi_z`) the interval may hold several roots, and the bracket search that has
-//! always chosen among them chooses (`cpu::brackets`).
+//! always chosen among them chooses (`cpu::brackets`). Where the polar's own test shows
+//! a hovering annulus stalled at zero induction, with a positive lift
+//! ([`stalled_at_rest`]), the bracket search takes over before that point is evaluated,
+//! and evaluates it only if it leaves its fast path (the same roots, one evaluation
+//! fewer: the GPU twin still evaluates it).
 //!
 //! Newton: every correction `-R / R_phi` with the exact slope, inside the bracket (a step
 //! that would leave it, or fails to halve every second step, bisects instead once a sign
@@ -34,7 +38,7 @@
 
 use crate::cpu::brackets::solve_by_brackets;
 use crate::cpu::element::{evaluate, Evaluation};
-use crate::cpu::polar::lift_slope_at;
+use crate::cpu::polar::{lift_slope_at, stall_angles};
 use crate::model::design::Design;
 use std::f64::consts::FRAC_PI_2;
 
@@ -198,6 +202,21 @@ fn tol1(x: f64) -> f64 {
     2.0 * f64::EPSILON * x.abs() + 0.5 * PHI_TOL
 }
 
+/// Whether the section of a hovering annulus with the parametric polar is stalled at zero
+/// induction (`phi = 0`, the angle of attack the pitch itself) on the side where its lift,
+/// and so its residual, is certainly positive: above the upper stall angle (itself
+/// positive) and below 90 degrees, where the stalled lift blends `cl_max > 0` with the
+/// flat plate's `sin 2 alpha > 0`. The same test as the polar's own (`cpu::polar`), from
+/// the same lift slope: there the bracket search takes the residual's sign as known and
+/// evaluates zero induction only where it needs the point itself.
+pub(crate) fn stalled_at_rest(d: &Design, st: &Station, theta: f64) -> bool {
+    if d.lambda_c != 0.0 || d.small_angle || d.polar.small_angle || d.table.is_some() {
+        return false;
+    }
+    let (_, alpha_hi) = stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * st.r));
+    st.sigma > 0.0 && d.polar.cl_max > 0.0 && alpha_hi > 0.0 && theta > alpha_hi && theta < FRAC_PI_2
+}
+
 /// Solves the annulus at pitch `theta` from the closed-form estimate.
 pub fn solve_annulus(d: &Design, st: &Station, theta: f64) -> AnnulusSolution {
     solve_annulus_from(d, st, theta, None, Accuracy::Slopes)
@@ -214,6 +233,9 @@ pub fn solve_annulus_from(
     start: Option<Angle>,
     accuracy: Accuracy,
 ) -> AnnulusSolution {
+    if stalled_at_rest(d, st, theta) {
+        return solve_by_brackets(d, st, theta, None, accuracy, start);
+    }
     let phi_c = zero_induction_phi(d, st.r);
     let mut c = Evaluation::default();
     evaluate::<false>(d, st, theta, Angle::new(d, phi_c), &mut c);
@@ -229,7 +251,7 @@ pub fn solve_annulus_from(
     // Where the zero-lift angle lies beyond the edge, phi_z is clamped: not zero lift.
     let clamped = phi_z != theta - d.polar.alpha0;
     if s * (phi_z - phi_c) <= 0.0 || c.el.stalled || across_zero || clamped {
-        return solve_by_brackets(d, st, theta, &c, accuracy, start);
+        return solve_by_brackets(d, st, theta, Some(&c), accuracy, start);
     }
     // From zero induction to zero lift the angle of attack only moves toward zero lift
     // (the stall angles move with the Mach number, 1/cos phi, far more slowly): attached
@@ -254,7 +276,7 @@ pub fn solve_annulus_from(
         Ok(sol) => sol,
         Err((n, n_sloped)) => {
             // No sign change up to zero lift: the bracket search walks on.
-            let mut sol = solve_by_brackets(d, st, theta, &c, accuracy, None);
+            let mut sol = solve_by_brackets(d, st, theta, Some(&c), accuracy, None);
             (sol.evaluations, sol.sloped_evaluations) =
                 (sol.evaluations + n as u16 - 1, sol.sloped_evaluations + n_sloped as u16);
             sol
@@ -373,4 +395,60 @@ pub(crate) fn newton(
         }
     }
     Ok(AnnulusSolution::at(&ev, false, (n, n_sloped)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::design::testing::{default_params, hover_options};
+    use crate::model::options::Options;
+    use crate::model::params::Param;
+
+    /// Where `stalled_at_rest` holds, the element at zero induction is stalled with a
+    /// positive residual (what the bracket search then takes without evaluating it); and
+    /// it holds wherever the element there is stalled above the upper stall angle, below
+    /// 90 degrees: with and without compressibility, across pitch, radius and tip speed.
+    #[test]
+    fn stalled_at_rest_is_the_polars_own_test() {
+        let (mut held, mut checked) = (0, 0);
+        for compressibility in [false, true] {
+            for tip_speed in [120.0, 220.0, 280.0] {
+                let mut p = default_params();
+                p[Param::Solidity.index()] = 0.08;
+                p[Param::TipSpeedMps.index()] = tip_speed;
+                p[Param::CollectiveDeg.index()] = 8.0;
+                let o = Options { compressibility, ..hover_options() };
+                let d = Design::new(&p, &o);
+                for i in 0..50 {
+                    let r = 0.1 + 0.018 * i as f64;
+                    let st = Station {
+                        r,
+                        dr: 0.02,
+                        sigma: 0.08,
+                        tip_k: 2.0 * (1.0 - r) / r,
+                        ..Station::default()
+                    };
+                    for k in -100..=200 {
+                        let theta = 0.01 * k as f64;
+                        let (f, el) = element(&d, &st, theta, zero_induction_phi(&d, r));
+                        let at_rest = stalled_at_rest(&d, &st, theta);
+                        checked += 1;
+                        if at_rest {
+                            held += 1;
+                            assert!(
+                                el.stalled && f > 0.0,
+                                "theta {theta} r {r}: stalled {} residual {f}",
+                                el.stalled
+                            );
+                        } else if el.stalled && theta > 0.0 && theta < FRAC_PI_2 {
+                            // Stalled there, but below the lower stall angle: never, for a positive pitch.
+                            let (lo, _) = stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * r));
+                            assert!(theta < lo, "theta {theta} r {r}: stalled but not at rest");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(held > checked / 10, "held {held} of {checked}");
+    }
 }

@@ -11,7 +11,8 @@
 //! `PHI_TOL`.
 
 use crate::cpu::annulus::{
-    closed_form, limit, newton, Accuracy, AnnulusSolution, Bracket, MAX_BRACKET_STEPS, PHI_EDGE, PHI_TOL,
+    closed_form, limit, newton, zero_induction_phi, Accuracy, AnnulusSolution, Bracket, MAX_BRACKET_STEPS,
+    PHI_EDGE, PHI_TOL,
 };
 use crate::cpu::brent::brent;
 use crate::cpu::element::{evaluate, Angle, Element, Evaluation, Station};
@@ -43,7 +44,10 @@ impl Found {
 type Point = (f64, f64, Found);
 
 /// The bracket solve of the annulus at pitch `theta`, from `c` (the evaluation at the
-/// zero-induction angle, residual nonzero, counted), as the bracket search has always
+/// zero-induction angle, residual nonzero, counted; `None` where the section is stalled
+/// at rest in hover, [`stalled_at_rest`](crate::cpu::annulus::stalled_at_rest): the
+/// residual there is positive, and the point is evaluated only where the search below
+/// needs it, not on the fast path), as the bracket search has always
 /// chosen the root where several may lie, but by Newton wherever its bracket holds one
 /// root. Unless `accuracy` is [`Accuracy::Values`], a root that Brent finds is evaluated
 /// once more for its slopes.
@@ -60,16 +64,17 @@ pub fn solve_by_brackets(
     d: &Design,
     st: &Station,
     theta: f64,
-    c: &Evaluation,
+    c: Option<&Evaluation>,
     accuracy: Accuracy,
     start: Option<Angle>,
 ) -> AnnulusSolution {
-    let s = c.residual.signum();
-    let (phi_c, phi_z) = (c.angle.phi, limit(d, theta - d.polar.alpha0));
+    // Not evaluated: stalled at rest in hover, residual positive (`stalled_at_rest`).
+    let (phi_c, s) = c.map_or((zero_induction_phi(d, st.r), 1.0), |c| (c.angle.phi, c.residual.signum()));
+    let phi_z = limit(d, theta - d.polar.alpha0);
     let inside = |x: f64, lo: f64, hi: f64| s * (x - lo) > 0.0 && s * (hi - x) > 0.0;
     let lambda_g = closed_form(d, st, theta);
     let g = Angle::of_inflow(d, lambda_g, st.r);
-    let (mut n, mut n_sloped) = (1, 0);
+    let (mut n, mut n_sloped) = (u32::from(c.is_some()), 0);
     let mut ev_g = Evaluation::default();
     if s * (phi_z - phi_c) > 0.0 && inside(g.phi, phi_c, phi_z) {
         // The fast path needs phi_z at zero lift (not clamped to the edge).
@@ -107,10 +112,19 @@ pub fn solve_by_brackets(
             }
         }
     }
+    // Zero induction, evaluated here where it was not.
+    let at_rest;
+    let c = match c {
+        Some(c) => c,
+        None => {
+            n += 1;
+            at_rest = evaluated(d, st, theta, Angle::new(d, phi_c));
+            &at_rest
+        }
+    };
     let mut eval = |phi: f64| {
         n += 1;
-        let mut ev = Evaluation::default();
-        evaluate::<false>(d, st, theta, Angle::new(d, phi), &mut ev);
+        let ev = evaluated(d, st, theta, Angle::new(d, phi));
         (ev.residual, Found::of(&ev))
     };
     let (found, converged) = match search(d, theta, c, (g, &ev_g), &mut eval) {
@@ -146,6 +160,13 @@ pub fn solve_by_brackets(
     // The root's own element, as the search found it (the same values).
     ev.el = el;
     AnnulusSolution::at(&ev, converged, (n + 1, n_sloped + 1))
+}
+
+/// The evaluation at `at` without slopes.
+fn evaluated(d: &Design, st: &Station, theta: f64, at: Angle) -> Evaluation {
+    let mut ev = Evaluation::default();
+    evaluate::<false>(d, st, theta, at, &mut ev);
+    ev
 }
 
 /// What the bracket search found.

@@ -472,31 +472,19 @@ fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &m
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::options::{AtmosphereSource, Control, Options, TwistKind};
-    use crate::model::params::{Param, N_PARAMS};
+    use crate::model::design::testing::{default_params, hover_options};
+    use crate::model::options::Options;
+    use crate::model::params::Param;
 
     fn design(swirl: bool, small_angle: bool, climb: f64) -> Design<'static> {
-        let mut p = [0.0; N_PARAMS];
-        for q in Param::ALL {
-            p[q.index()] = q.default_value().unwrap_or(0.0);
-        }
+        let mut p = default_params();
         p[Param::RadiusM.index()] = 8.0;
         p[Param::Blades.index()] = 4.0;
         p[Param::Solidity.index()] = 0.08;
         p[Param::TipSpeedMps.index()] = 220.0;
         p[Param::CollectiveDeg.index()] = 8.0;
         p[Param::ClimbSpeedMps.index()] = climb;
-        let o = Options {
-            twist_kind: TwistKind::Linear,
-            control: Control::FixedCollective,
-            atmosphere: AtmosphereSource::Isa,
-            tip_loss: true,
-            hub_loss: false,
-            swirl,
-            compressibility: !small_angle,
-            small_angle,
-            radial_stations: 20,
-        };
+        let o = Options { swirl, compressibility: !small_angle, small_angle, ..hover_options() };
         Design::new(&p, &o)
     }
 

@@ -275,3 +275,35 @@ impl Design<'_> {
         self.density_kgm3 * std::f64::consts::PI * self.radius_m.powi(2) * self.tip_speed_mps.powi(2)
     }
 }
+
+/// Designs for the unit tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::*;
+    use crate::model::params::N_PARAMS;
+
+    /// Every parameter at its default, 0 where it has none.
+    pub fn default_params() -> ParamValues {
+        let mut p = [0.0; N_PARAMS];
+        for q in Param::ALL {
+            p[q.index()] = q.default_value().unwrap_or(0.0);
+        }
+        p
+    }
+
+    /// A hovering rotor's options: linear twist, fixed collective, ISA, tip loss only,
+    /// compressibility on, full-angle BEMT, 20 stations.
+    pub fn hover_options() -> Options {
+        Options {
+            twist_kind: TwistKind::Linear,
+            control: Control::FixedCollective,
+            atmosphere: AtmosphereSource::Isa,
+            tip_loss: true,
+            hub_loss: false,
+            swirl: false,
+            compressibility: true,
+            small_angle: false,
+            radial_stations: 20,
+        }
+    }
+}
