@@ -3,7 +3,7 @@
 
 use crate::cpu::annulus::Station;
 use crate::cpu::inflow::ideal_induced_inflow;
-use crate::cpu::rotor::{rotor_loads, stations, WarmStart, MAX_STATIONS};
+use crate::cpu::rotor::{rotor_loads, stations, StationsKey, WarmStart, MAX_STATIONS};
 use crate::cpu::trim::trim;
 use crate::model::design::Design;
 use crate::model::schema::DesignResult;
@@ -17,6 +17,9 @@ pub const KAPPA_CT_MIN: f64 = 1e-9;
 /// Per-thread working memory, reused across designs (no allocation per design).
 pub struct Scratch {
     stations: Vec<Station>,
+    /// The design whose stations `stations` holds, with their count (none with a blade
+    /// table).
+    stations_of: Option<(StationsKey, usize)>,
     /// The trim's per-annulus memory between its rotor passes.
     warm: Vec<WarmStart>,
 }
@@ -24,13 +27,25 @@ pub struct Scratch {
 impl Default for Scratch {
     fn default() -> Self {
         let zero = Station::default();
-        Scratch { stations: vec![zero; MAX_STATIONS], warm: vec![WarmStart::default(); MAX_STATIONS] }
+        Scratch {
+            stations: vec![zero; MAX_STATIONS],
+            stations_of: None,
+            warm: vec![WarmStart::default(); MAX_STATIONS],
+        }
     }
 }
 
 /// Evaluates one axial-flight design on the CPU reference path.
 pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
-    let n = stations(d, &mut scratch.stations);
+    let key = StationsKey::of(d);
+    let n = match (scratch.stations_of, key) {
+        (Some((held, n)), Some(key)) if held == key => n,
+        _ => {
+            let n = stations(d, &mut scratch.stations);
+            scratch.stations_of = key.map(|k| (k, n));
+            n
+        }
+    };
     let st = &scratch.stations[..n];
     let mut bits = 0;
     let (theta_75, loads) = match (d.ct_target, d.collective) {

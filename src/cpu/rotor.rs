@@ -61,6 +61,35 @@ impl WarmStart {
     }
 }
 
+/// Everything of a design with the linear blade that [`stations`] reads: designs with
+/// equal keys have the same stations (a sweep's operating axes, collective or climb,
+/// leave them alone).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StationsKey {
+    radial_stations: u32,
+    root_cutout: f64,
+    blades: f64,
+    tip_loss: bool,
+    hub_loss: bool,
+    solidity: f64,
+    taper: f64,
+}
+
+impl StationsKey {
+    /// The key of design `d`; none with a blade table (its stations are not cached).
+    pub fn of(d: &Design) -> Option<StationsKey> {
+        d.blade.is_none().then_some(StationsKey {
+            radial_stations: d.radial_stations,
+            root_cutout: d.root_cutout,
+            blades: d.blades,
+            tip_loss: d.tip_loss,
+            hub_loss: d.hub_loss,
+            solidity: d.solidity,
+            taper: d.taper,
+        })
+    }
+}
+
 /// Midpoint stations of `radial_stations` equal annuli from the cut-out to the tip.
 pub fn stations(d: &Design, out: &mut [Station]) -> usize {
     let n = d.radial_stations as usize;
@@ -281,10 +310,13 @@ fn integrate(
         out.ct += dct;
         out.cq += 0.5 * st.sigma * el.u2 * el.cq * st.r * st.dr;
         out.cp_induced += el.lambda * dct;
-        // The wake's rotation (0 without swirl): an induced loss on top of the element's torque.
-        let swirl = swirl_loss(d, st, &el) * st.dr;
-        out.cq += swirl;
-        out.cp_induced += swirl;
+        // The wake's rotation (none without swirl): an induced loss on top of the
+        // element's torque.
+        if d.swirl {
+            let swirl = swirl_loss(d, st, &el) * st.dr;
+            out.cq += swirl;
+            out.cp_induced += swirl;
+        }
         out.max_alpha = out.max_alpha.max(wrap_angle(el.alpha));
         out.lambda_i_mean += (el.lambda - d.lambda_c) * 2.0 * st.r * st.dr;
         if el.stalled {
@@ -305,6 +337,51 @@ fn integrate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::design::testing::{default_params, hover_options};
+    use crate::model::options::{Options, TwistKind};
+    use crate::model::params::{Param, ParamValues};
+
+    /// Every parameter that moves the stations moves their key: a design whose stations
+    /// differ from the base design's never reuses the base's (`cpu::hover`'s cache).
+    #[test]
+    fn the_stations_key_holds_every_parameter_they_read() {
+        let mut base = default_params();
+        base[Param::Solidity.index()] = 0.08;
+        base[Param::Taper.index()] = 0.7;
+        base[Param::RootCutout.index()] = 0.15;
+        base[Param::Blades.index()] = 4.0;
+        let mut o = Options { hub_loss: true, ..hover_options() };
+        let of = |p: &ParamValues, o: &Options| {
+            let d = Design::new(p, o);
+            let mut st = [Station::default(); 64];
+            let n = stations(&d, &mut st);
+            (StationsKey::of(&d), st[..n].to_vec())
+        };
+        let (key, st) = of(&base, &o);
+        let mut moved = 0;
+        for q in Param::ALL {
+            let mut p = base;
+            p[q.index()] = 1.1 * p[q.index()] + 0.01;
+            let (k, s) = of(&p, &o);
+            if s != st {
+                moved += 1;
+                assert_ne!(k, key, "{q:?} moves the stations but not their key");
+            }
+        }
+        assert!(moved >= 4, "only {moved} parameters moved the stations");
+        for change in [
+            |o: &mut Options| o.tip_loss = false,
+            |o: &mut Options| o.hub_loss = false,
+            |o: &mut Options| o.radial_stations = 21,
+        ] {
+            let mut other = o;
+            change(&mut other);
+            let (k, s) = of(&base, &other);
+            assert!(s != st && k != key, "{other:?}: stations moved {}, key moved {}", s != st, k != key);
+        }
+        o.twist_kind = TwistKind::Ideal;
+        assert_eq!(of(&base, &o), (key, st));
+    }
 
     /// A trail holding `values` (oldest first).
     fn trail_of(values: &[f64], warm: bool) -> Trail {
