@@ -327,9 +327,14 @@ pub fn evaluate<const SLOPES: bool>(d: &Design, st: &Station, theta: f64, at: An
     let mach = d.tip_mach() * r / cos_abs.max(1e-12);
     let mach_p = if cos_abs > 1e-12 { -mach * dc / cos_phi } else { 0.0 };
     // The Reynolds number from the same resultant: `Re = re_per_sigma sigma r / |cos phi|`,
-    // proportional to the Mach number, so `dRe/dphi = Re dM/dphi / M`.
-    let re = d.re_per_sigma() * st.sigma * r / cos_abs.max(1e-12);
-    let re_p = if cos_abs > 1e-12 { -re * dc / cos_phi } else { 0.0 };
+    // proportional to the Mach number, so `dRe/dphi = Re dM/dphi / M`. Only a table reads
+    // it (the parametric polar has no Reynolds number: its two divisions are skipped).
+    let (re, re_p) = if d.table.is_some() {
+        let re = d.re_per_sigma() * st.sigma * r / cos_abs.max(1e-12);
+        (re, if cos_abs > 1e-12 { -re * dc / cos_phi } else { 0.0 })
+    } else {
+        (0.0, 0.0)
+    };
     let sec = section(d, st.foil, alpha, mach, re);
     let (cl, cd) = (sec.cl, sec.cd);
     let (cl_p, cd_p) =
@@ -451,7 +456,8 @@ pub fn swirl_loss(d: &Design, st: &Station, el: &Element) -> f64 {
 fn hover_zero_induction(d: &Design, st: &Station, theta: f64, at: Angle, out: &mut Evaluation) {
     let r = st.r;
     let alpha = theta - at.phi;
-    let sec = section(d, st.foil, alpha, d.tip_mach() * r, d.re_per_sigma() * st.sigma * r);
+    let re = if d.table.is_some() { d.re_per_sigma() * st.sigma * r } else { 0.0 };
+    let sec = section(d, st.foil, alpha, d.tip_mach() * r, re);
     let u2 = r * r;
     let el = Element {
         phi: at.phi,
