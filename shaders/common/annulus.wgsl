@@ -8,8 +8,10 @@
 // trim's evaluations, made the kernel's code, and its compile time, many times larger.
 
 // Most passes of the loop of one annulus solve: phi_c, the estimate, its step, phi_z, the
-// pass that reuses phi_z, the walk's steps, the Brent and Newton iterations (one spare).
-const MAX_ANNULUS_EVALS: u32 = 8u + MAX_BRACKET_STEPS + MAX_BRENT_ITER + MAX_NEWTON_EVALS;
+// pass that reuses phi_z, the walk's steps, the Brent and Newton iterations (one spare),
+// and a Newton search from a start with zero induction unseen, before it is retried from
+// zero induction.
+const MAX_ANNULUS_EVALS: u32 = 8u + MAX_BRACKET_STEPS + MAX_BRENT_ITER + 2u * MAX_NEWTON_EVALS;
 
 // A solved annulus (twin of `AnnulusSolution`).
 struct AnnulusSolution {
@@ -178,11 +180,20 @@ struct NewtonState {
     newton_point: bool,
     evals: u32,
     origin: u32,
+    // The bound of |R'' / (2 R')| of the first correction where `lo` was not evaluated
+    // (`blind_curvature`; 0: evaluated, the curvature from it).
+    blind: f32,
 }
 
 // A Newton solve from `lo` (angle, residual) to `far`.
 fn newton_begin(lo: f32, f_lo: f32, far: f32, far_opposite: bool, origin: u32) -> NewtonState {
-    return NewtonState(lo, far, far_opposite, far, lo, f_lo, 3.0e38, 3.0e38, true, 0u, origin);
+    return NewtonState(lo, far, far_opposite, far, lo, f_lo, 3.0e38, 3.0e38, true, 0u, origin, 0.0);
+}
+
+// Twin of `cpu::annulus::blind_curvature`: K_BLIND plus twice the bound of the momentum
+// term's part in hover, 8 r / (sigma a).
+fn blind_curvature(d: Design, st: Station) -> f32 {
+    return K_BLIND + 16.0 * st.r / (st.sigma * d.polar.lift_slope);
 }
 
 // What one Newton iteration on the point `x` just evaluated decided (twin of the body of
@@ -235,13 +246,18 @@ fn newton_step(nt: ptr<function, NewtonState>, x: f32, ev: ElementEval, s: f32, 
     if (*nt).newton_point && abs(dx) <= dx_unseen && 2.0 * abs(dx) <= slopes.smooth_phi {
         let h = (*nt).y - x;
         let curvature = 2.0 * ((*nt).f_y - f - slopes.residual_phi * h) / max(h * h, 1e-30);
-        if abs(curvature / (2.0 * slopes.residual_phi)) * dx * dx <= tol_unseen {
+        var k = abs(curvature / (2.0 * slopes.residual_phi));
+        if (*nt).blind > 0.0 {
+            k = (*nt).blind;
+        }
+        if k * dx * dx <= tol_unseen {
             let root = ElementEval(f, advanced(ev.el, slopes.el, dx), slopes);
             return NewtonStep(true, true, root, false, x + dx);
         }
     }
     (*nt).y = x;
     (*nt).f_y = f;
+    (*nt).blind = 0.0;
     if (*nt).has_b && abs((*nt).b - (*nt).a) <= 2.0 * tol1(x) {
         return NewtonStep(true, true, ev, false, x);
     }
@@ -311,6 +327,23 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
     var brent_now = false;
     var ev: ElementEval;
     var reuse = false;
+    // Hovering and attached at zero induction, with a start inside the natural bracket:
+    // Newton from the start without evaluating zero induction (its residual's sign from
+    // the polar's stall test), retried from zero induction without the start where it
+    // finds no sign change up to zero lift (twin of `solve_from_unseen_rest`).
+    var use_start = has_start;
+    var rest_unseen = false;
+    if has_start && zero_lift {
+        let rest = attached_at_rest(d, st, theta);
+        if rest != 0.0 && inside(start, phi_c, phi_z, rest) {
+            s = rest;
+            nt = newton_begin(phi_c, 0.0, phi_z, false, FROM_ATTACHED);
+            nt.blind = blind_curvature(d, st);
+            x = start;
+            phase = PH_NEWTON;
+            rest_unseen = true;
+        }
+    }
     for (var n = 0u; n < MAX_ANNULUS_EVALS; n++) {
         if brent_now {
             brent_now = false;
@@ -339,7 +372,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 if phase == PH_NEWTON {
                     // Attached flow from zero induction to zero lift: one root, if any.
                     nt = newton_begin(phi_c, f, phi_z, false, FROM_ATTACHED);
-                    x = newton_start(start, has_start, phi_c, phi_z, s, guess, phi_z);
+                    x = newton_start(start, use_start, phi_c, phi_z, s, guess, phi_z);
                 } else if phase == PH_WALK {
                     wk = Walk(phi_c, ev, max(abs(x - phi_c), 1e-3), 0u);
                 }
@@ -352,7 +385,7 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 if zero_lift && sign(f) == s && !ev.el.stalled {
                     // The fast path: beyond the estimate, attached to zero lift.
                     nt = newton_begin(guess, f, phi_z, false, FROM_ESTIMATE);
-                    x = fast_path_start(guess, ev, phi_z, s, start, has_start);
+                    x = fast_path_start(guess, ev, phi_z, s, start, use_start);
                     phase = PH_NEWTON;
                 } else {
                     phase = guess_decide(d, s, phi_c, phi_z, guess, f, &x);
@@ -415,7 +448,13 @@ fn solve_annulus(d: Design, st: Station, theta: f32, start: f32, has_start: bool
                 if t.done {
                     return solution_at(t.root, t.converged);
                 }
-                if t.hand_over {
+                if t.hand_over && rest_unseen {
+                    // From zero induction after all, without the start.
+                    rest_unseen = false;
+                    use_start = false;
+                    phase = PH_ZERO_INDUCTION;
+                    x = phi_c;
+                } else if t.hand_over {
                     // No sign change up to zero lift (phi_z just evaluated, of sign s).
                     phase = hand_over(nt.origin, s, phi_c, phi_z, guess, &x);
                     // phi_z is evaluated (this pass): the zero-lift phase takes it.

@@ -303,3 +303,9 @@ fn section_polar(d: Design, foil: Foil, alpha_in: f32, mach: f32, re: f32) -> Se
     }
     return l;
 }
+
+// A tabulated polar: zero induction is always evaluated (twin of
+// `cpu::annulus::at_rest`, which knows only the parametric polar).
+fn attached_at_rest(d: Design, st: Station, theta: f32) -> f32 {
+    return 0.0;
+}

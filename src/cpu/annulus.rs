@@ -14,11 +14,17 @@
 //! to zero lift, where the residual at the stall angle still has the sign of zero
 //! induction's. Everywhere else (the root in stall, no natural bracket, or no sign change
 //! up to `phi_z`) the interval may hold several roots, and the bracket search that has
-//! always chosen among them chooses (`cpu::brackets`). Where the polar's own test shows
-//! a hovering annulus stalled at zero induction, with a positive lift
-//! ([`stalled_at_rest`]), the bracket search takes over before that point is evaluated,
-//! and evaluates it only if it leaves its fast path (the same roots, one evaluation
-//! fewer: the GPU twin still evaluates it).
+//! always chosen among them chooses (`cpu::brackets`).
+//!
+//! Zero induction is not always evaluated. Where the polar's own test shows a hovering
+//! annulus stalled there with a positive lift (`AtRest::Stalled`), the bracket search
+//! takes over before that point is evaluated, and evaluates it only if it leaves its
+//! fast path (the GPU twin still evaluates it). Where it shows the annulus attached there
+//! (`AtRest::Attached`: the residual's sign is the lift's) and a start lies inside the
+//! natural bracket, Newton searches from the start at once, its first correction held to
+//! a bound of the curvature ([`blind_curvature`]) instead of an estimate from zero
+//! induction's point; where it finds no sign change up to zero lift, zero induction is
+//! evaluated and the search goes on as below (both twins). The same roots either way.
 //!
 //! Newton: every correction `-R / R_phi` with the exact slope, inside the bracket (a step
 //! that would leave it, or fails to halve every second step, bisects instead once a sign
@@ -40,7 +46,7 @@ use crate::cpu::brackets::solve_by_brackets;
 use crate::cpu::element::{evaluate, Evaluation};
 use crate::cpu::polar::{lift_slope_at, stall_angles};
 use crate::model::design::Design;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 pub use crate::cpu::element::{element, prandtl, Angle, Element, Station};
 
@@ -73,6 +79,23 @@ pub const LOOSE_TOL: f64 = 1e-10;
 /// first-order step of the element from the last point (its error, `O(dx^2)`, is far
 /// below what the integrals resolve).
 pub const DX_LINEAR: f64 = 1e-7;
+/// The bound on `|R'' / (2 R')|` that a Newton correction from a start is held to where
+/// zero induction was not evaluated (`AtRest::Attached`), so that no curvature
+/// estimate is at hand: the correction is taken unseen where `K dx^2` is below
+/// `tol1 / 4`, with `K = K_BLIND + 16 r / (sigma a)` ([`blind_curvature`]).
+pub const K_BLIND: f64 = 50.0;
+
+/// [`K_BLIND`] plus twice the bound of the momentum term's part in hover: with
+/// `R ~ sigma a (theta - phi) r / 8 - F r^2 phi |phi|` near zero induction,
+/// `|R''| / (2 |R'|) <= F r^2 / (sigma a r / 8) <= 8 r / (sigma a)` (`a` the
+/// incompressible lift slope, below the compressible one). It dominates where the annulus
+/// is lightly loaded and the solidity small (88 at `sigma = 0.012` near zero pitch); the
+/// rest (blade element, Prandtl factor) stays below 30 on the built-in grids.
+/// `tests/curvature_bound.rs` holds every attached hover root of seeded random designs
+/// below half of it.
+pub fn blind_curvature(d: &Design, st: &Station) -> f64 {
+    K_BLIND + 16.0 * st.r / (st.sigma * d.polar.lift_slope)
+}
 /// Bound on the outward steps of the bracket search's walk.
 pub const MAX_BRACKET_STEPS: u32 = 60;
 /// Closest approach of `phi` to +-pi/2 (edge-on flow) in full-angle mode.
@@ -202,19 +225,49 @@ fn tol1(x: f64) -> f64 {
     2.0 * f64::EPSILON * x.abs() + 0.5 * PHI_TOL
 }
 
-/// Whether the section of a hovering annulus with the parametric polar is stalled at zero
-/// induction (`phi = 0`, the angle of attack the pitch itself) on the side where its lift,
-/// and so its residual, is certainly positive: above the upper stall angle (itself
-/// positive) and below 90 degrees, where the stalled lift blends `cl_max > 0` with the
-/// flat plate's `sin 2 alpha > 0`. The same test as the polar's own (`cpu::polar`), from
-/// the same lift slope: there the bracket search takes the residual's sign as known and
-/// evaluates zero induction only where it needs the point itself.
-pub(crate) fn stalled_at_rest(d: &Design, st: &Station, theta: f64) -> bool {
-    if d.lambda_c != 0.0 || d.small_angle || d.polar.small_angle || d.table.is_some() {
-        return false;
+/// What the polar's own stall test (`cpu::polar`, from the same lift slope) says of a
+/// hovering annulus with the parametric polar at zero induction (`phi = 0`, the angle
+/// of attack the pitch itself), where the sign of the residual there follows from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum AtRest {
+    /// Stalled above the upper stall angle (itself positive) and below 90 degrees, where
+    /// the stalled lift blends `cl_max > 0` with the flat plate's `sin 2 alpha > 0`: the
+    /// residual is positive. The bracket search takes it as known and evaluates zero
+    /// induction only where it needs the point itself.
+    Stalled,
+    /// Attached (between the stall angles): the residual has the sign of the lift,
+    /// `sign(theta - alpha0)` (the attached lift is `a_M (alpha - alpha0)`, with
+    /// `cl_min < 0 < cl_max`), held here, where the pitch is not within 1e-9 rad of zero
+    /// lift. With a start, Newton searches the natural bracket without evaluating zero
+    /// induction (`solve_annulus_from`).
+    Attached(f64),
+    /// Neither (not hovering, a tabulated polar, the small-angle mode, stalled below the
+    /// lower stall angle, ...): zero induction is evaluated.
+    Unknown,
+}
+
+/// [`AtRest`] of the annulus at pitch `theta`.
+pub(crate) fn at_rest(d: &Design, st: &Station, theta: f64) -> AtRest {
+    if d.lambda_c != 0.0 || d.small_angle || d.polar.small_angle || d.table.is_some() || st.sigma <= 0.0 {
+        return AtRest::Unknown;
     }
-    let (_, alpha_hi) = stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * st.r));
-    st.sigma > 0.0 && d.polar.cl_max > 0.0 && alpha_hi > 0.0 && theta > alpha_hi && theta < FRAC_PI_2
+    let (alpha_lo, alpha_hi) = stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * st.r));
+    let pitch = theta - d.polar.alpha0;
+    let lift_changes_sign = d.polar.cl_min < 0.0 && d.polar.cl_max > 0.0 && d.polar.lift_slope > 0.0;
+    if d.polar.cl_max > 0.0 && alpha_hi > 0.0 && theta > alpha_hi && theta < FRAC_PI_2 {
+        AtRest::Stalled
+    } else if theta >= alpha_lo
+        && theta <= alpha_hi
+        && theta > -PI
+        && theta <= PI
+        && lift_changes_sign
+        && pitch.abs() > 1e-9
+    {
+        // Within (-pi, pi], where the polar does not wrap the angle of attack.
+        AtRest::Attached(pitch.signum())
+    } else {
+        AtRest::Unknown
+    }
 }
 
 /// Solves the annulus at pitch `theta` from the closed-form estimate.
@@ -233,10 +286,18 @@ pub fn solve_annulus_from(
     start: Option<Angle>,
     accuracy: Accuracy,
 ) -> AnnulusSolution {
-    if stalled_at_rest(d, st, theta) {
+    let rest = at_rest(d, st, theta);
+    if rest == AtRest::Stalled {
         return solve_by_brackets(d, st, theta, None, accuracy, start);
     }
     let phi_c = zero_induction_phi(d, st.r);
+    if let (Some(w), AtRest::Attached(s)) = (start, rest) {
+        // Where the natural bracket holds the start, and ends at zero lift itself.
+        let phi_z = theta - d.polar.alpha0;
+        if limit(d, phi_z) == phi_z && s * (w.phi - phi_c) > 0.0 && s * (phi_z - w.phi) > 0.0 {
+            return solve_from_unseen_rest(d, st, theta, (phi_c, s, phi_z), w, accuracy);
+        }
+    }
     let mut c = Evaluation::default();
     evaluate::<false>(d, st, theta, Angle::new(d, phi_c), &mut c);
     if c.residual == 0.0 {
@@ -284,10 +345,42 @@ pub fn solve_annulus_from(
     }
 }
 
-/// A bracket that Newton searches: from `lo` (angle and residual, of sign `s`) to `far`,
-/// whose residual is of the opposite sign where `far_opposite`, else unknown until
-/// evaluated (`phi_z`); `counts` evaluations (with slopes) taken so far; `accuracy` of
-/// the solve. It holds at most one root.
+/// The solve of a hovering annulus attached at zero induction (`phi_c`, residual of sign
+/// `s`: [`AtRest::Attached`]) from the start `w` inside its natural bracket, up to zero
+/// lift `phi_z`: the bracket and the root of the general path, without zero induction's
+/// evaluation, which Newton then has no curvature estimate from ([`blind_curvature`]). Where
+/// Newton finds no sign change up to zero lift, zero induction is evaluated and the
+/// bracket search goes on as on the general path.
+#[inline(always)]
+fn solve_from_unseen_rest(
+    d: &Design,
+    st: &Station,
+    theta: f64,
+    (phi_c, s, phi_z): (f64, f64, f64),
+    w: Angle,
+    accuracy: Accuracy,
+) -> AnnulusSolution {
+    // The residual at zero induction is not known, only its sign: NaN.
+    let bracket =
+        Bracket { s, lo: (phi_c, f64::NAN), far: phi_z, far_opposite: false, counts: (0, 0), accuracy };
+    match newton(d, st, theta, &bracket, w) {
+        Ok(sol) => sol,
+        Err((n, n_sloped)) => {
+            let mut c = Evaluation::default();
+            evaluate::<false>(d, st, theta, Angle::new(d, phi_c), &mut c);
+            let mut sol = solve_by_brackets(d, st, theta, Some(&c), accuracy, None);
+            (sol.evaluations, sol.sloped_evaluations) =
+                (sol.evaluations + n as u16, sol.sloped_evaluations + n_sloped as u16);
+            sol
+        }
+    }
+}
+
+/// A bracket that Newton searches: from `lo` (angle and residual, of sign `s`; the
+/// residual NaN where that point was not evaluated) to `far`, whose residual is of the
+/// opposite sign where `far_opposite`, else unknown until evaluated (`phi_z`); `counts`
+/// evaluations (with slopes) taken so far; `accuracy` of the solve. It holds at most one
+/// root.
 pub(crate) struct Bracket {
     pub s: f64,
     pub lo: (f64, f64),
@@ -358,9 +451,14 @@ pub(crate) fn newton(
         let (dx_unseen, tol_unseen) =
             if loose { (DX_LOOSE, LOOSE_TOL) } else { (DX_LINEAR, 0.25 * tol1(x.phi)) };
         if sloped && newton_point && dx.abs() <= dx_unseen && 2.0 * dx.abs() <= slopes.kinks.smooth() {
-            let h = y - x.phi;
-            let curvature = 2.0 * (f_y - f - slopes.residual_phi * h) / (h * h);
-            if (curvature / (2.0 * slopes.residual_phi)).abs() * dx * dx <= tol_unseen {
+            // |R'' / (2 R')| from the point before (its bound where that was not evaluated).
+            let k = if f_y.is_nan() {
+                blind_curvature(d, st)
+            } else {
+                let h = y - x.phi;
+                (2.0 * (f_y - f - slopes.residual_phi * h) / (h * h) / (2.0 * slopes.residual_phi)).abs()
+            };
+            if k * dx * dx <= tol_unseen {
                 (ev.el, ev.angle) = (ev.el.advanced(&slopes.el, dx), x.step(d, dx));
                 return Ok(AnnulusSolution::at(&ev, true, (n, n_sloped)));
             }
@@ -404,13 +502,15 @@ mod tests {
     use crate::model::options::Options;
     use crate::model::params::Param;
 
-    /// Where `stalled_at_rest` holds, the element at zero induction is stalled with a
-    /// positive residual (what the bracket search then takes without evaluating it); and
-    /// it holds wherever the element there is stalled above the upper stall angle, below
-    /// 90 degrees: with and without compressibility, across pitch, radius and tip speed.
+    /// Where `at_rest` says stalled, the element at zero induction is stalled with a
+    /// positive residual (what the bracket search then takes without evaluating it);
+    /// where it says attached, the element there is attached with the residual of the
+    /// sign given; and it says one or the other wherever the element there is stalled
+    /// above the upper stall angle below 90 degrees, or attached away from zero lift:
+    /// with and without compressibility, across pitch, radius and tip speed.
     #[test]
-    fn stalled_at_rest_is_the_polars_own_test() {
-        let (mut held, mut checked) = (0, 0);
+    fn the_tests_at_rest_are_the_polars_own() {
+        let (mut held, mut attached, mut checked) = (0, 0, 0);
         for compressibility in [false, true] {
             for tip_speed in [120.0, 220.0, 280.0] {
                 let mut p = default_params();
@@ -431,24 +531,41 @@ mod tests {
                     for k in -100..=200 {
                         let theta = 0.01 * k as f64;
                         let (f, el) = element(&d, &st, theta, zero_induction_phi(&d, r));
-                        let at_rest = stalled_at_rest(&d, &st, theta);
                         checked += 1;
-                        if at_rest {
-                            held += 1;
-                            assert!(
-                                el.stalled && f > 0.0,
-                                "theta {theta} r {r}: stalled {} residual {f}",
-                                el.stalled
-                            );
-                        } else if el.stalled && theta > 0.0 && theta < FRAC_PI_2 {
-                            // Stalled there, but below the lower stall angle: never, for a positive pitch.
-                            let (lo, _) = stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * r));
-                            assert!(theta < lo, "theta {theta} r {r}: stalled but not at rest");
+                        match at_rest(&d, &st, theta) {
+                            AtRest::Stalled => {
+                                held += 1;
+                                assert!(
+                                    el.stalled && f > 0.0,
+                                    "theta {theta} r {r}: stalled {} residual {f}",
+                                    el.stalled
+                                );
+                            }
+                            AtRest::Attached(s) => {
+                                attached += 1;
+                                assert!(
+                                    !el.stalled && f.signum() == s,
+                                    "theta {theta} r {r}: attached, residual {f}"
+                                );
+                            }
+                            AtRest::Unknown => {
+                                // Only stalled below the lower stall angle, at 90 degrees or
+                                // beyond, or at zero lift.
+                                let (lo, _) =
+                                    stall_angles(&d.polar, lift_slope_at(&d.polar, d.tip_mach() * r));
+                                let zero_lift = (theta - d.polar.alpha0).abs() <= 1e-9;
+                                let unknowable =
+                                    theta >= FRAC_PI_2 || (el.stalled && theta < lo) || zero_lift;
+                                assert!(unknowable, "theta {theta} r {r}: stalled {} unknown", el.stalled);
+                            }
                         }
                     }
                 }
             }
         }
-        assert!(held > checked / 10, "held {held} of {checked}");
+        assert!(
+            held > checked / 10 && attached > checked / 10,
+            "stalled {held}, attached {attached} of {checked}"
+        );
     }
 }

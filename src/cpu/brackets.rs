@@ -45,7 +45,7 @@ type Point = (f64, f64, Found);
 
 /// The bracket solve of the annulus at pitch `theta`, from `c` (the evaluation at the
 /// zero-induction angle, residual nonzero, counted; `None` where the section is stalled
-/// at rest in hover, [`stalled_at_rest`](crate::cpu::annulus::stalled_at_rest): the
+/// at rest in hover, `cpu::annulus::AtRest::Stalled`: the
 /// residual there is positive, and the point is evaluated only where the search below
 /// needs it, not on the fast path), as the bracket search has always
 /// chosen the root where several may lie, but by Newton wherever its bracket holds one
@@ -68,7 +68,7 @@ pub fn solve_by_brackets(
     accuracy: Accuracy,
     start: Option<Angle>,
 ) -> AnnulusSolution {
-    // Not evaluated: stalled at rest in hover, residual positive (`stalled_at_rest`).
+    // Not evaluated: stalled at rest in hover, residual positive (`AtRest::Stalled`).
     let (phi_c, s) = c.map_or((zero_induction_phi(d, st.r), 1.0), |c| (c.angle.phi, c.residual.signum()));
     let phi_z = limit(d, theta - d.polar.alpha0);
     let inside = |x: f64, lo: f64, hi: f64| s * (x - lo) > 0.0 && s * (hi - x) > 0.0;
@@ -113,18 +113,20 @@ pub fn solve_by_brackets(
         }
     }
     // Zero induction, evaluated here where it was not.
-    let at_rest;
+    let mut at_rest;
     let c = match c {
         Some(c) => c,
         None => {
             n += 1;
-            at_rest = evaluated(d, st, theta, Angle::new(d, phi_c));
+            at_rest = Evaluation::default();
+            evaluate::<false>(d, st, theta, Angle::new(d, phi_c), &mut at_rest);
             &at_rest
         }
     };
     let mut eval = |phi: f64| {
         n += 1;
-        let ev = evaluated(d, st, theta, Angle::new(d, phi));
+        let mut ev = Evaluation::default();
+        evaluate::<false>(d, st, theta, Angle::new(d, phi), &mut ev);
         (ev.residual, Found::of(&ev))
     };
     let (found, converged) = match search(d, theta, c, (g, &ev_g), &mut eval) {
@@ -160,13 +162,6 @@ pub fn solve_by_brackets(
     // The root's own element, as the search found it (the same values).
     ev.el = el;
     AnnulusSolution::at(&ev, converged, (n + 1, n_sloped + 1))
-}
-
-/// The evaluation at `at` without slopes.
-fn evaluated(d: &Design, st: &Station, theta: f64, at: Angle) -> Evaluation {
-    let mut ev = Evaluation::default();
-    evaluate::<false>(d, st, theta, at, &mut ev);
-    ev
 }
 
 /// What the bracket search found.

@@ -102,6 +102,7 @@ fn hover_f32_constants() -> Vec<(&'static str, f64)> {
         ("SWIRL_K_MIN", element::SWIRL_K_MIN),
         ("VRS_FADE_START", inflow::VRS_FADE_START),
         ("GUESS_STEP", brackets::GUESS_STEP),
+        ("K_BLIND", annulus::K_BLIND),
         ("THETA_MAX", trim::THETA_MAX),
         ("THETA_MIN", trim::THETA_MIN),
         ("MAX_UP_STEP", trim::MAX_UP_STEP),
