@@ -24,6 +24,7 @@ pub const COMMON: &[(&str, &str)] = &[
     ("common/brent.wgsl", include_str!("../../shaders/common/brent.wgsl")),
     ("common/element.wgsl", include_str!("../../shaders/common/element.wgsl")),
     ("common/annulus.wgsl", include_str!("../../shaders/common/annulus.wgsl")),
+    ("common/newton.wgsl", include_str!("../../shaders/common/newton.wgsl")),
 ];
 
 /// Which section polar a kernel is composed with (`section_polar` in WGSL).
