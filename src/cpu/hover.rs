@@ -17,9 +17,8 @@ pub const KAPPA_CT_MIN: f64 = 1e-9;
 /// Per-thread working memory, reused across designs (no allocation per design).
 pub struct Scratch {
     stations: Vec<Station>,
-    /// The design whose stations `stations` holds, with their count (none with a blade
-    /// table).
-    stations_of: Option<(StationsKey, usize)>,
+    /// The design whose stations `stations` holds (none with a blade table).
+    stations_of: Option<StationsKey>,
     /// The trim's per-annulus memory between its rotor passes.
     warm: Vec<WarmStart>,
 }
@@ -38,14 +37,11 @@ impl Default for Scratch {
 /// Evaluates one axial-flight design on the CPU reference path.
 pub fn evaluate_hover(d: &Design, scratch: &mut Scratch) -> DesignResult {
     let key = StationsKey::of(d);
-    let n = match (scratch.stations_of, key) {
-        (Some((held, n)), Some(key)) if held == key => n,
-        _ => {
-            let n = stations(d, &mut scratch.stations);
-            scratch.stations_of = key.map(|k| (k, n));
-            n
-        }
-    };
+    if key.is_none() || key != scratch.stations_of {
+        stations(d, &mut scratch.stations);
+        scratch.stations_of = key;
+    }
+    let n = d.radial_stations as usize;
     let st = &scratch.stations[..n];
     let mut bits = 0;
     let (theta_75, loads) = match (d.ct_target, d.collective) {
